@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.25)
+project(rheodem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RHEO_BUILD_TESTS "Build the test suite" ON)
+option(RHEO_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(RHEO_WERROR "Treat warnings as errors" OFF)
+option(RHEO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Deterministic floating point: no FMA contraction (it is the one value-changing transform
+# compilers enable by default), no fast-math.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(RHEO_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(RHEO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+
+# Version and git revision for manifest.json.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE RHEO_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT RHEO_GIT_REV)
+  set(RHEO_GIT_REV "unknown")
+endif()
+configure_file(src/core/version.h.in ${CMAKE_BINARY_DIR}/generated/rheo_version.h @ONLY)
+
+# The library: every .cpp under src/ except the command-line front end.
+file(GLOB_RECURSE RHEO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER RHEO_LIB_SOURCES EXCLUDE REGEX ".*/src/app/.*")
+add_library(rheo STATIC ${RHEO_LIB_SOURCES})
+target_include_directories(rheo PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(rheo PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
+                                  Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_definitions(rheo PUBLIC RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+file(GLOB RHEO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(rheodem ${RHEO_APP_SOURCES})
+target_link_libraries(rheodem PRIVATE rheo CLI11::CLI11)
+
+if(RHEO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One executable per tests/test_*.cpp; tests/support/*.cpp is shared scenario code.
+  file(GLOB RHEO_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+  add_library(rheo_test_support STATIC ${RHEO_TEST_SUPPORT} ${CMAKE_SOURCE_DIR}/tests/support/empty.cpp)
+  target_link_libraries(rheo_test_support PUBLIC rheo GTest::gtest)
+  target_include_directories(rheo_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+  file(GLOB RHEO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
+  foreach(test_src ${RHEO_TESTS})
+    get_filename_component(test_name ${test_src} NAME_WE)
+    add_executable(${test_name} ${test_src})
+    target_link_libraries(${test_name} PRIVATE rheo_test_support GTest::gtest_main)
+    target_compile_definitions(${test_name} PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>")
+    add_dependencies(${test_name} rheodem)
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
+
+if(RHEO_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB RHEO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+    if(RHEO_BENCH_SOURCES)
+      add_executable(rheo_bench ${RHEO_BENCH_SOURCES})
+      target_link_libraries(rheo_bench PRIVATE rheo benchmark::benchmark)
+    endif()
+  endif()
+endif()

@@ -1,0 +1,60 @@
+// main.cpp: the rheodem command line (CLI11). Subcommands map one-to-one onto library calls;
+// exit codes: 0 success, 2 bad input, 3 numerical failure, 130 interrupted.
+#include <csignal>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+#include "rheo_version.h"
+#include "run/run_case.h"
+
+namespace {
+
+void on_signal(int) { rheo::g_stop_requested.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"rheodem: DEM simulator of the Freeman FT4 powder rheometer"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("rheodem ") + RHEO_VERSION + " (" + RHEO_GIT_REV + ")");
+
+    rheo::RunOptions run;
+    auto* cmd_run = app.add_subcommand("run", "Run a case and write its run directory");
+    cmd_run->add_option("case", run.case_path, "Case file (TOML)")->required();
+    cmd_run->add_option("-o,--out", run.out_dir, "Output directory")->required();
+    cmd_run->add_option("--set", run.overrides, "Override a case key: --set key=value (repeatable)")
+        ->take_all();
+    cmd_run->add_option("--threads", run.threads, "Threads (overrides run.threads; 0 = all cores)")
+        ->check(CLI::Range(0, 4096));
+    cmd_run->add_flag("-q,--quiet", run.quiet, "No progress or summary lines");
+
+    std::string validate_path;
+    std::vector<std::string> validate_overrides;
+    auto* cmd_validate = app.add_subcommand("validate", "Check a case file without running it");
+    cmd_validate->add_option("case", validate_path, "Case file (TOML)")->required();
+    cmd_validate->add_option("--set", validate_overrides, "Override a case key (repeatable)")
+        ->take_all();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : rheo::kExitBadInput;
+    }
+
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    try {
+        if (*cmd_run) return rheo::run_case(run);
+        if (*cmd_validate) return rheo::validate_case(validate_path, validate_overrides);
+    } catch (const rheo::InputError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return rheo::kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,157 @@
+// neighbor_list.cpp: see neighbor_list.h.
+#include "collide/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace rheo {
+
+bool neighbor_list_stale(const Model& m, const State& s) {
+    if (s.nbr.builds == 0) return true;
+    const double lim2 = 0.25 * m.skin * m.skin;
+    bool stale = false;
+#pragma omp parallel for reduction(|| : stale) schedule(static)
+    for (int i = 0; i < s.n; ++i) {
+        const double dx = s.x[i] - s.nbr.x0[i], dy = s.y[i] - s.nbr.y0[i], dz = s.z[i] - s.nbr.z0[i];
+        if (dx * dx + dy * dy + dz * dz > lim2) stale = true;
+    }
+    return stale;
+}
+
+namespace {
+
+// Bins particles into a uniform grid by counting sort. Cells are at least `cell` wide; the grid
+// is coarsened if the particles spread over more cells than max_cells.
+void bin_particles(State& s, double cell) {
+    CellGrid& g = s.grid;
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int i = 0; i < s.n; ++i) {
+        lo[0] = std::min(lo[0], s.x[i]); hi[0] = std::max(hi[0], s.x[i]);
+        lo[1] = std::min(lo[1], s.y[i]); hi[1] = std::max(hi[1], s.y[i]);
+        lo[2] = std::min(lo[2], s.z[i]); hi[2] = std::max(hi[2], s.z[i]);
+    }
+    auto dims = [&](double c, int d) {
+        return std::max(1, static_cast<int>(std::floor((hi[d] - lo[d]) / c)) + 1);
+    };
+    while (static_cast<double>(dims(cell, 0)) * dims(cell, 1) * dims(cell, 2) >
+           static_cast<double>(g.max_cells))
+        cell *= 1.5;
+    g.cell = cell;
+    g.origin = {lo[0], lo[1], lo[2]};
+    g.nx = dims(cell, 0);
+    g.ny = dims(cell, 1);
+    g.nz = dims(cell, 2);
+    const std::int64_t cells = static_cast<std::int64_t>(g.nx) * g.ny * g.nz;
+    std::fill(g.cell_start.begin(), g.cell_start.begin() + cells + 1, 0);
+    const double inv = 1.0 / cell;
+    for (int i = 0; i < s.n; ++i) {
+        const int cx = std::min(g.nx - 1, static_cast<int>((s.x[i] - lo[0]) * inv));
+        const int cy = std::min(g.ny - 1, static_cast<int>((s.y[i] - lo[1]) * inv));
+        const int cz = std::min(g.nz - 1, static_cast<int>((s.z[i] - lo[2]) * inv));
+        const std::int64_t c = (static_cast<std::int64_t>(cz) * g.ny + cy) * g.nx + cx;
+        g.particle_cell[i] = c;
+        ++g.cell_start[c + 1];
+    }
+    for (std::int64_t c = 0; c < cells; ++c) g.cell_start[c + 1] += g.cell_start[c];
+    // Fill in particle order so each cell lists its particles by ascending index.
+    for (std::int64_t c = cells; c > 0; --c) g.cell_start[c] = g.cell_start[c - 1];
+    g.cell_start[0] = 0;
+    for (int i = 0; i < s.n; ++i) g.cell_particles[g.cell_start[g.particle_cell[i] + 1]++] = i;
+}
+
+// Visits every j > i within the cutoff of i (surfaces closer than `reach`).
+template <class F>
+void for_each_near(const State& s, int i, double reach, F&& f) {
+    const CellGrid& g = s.grid;
+    const std::int64_t c = g.particle_cell[i];
+    const int cx = static_cast<int>(c % g.nx);
+    const int cy = static_cast<int>((c / g.nx) % g.ny);
+    const int cz = static_cast<int>(c / (static_cast<std::int64_t>(g.nx) * g.ny));
+    for (int z = std::max(0, cz - 1); z <= std::min(g.nz - 1, cz + 1); ++z)
+        for (int y = std::max(0, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y)
+            for (int x = std::max(0, cx - 1); x <= std::min(g.nx - 1, cx + 1); ++x) {
+                const std::int64_t cc = (static_cast<std::int64_t>(z) * g.ny + y) * g.nx + x;
+                for (std::int64_t k = g.cell_start[cc]; k < g.cell_start[cc + 1]; ++k) {
+                    const int j = g.cell_particles[k];
+                    if (j <= i) continue;
+                    const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
+                    const double cut = s.radius[i] + s.radius[j] + reach;
+                    if (dx * dx + dy * dy + dz * dz < cut * cut) f(j);
+                }
+            }
+}
+
+}  // namespace
+
+void build_neighbor_list(const Model& m, State& s) {
+    NeighborList& nl = s.nbr;
+    const int n = s.n;
+    const int stride = m.history_stride;
+    const double reach = m.skin + m.interaction_range;
+
+    // Keep the old list for the history carry-over.
+    std::swap(nl.start, nl.start_old);
+    std::swap(nl.j, nl.j_old);
+    std::swap(nl.hist, nl.hist_old);
+    const bool have_old = nl.builds > 0;
+
+    double r_max = 0;
+    for (int i = 0; i < n; ++i) r_max = std::max(r_max, s.radius[i]);
+    bin_particles(s, std::max(2.0 * r_max + reach, 1e-12));
+
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+        std::int64_t count = 0;
+        for_each_near(s, i, reach, [&](int) { ++count; });
+        nl.row_count[i] = count;
+    }
+    nl.start[0] = 0;
+    for (int i = 0; i < n; ++i) nl.start[i + 1] = nl.start[i] + nl.row_count[i];
+    if (nl.start[n] > nl.capacity) {
+        s.diag.failed = true;
+        s.diag.fail_step = s.step;
+        s.diag.failure = fmt::format(
+            "the neighbour list needs {} entries but has capacity {} ({} per particle): raise "
+            "neighbor.capacity_per_particle (the bed is denser or more polydisperse than the "
+            "capacity assumes)", nl.start[n], nl.capacity, m.capacity_per_particle);
+        std::swap(nl.start, nl.start_old);  // leave the previous list in place
+        std::swap(nl.j, nl.j_old);
+        std::swap(nl.hist, nl.hist_old);
+        return;
+    }
+
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+        std::int64_t k = nl.start[i];
+        for_each_near(s, i, reach, [&](int j) { nl.j[k++] = j; });
+        std::sort(nl.j.begin() + nl.start[i], nl.j.begin() + nl.start[i + 1]);
+        // Carry history by merging the sorted old and new rows.
+        double* h_new = nl.hist.data() + nl.start[i] * stride;
+        std::fill(h_new, h_new + (nl.start[i + 1] - nl.start[i]) * stride, 0.0);
+        if (have_old && stride > 0) {
+            std::int64_t a = nl.start_old[i], a_end = nl.start_old[i + 1];
+            for (std::int64_t b = nl.start[i]; b < nl.start[i + 1] && a < a_end; ++b) {
+                while (a < a_end && nl.j_old[a] < nl.j[b]) ++a;
+                if (a < a_end && nl.j_old[a] == nl.j[b])
+                    std::copy_n(nl.hist_old.data() + a * stride, stride,
+                                nl.hist.data() + b * stride);
+            }
+        }
+        nl.x0[i] = s.x[i];
+        nl.y0[i] = s.y[i];
+        nl.z0[i] = s.z[i];
+    }
+
+    // Transposed index, filled in entry order (deterministic).
+    std::fill(nl.rev_start.begin(), nl.rev_start.begin() + n + 1, 0);
+    const std::int64_t total = nl.start[n];
+    for (std::int64_t k = 0; k < total; ++k) ++nl.rev_start[nl.j[k] + 1];
+    for (int i = 0; i < n; ++i) nl.rev_start[i + 1] += nl.rev_start[i];
+    for (int i = 0; i < n; ++i) nl.row_count[i] = nl.rev_start[i];
+    for (std::int64_t k = 0; k < total; ++k) nl.rev_entry[nl.row_count[nl.j[k]]++] = k;
+    ++nl.builds;
+}
+
+}  // namespace rheo

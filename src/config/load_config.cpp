@@ -1,0 +1,358 @@
+// load_config.cpp: the case-file schema. One function per section; each key is read once,
+// through TomlReader, with its default, unit and allowed range. docs/config.md mirrors this file.
+#include "config/load_config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "config/toml_reader.h"
+#include "core/error.h"
+
+namespace rheo {
+
+std::vector<MaterialConfig> default_materials() {
+    // Table 1 of the paper: particle (E_p = 0.02 GPa, nu = 0.2, rho = 2500), stainless-steel
+    // blade (190 GPa, 0.30, 7900 kg/m^3 handbook density), borosilicate-glass vessel (64 GPa,
+    // 0.25, 2230 kg/m^3 handbook density). Wall densities do not enter any contact law.
+    return {{"particle", 2.0e7, 0.2, 2500.0},
+            {"blade", 1.9e11, 0.30, 7900.0},
+            {"vessel", 6.4e10, 0.25, 2230.0}};
+}
+
+std::vector<PairConfig> default_pairs() {
+    // Table 1: e_pp = 0.85, e_pb = e_pv = 0.7; mu_s-pb = mu_s-pv = 0.30, mu_s-pp = 0.05 (baseline of
+    // the varied 0.05-0.50); mu_r-pb = mu_r-pv = 0.05, mu_r-pp = 0.05 (baseline of 0.05-0.45);
+    // k_pb = k_pv = 50 J/m^3, k_pp = 1e5 J/m^3 (baseline of 10-1e5).
+    PairConfig pp{"particle", "particle", 0.85, 0.05, 0.05, 0.3, 2.25, 1.0e5, 0.0};
+    PairConfig pb{"particle", "blade", 0.7, 0.30, 0.05, 0.3, 2.25, 50.0, 0.0};
+    PairConfig pv{"particle", "vessel", 0.7, 0.30, 0.05, 0.3, 2.25, 50.0, 0.0};
+    return {pp, pb, pv};
+}
+
+namespace {
+
+std::vector<std::string_view> names_of(const auto& arr) {
+    return std::vector<std::string_view>(arr.begin(), arr.end());
+}
+
+void read_run(const Section& s, RunConfig& run) {
+    run.seed = static_cast<std::uint64_t>(
+        s.integer("seed", 1, Range::non_negative(), "random seed"));
+    run.dt = s.number("dt", 0.0, Range::non_negative(), "time step in s; 0 = from rayleigh_fraction");
+    if (s.has("dt") && run.dt <= 0.0) s.fail("dt", fmt::format("= {}: must be > 0 (s)", run.dt));
+    run.rayleigh_fraction = s.number("rayleigh_fraction", 0.2, Range::open_closed(0.0, 1.0),
+                                     "fraction of the Rayleigh time");
+    run.duration = s.number("duration", 0.0, Range::non_negative(), "simulated time in s");
+    run.steps = s.integer("steps", 0, Range::non_negative(), "number of steps");
+    run.threads = static_cast<int>(s.integer("threads", 0, Range::closed(0, 4096),
+                                             "0 = all cores"));
+    run.gravity = s.vec3("gravity", {0, 0, -9.81});
+}
+
+void read_contact(const Section& s, ContactConfig& c) {
+    const std::string normal = s.choice("normal", "hertz", names_of(kNormalNames));
+    const std::string tang = s.choice("tangential", "history", names_of(kTangentialNames));
+    const std::string coh = s.choice("cohesion", "none", names_of(kCohesionNames));
+    const std::string roll = s.choice("rolling", "none", names_of(kRollingNames));
+    c.models.normal = *model_from_name<NormalModel>(kNormalNames, normal);
+    c.models.tangential = *model_from_name<TangentialModel>(kTangentialNames, tang);
+    c.models.cohesion = *model_from_name<CohesionModel>(kCohesionNames, coh);
+    c.models.rolling = *model_from_name<RollingModel>(kRollingNames, roll);
+    c.limit_force = s.boolean("limit_force", false);
+    c.tangential_damping = s.boolean("tangential_damping", true);
+    c.tangential_reduce = s.boolean("tangential_reduce", false);
+}
+
+bool valid_name(const std::string& n) {
+    if (n.empty()) return false;
+    for (char ch : n)
+        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+    return true;
+}
+
+void read_materials(const Section& root, std::vector<MaterialConfig>& mats) {
+    mats = default_materials();
+    const Section s = root.section("materials");
+    for (const std::string& name : s.table_keys()) {
+        if (!valid_name(name))
+            s.fail(name, "material names use letters, digits and '_' only");
+        const Section m = s.section(name);
+        MaterialConfig* mat = nullptr;
+        for (auto& d : mats)
+            if (d.name == name) mat = &d;
+        const bool is_default = mat != nullptr;
+        if (!mat) {
+            mats.push_back({name, 0, 0, 0});
+            mat = &mats.back();
+        }
+        auto get = [&](const char* key, double def, const Range& r, const char* what) {
+            return is_default ? m.number(key, def, r, what) : m.required_number(key, r, what);
+        };
+        mat->youngs_modulus = get("youngs_modulus", mat->youngs_modulus, Range::positive(),
+                                  "Young's modulus in Pa");
+        mat->poisson_ratio = get("poisson_ratio", mat->poisson_ratio, Range::open(-1.0, 0.5),
+                                 "Poisson ratio");
+        mat->density = get("density", mat->density, Range::positive(), "density in kg/m^3");
+    }
+    // Record the defaults that were not overridden too, for the resolved configuration.
+    for (const auto& mat : mats) {
+        const Section m = s.section(mat.name);
+        m.number("youngs_modulus", mat.youngs_modulus);
+        m.number("poisson_ratio", mat.poisson_ratio);
+        m.number("density", mat.density);
+    }
+}
+
+void read_pairs(const Section& root, const std::vector<MaterialConfig>& mats,
+                std::vector<PairConfig>& pairs) {
+    pairs = default_pairs();
+    const Section s = root.section("pairs");
+    auto known_material = [&](const std::string& n) {
+        for (const auto& m : mats)
+            if (m.name == n) return true;
+        return false;
+    };
+    for (const std::string& key : s.table_keys()) {
+        const auto dash = key.find('-');
+        if (dash == std::string::npos || key.find('-', dash + 1) != std::string::npos)
+            s.fail(key, "pair tables are named MATERIAL-MATERIAL, e.g. [pairs.particle-blade]");
+        const std::string a = key.substr(0, dash), b = key.substr(dash + 1);
+        for (const auto& n : {a, b})
+            if (!known_material(n)) s.fail(key, fmt::format("unknown material '{}'", n));
+        PairConfig* pc = nullptr;
+        for (auto& p : pairs)
+            if ((p.a == a && p.b == b) || (p.a == b && p.b == a)) pc = &p;
+        const bool is_default = pc != nullptr;
+        if (!pc) {
+            pairs.push_back({a, b});
+            pc = &pairs.back();
+        }
+        const Section p = s.section(key);
+        pc->restitution = is_default
+            ? p.number("restitution", pc->restitution, Range::open_closed(0, 1), "restitution")
+            : p.required_number("restitution", Range::open_closed(0, 1), "restitution");
+        pc->friction = is_default
+            ? p.number("friction", pc->friction, Range::non_negative(), "sliding friction")
+            : p.required_number("friction", Range::non_negative(), "sliding friction");
+        pc->rolling_friction = p.number("rolling_friction", is_default ? pc->rolling_friction : 0,
+                                        Range::non_negative(), "rolling friction");
+        pc->rolling_damping = p.number("rolling_damping", pc->rolling_damping,
+                                       Range::non_negative(), "viscous rolling damping ratio");
+        pc->rolling_stiffness = p.number("rolling_stiffness", pc->rolling_stiffness,
+                                         Range::positive(), "epsd3 stiffness prefactor");
+        pc->cohesion_energy_density =
+            p.number("cohesion_energy_density", is_default ? pc->cohesion_energy_density : 0,
+                     Range::non_negative(), "cohesion energy density in J/m^3");
+        pc->surface_energy = p.number("surface_energy", pc->surface_energy, Range::non_negative(),
+                                      "JKR surface energy in J/m^2");
+    }
+    for (const auto& pc : pairs) {  // resolved configuration shows every pair
+        const Section p = s.section(pc.a + "-" + pc.b);
+        p.number("restitution", pc.restitution);
+        p.number("friction", pc.friction);
+        p.number("rolling_friction", pc.rolling_friction);
+        p.number("rolling_damping", pc.rolling_damping);
+        p.number("rolling_stiffness", pc.rolling_stiffness);
+        p.number("cohesion_energy_density", pc.cohesion_energy_density);
+        p.number("surface_energy", pc.surface_energy);
+    }
+}
+
+void read_vessel(const Section& root, std::vector<WallConfig>& walls) {
+    const Section s = root.section("vessel");
+    const std::string preset = s.choice("preset", "none", {"none", "ft4-25mm", "ft4-50mm", "custom"});
+    double diameter = 0, height = 0;
+    if (preset == "ft4-25mm") { diameter = 0.025; height = 0.085; }
+    if (preset == "ft4-50mm") { diameter = 0.050; height = 0.120; }
+    diameter = s.number("diameter", diameter, Range::non_negative(), "bore in m");
+    height = s.number("height", height, Range::non_negative(), "wall height in m");
+    const std::string material = s.string("material", "vessel");
+    const double floor_z = s.number("floor_z", 0.0, Range::any(), "floor height in m");
+    if (preset == "none") return;
+    if (diameter <= 0) s.fail("diameter", "must be > 0 for a vessel (m)");
+    if (height <= 0) s.fail("height", "must be > 0 for a vessel (m)");
+    WallConfig floor;
+    floor.name = "vessel_floor";
+    floor.kind = WallKind::plane;
+    floor.material = material;
+    floor.point = {0, 0, floor_z};
+    floor.normal = {0, 0, 1};
+    WallConfig side;
+    side.name = "vessel_wall";
+    side.kind = WallKind::cylinder;
+    side.material = material;
+    side.radius = 0.5 * diameter;
+    side.z_min = floor_z;
+    side.z_max = floor_z + height;
+    walls.push_back(floor);
+    walls.push_back(side);
+}
+
+void read_walls(const Section& root, std::vector<WallConfig>& walls) {
+    int index = 0;
+    for (const Section& w : root.array_of_tables("walls")) {
+        WallConfig wc;
+        wc.name = w.string("name", fmt::format("wall{}", index++));
+        const std::string kind = w.choice("kind", "plane", {"plane", "cylinder"});
+        wc.material = w.string("material", "vessel");
+        if (kind == "plane") {
+            wc.kind = WallKind::plane;
+            wc.point = w.vec3("point", {0, 0, 0});
+            wc.normal = w.vec3("normal", {0, 0, 1});
+            if (norm(wc.normal) == 0.0) w.fail("normal", "must not be the zero vector");
+            wc.velocity = w.vec3("velocity", {0, 0, 0});
+        } else {
+            wc.kind = WallKind::cylinder;
+            wc.center_x = w.number("center_x", 0.0);
+            wc.center_y = w.number("center_y", 0.0);
+            wc.radius = w.required_number("radius", Range::positive(), "inner radius in m");
+            wc.z_min = w.required_number("z_min", Range::any(), "m");
+            wc.z_max = w.required_number("z_max", Range::any(), "m");
+            if (wc.z_max <= wc.z_min) w.fail("z_max", "must be greater than z_min");
+        }
+        walls.push_back(wc);
+    }
+}
+
+double radius_of(const Section& s, bool required) {
+    // A size is given as `radius` or as `diameter` (m).
+    if (s.has("radius") && s.has("diameter")) s.fail("diameter", "give radius or diameter, not both");
+    if (s.has("diameter"))
+        return 0.5 * s.number("diameter", 0.0, Range::positive(), "particle diameter in m");
+    if (required && !s.has("radius")) s.fail("radius", "is required (or diameter), in m");
+    return s.number("radius", 0.0, Range::positive(), "particle radius in m");
+}
+
+void read_particles(const Section& root, ParticlesConfig& pc) {
+    const Section s = root.section("particles");
+    pc.material = s.string("material", "particle");
+    pc.initial_velocity = s.vec3("initial_velocity", {0, 0, 0});
+    for (const Section& sp : s.array_of_tables("spheres")) {
+        SphereConfig c;
+        c.position = sp.required_vec3("position");
+        c.velocity = sp.vec3("velocity", {0, 0, 0});
+        c.angular_velocity = sp.vec3("angular_velocity", {0, 0, 0});
+        c.radius = radius_of(sp, true);
+        c.material = sp.string("material", pc.material);
+        pc.spheres.push_back(c);
+    }
+    for (const Section& f : s.array_of_tables("files")) {
+        ParticleFileConfig c;
+        c.path = f.string("path", "");
+        if (c.path.empty()) f.fail("path", "is required (a CSV or text particle file)");
+        c.scale = f.number("scale", 1.0, Range::positive(), "length unit of the file in m");
+        pc.files.push_back(c);
+    }
+    const Section lat = s.section("lattice");
+    if (lat.present()) {
+        LatticeConfig& l = pc.lattice;
+        l.enabled = true;
+        l.origin = lat.required_vec3("origin");
+        const auto* node = lat.has("count") ? &lat : nullptr;
+        if (!node) lat.fail("count", "is required: [nx, ny, nz]");
+        const Vec3 cnt = lat.vec3("count", {0, 0, 0});
+        for (double c : {cnt.x, cnt.y, cnt.z})
+            if (c < 1 || c != static_cast<int>(c) || c > 1e6)
+                lat.fail("count", "must be three integers >= 1");
+        l.count = {static_cast<int>(cnt.x), static_cast<int>(cnt.y), static_cast<int>(cnt.z)};
+        l.radius = radius_of(lat, true);
+        l.spacing = lat.number("spacing", 2.0 * l.radius, Range::positive(), "centre spacing in m");
+        l.jitter = lat.number("jitter", 0.0, Range::closed(0.0, 1.0), "fraction of the gap");
+    }
+    const Section rnd = s.section("random");
+    if (rnd.present()) {
+        RandomFillConfig& r = pc.random;
+        r.enabled = true;
+        const std::string region = rnd.choice("region", "box", {"box", "cylinder"});
+        r.count = static_cast<int>(rnd.integer("count", 0, Range::closed(1, 1e8), "spheres"));
+        if (!rnd.has("count")) rnd.fail("count", "is required (number of spheres)");
+        r.radius = radius_of(rnd, true);
+        r.max_attempts = static_cast<int>(rnd.integer("max_attempts", 1000, Range::closed(1, 1e7)));
+        if (region == "box") {
+            r.region = RegionKind::box;
+            r.box_min = rnd.required_vec3("min");
+            r.box_max = rnd.required_vec3("max");
+        } else {
+            r.region = RegionKind::cylinder;
+            r.center_x = rnd.number("center_x", 0.0);
+            r.center_y = rnd.number("center_y", 0.0);
+            r.cylinder_radius = rnd.required_number("radius_region", Range::positive(),
+                                                    "cylinder region radius in m");
+            r.z_min = rnd.required_number("z_min", Range::any(), "m");
+            r.z_max = rnd.required_number("z_max", Range::any(), "m");
+        }
+    }
+}
+
+void read_neighbor(const Section& s, NeighborConfig& n) {
+    n.skin = s.number("skin", 0.0, Range::non_negative(), "Verlet skin in m; 0 = skin_fraction");
+    n.skin_fraction = s.number("skin_fraction", 0.25, Range::open_closed(0.0, 10.0),
+                               "skin as a fraction of the smallest radius");
+    n.capacity_per_particle = static_cast<int>(
+        s.integer("capacity_per_particle", 24, Range::closed(1, 10000), "neighbour capacity"));
+}
+
+void read_output(const Section& s, OutputConfig& o) {
+    o.series_interval = s.number("series_interval", 0.0, Range::non_negative(), "s");
+    o.vtk_interval = s.number("vtk_interval", 0.0, Range::non_negative(), "s; 0 = off");
+    o.vtk_binary = s.boolean("vtk_binary", true);
+}
+
+void read_checks(const Section& s, ChecksConfig& c) {
+    c.max_initial_overlap = s.number("max_initial_overlap", 0.05, Range::closed(0.0, 1.0),
+                                     "fraction of the smaller radius");
+    c.max_overlap = s.number("max_overlap", 0.5, Range::open_closed(0.0, 2.0),
+                             "fraction of the smaller radius");
+    c.max_speed = s.number("max_speed", 100.0, Range::positive(), "m/s");
+}
+
+LoadedConfig read_all(toml::table& table, const std::string& name,
+                      const std::vector<std::string>& overrides) {
+    for (const auto& o : overrides) apply_override(table, o);
+    TomlReader reader(table, name);
+    Section root = reader.root();
+    LoadedConfig out;
+    Config& c = out.config;
+    c.source = name;
+    read_run(root.section("run"), c.run);
+    read_contact(root.section("contact"), c.contact);
+    read_materials(root, c.materials);
+    read_pairs(root, c.materials, c.pairs);
+    read_vessel(root, c.walls);
+    read_walls(root, c.walls);
+    read_particles(root, c.particles);
+    read_neighbor(root.section("neighbor"), c.neighbor);
+    read_output(root.section("output"), c.output);
+    read_checks(root.section("checks"), c.checks);
+    reader.check_unknown();
+    out.resolved = reader.resolved();
+    return out;
+}
+
+}  // namespace
+
+LoadedConfig load_config_string(const std::string& toml_text, const std::string& name,
+                                const std::vector<std::string>& overrides) {
+    toml::table table;
+    try {
+        table = toml::parse(toml_text, std::string_view(name));
+    } catch (const toml::parse_error& e) {
+        throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", name,
+                                     e.source().begin.line, e.source().begin.column,
+                                     e.description()));
+    }
+    return read_all(table, name, overrides);
+}
+
+LoadedConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the case file", path));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return load_config_string(ss.str(), path, overrides);
+}
+
+}  // namespace rheo

@@ -1,0 +1,288 @@
+// toml_reader.cpp: see toml_reader.h. Messages follow one shape:
+//   case.toml:12: key 'pairs.particle-particle.friction' = -0.1: must be >= 0 (friction)
+#include "config/toml_reader.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace rheo {
+
+bool Range::contains(double v) const {
+    if (!std::isfinite(v)) return false;
+    if (lo && (lo_open ? !(v > *lo) : !(v >= *lo))) return false;
+    if (hi && (hi_open ? !(v < *hi) : !(v <= *hi))) return false;
+    return true;
+}
+
+std::string Range::describe() const {
+    if (lo && hi)
+        return fmt::format("{} {} x {} {}", *lo, lo_open ? "<" : "<=", hi_open ? "<" : "<=", *hi);
+    if (lo) return fmt::format("x {} {}", lo_open ? ">" : ">=", *lo);
+    if (hi) return fmt::format("x {} {}", hi_open ? "<" : "<=", *hi);
+    return "a finite number";
+}
+
+namespace {
+
+std::string join_path(const std::string& base, std::string_view key) {
+    return base.empty() ? std::string(key) : base + "." + std::string(key);
+}
+
+std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+        case toml::node_type::table: return "table";
+        case toml::node_type::array: return "array";
+        case toml::node_type::string: return "string";
+        case toml::node_type::integer: return "integer";
+        case toml::node_type::floating_point: return "float";
+        case toml::node_type::boolean: return "boolean";
+        default: return "date/time";
+    }
+}
+
+// Sets resolved[a][b][c] = value for a dotted path "a.b.c" (array elements "x[2]" become keys).
+void json_set(nlohmann::json& root, const std::string& path, nlohmann::json value) {
+    nlohmann::json* cur = &root;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = path.find('.', start);
+        const std::string part = path.substr(start, dot == std::string::npos ? dot : dot - start);
+        if (dot == std::string::npos) {
+            (*cur)[part] = std::move(value);
+            return;
+        }
+        cur = &(*cur)[part];
+        if (!cur->is_object()) *cur = nlohmann::json::object();
+        start = dot + 1;
+    }
+}
+
+}  // namespace
+
+std::string TomlReader::where(const toml::node* node) const {
+    if (node == nullptr) return file_;
+    const auto& src = node->source();
+    std::string f = src.path ? *src.path : file_;
+    if (f.empty()) f = file_;
+    if (src.begin.line == 0) return f;
+    return fmt::format("{}:{}", f, src.begin.line);
+}
+
+void TomlReader::check_table(const toml::table& t, const std::string& path) const {
+    for (const auto& [k, v] : t) {
+        const std::string p = join_path(path, k.str());
+        if (!known_.count(p)) {
+            throw InputError(fmt::format("{}: unknown key '{}' (see docs/config.md for the keys "
+                                         "of this section)", where(&v), p));
+        }
+        if (const auto* sub = v.as_table()) check_table(*sub, p);
+        if (const auto* arr = v.as_array()) {
+            for (std::size_t i = 0; i < arr->size(); ++i)
+                if (const auto* st = (*arr)[i].as_table())
+                    check_table(*st, fmt::format("{}[{}]", p, i));
+        }
+    }
+}
+
+void TomlReader::check_unknown() const { check_table(root_, ""); }
+
+std::string Section::key_path(std::string_view key) const { return join_path(path_, key); }
+
+const toml::node* Section::node(std::string_view key) const {
+    reader_->known_.insert(key_path(key));
+    if (!table_) return nullptr;
+    return table_->get(key);
+}
+
+bool Section::has(std::string_view key) const { return table_ && table_->get(key) != nullptr; }
+
+void Section::record(std::string_view key, nlohmann::json value) const {
+    json_set(reader_->resolved_, key_path(key), std::move(value));
+}
+
+void Section::fail(std::string_view key, const std::string& msg) const {
+    const toml::node* n = table_ ? table_->get(key) : nullptr;
+    const toml::node* at = n ? n : static_cast<const toml::node*>(table_);
+    throw InputError(fmt::format("{}: key '{}': {}", reader_->where(at), key_path(key), msg));
+}
+
+double Section::number(std::string_view key, double def, const Range& range,
+                       std::string_view what) const {
+    const toml::node* n = node(key);
+    double v = def;
+    if (n) {
+        if (auto d = n->value_exact<double>()) v = *d;
+        else if (auto i = n->value_exact<std::int64_t>()) v = static_cast<double>(*i);
+        else fail(key, fmt::format("expected a number, got a {}", type_name(*n)));
+        if (!range.contains(v))
+            fail(key, fmt::format("= {}: must be {}{}", v, range.describe(),
+                                  what.empty() ? "" : fmt::format(" ({})", what)));
+    }
+    record(key, v);
+    return v;
+}
+
+double Section::required_number(std::string_view key, const Range& range,
+                                std::string_view what) const {
+    if (!has(key)) {
+        node(key);
+        fail(key, fmt::format("is required{}", what.empty() ? "" : fmt::format(" ({})", what)));
+    }
+    return number(key, 0.0, range, what);
+}
+
+std::int64_t Section::integer(std::string_view key, std::int64_t def, const Range& range,
+                              std::string_view what) const {
+    const toml::node* n = node(key);
+    std::int64_t v = def;
+    if (n) {
+        if (auto i = n->value_exact<std::int64_t>()) v = *i;
+        else fail(key, fmt::format("expected an integer, got a {}", type_name(*n)));
+        if (!range.contains(static_cast<double>(v)))
+            fail(key, fmt::format("= {}: must be {}{}", v, range.describe(),
+                                  what.empty() ? "" : fmt::format(" ({})", what)));
+    }
+    record(key, v);
+    return v;
+}
+
+bool Section::boolean(std::string_view key, bool def) const {
+    const toml::node* n = node(key);
+    bool v = def;
+    if (n) {
+        if (auto b = n->value_exact<bool>()) v = *b;
+        else fail(key, fmt::format("expected true or false, got a {}", type_name(*n)));
+    }
+    record(key, v);
+    return v;
+}
+
+std::string Section::string(std::string_view key, const std::string& def) const {
+    const toml::node* n = node(key);
+    std::string v = def;
+    if (n) {
+        if (auto s = n->value_exact<std::string>()) v = *s;
+        else fail(key, fmt::format("expected a string, got a {}", type_name(*n)));
+    }
+    record(key, v);
+    return v;
+}
+
+std::string Section::choice(std::string_view key, const std::string& def,
+                            const std::vector<std::string_view>& allowed) const {
+    const std::string v = string(key, def);
+    for (auto a : allowed)
+        if (a == v) return v;
+    std::string list;
+    for (auto a : allowed) list += (list.empty() ? "" : ", ") + fmt::format("\"{}\"", a);
+    fail(key, fmt::format("= \"{}\": not one of {}", v, list));
+}
+
+Vec3 Section::vec3(std::string_view key, const Vec3& def) const {
+    const toml::node* n = node(key);
+    Vec3 v = def;
+    if (n) {
+        const auto* arr = n->as_array();
+        if (!arr || arr->size() != 3)
+            fail(key, "expected an array of 3 numbers [x, y, z]");
+        double c[3];
+        for (std::size_t i = 0; i < 3; ++i) {
+            const auto& e = (*arr)[i];
+            if (auto d = e.value_exact<double>()) c[i] = *d;
+            else if (auto k = e.value_exact<std::int64_t>()) c[i] = static_cast<double>(*k);
+            else fail(key, "expected an array of 3 numbers [x, y, z]");
+            if (!std::isfinite(c[i])) fail(key, "components must be finite");
+        }
+        v = {c[0], c[1], c[2]};
+    }
+    record(key, nlohmann::json::array({v.x, v.y, v.z}));
+    return v;
+}
+
+Vec3 Section::required_vec3(std::string_view key) const {
+    if (!has(key)) {
+        node(key);
+        fail(key, "is required ([x, y, z] in metres)");
+    }
+    return vec3(key, {});
+}
+
+Section Section::section(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (n && !n->is_table()) fail(key, fmt::format("expected a table, got a {}", type_name(*n)));
+    return Section(reader_, n ? n->as_table() : nullptr, key_path(key));
+}
+
+std::vector<std::string> Section::table_keys() const {
+    std::vector<std::string> keys;
+    if (!table_) return keys;
+    for (const auto& [k, v] : *table_)
+        if (v.is_table()) keys.emplace_back(k.str());
+    return keys;
+}
+
+std::vector<Section> Section::array_of_tables(std::string_view key) const {
+    const toml::node* n = node(key);
+    std::vector<Section> out;
+    if (!n) return out;
+    const auto* arr = n->as_array();
+    if (!arr) fail(key, fmt::format("expected an array of tables ([[{}]]), got a {}",
+                                    key_path(key), type_name(*n)));
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+        const auto* t = (*arr)[i].as_table();
+        if (!t) fail(key, fmt::format("element {} is not a table", i));
+        const std::string p = fmt::format("{}[{}]", key_path(key), i);
+        reader_->known_.insert(p);
+        out.emplace_back(reader_, t, p);
+    }
+    return out;
+}
+
+void apply_override(toml::table& root, const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError(fmt::format("--set '{}': expected key=value, e.g. "
+                                     "--set pairs.particle-particle.friction=0.5", assignment));
+    std::string key = assignment.substr(0, eq);
+    std::string value = assignment.substr(eq + 1);
+    while (!key.empty() && key.back() == ' ') key.pop_back();
+    while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+
+    toml::table parsed;
+    try {
+        parsed = toml::parse("v = " + value, std::string_view("--set"));
+    } catch (const toml::parse_error&) {
+        parsed = toml::table{};
+        parsed.insert_or_assign("v", value);  // a bare word: take it as a string
+    }
+    toml::node* v = parsed.get("v");
+
+    toml::table* cur = &root;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = key.find('.', start);
+        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+        if (part.empty())
+            throw InputError(fmt::format("--set '{}': empty component in key '{}'", assignment,
+                                         key));
+        if (dot == std::string::npos) {
+            cur->insert_or_assign(part, std::move(*v));
+            return;
+        }
+        toml::node* next = cur->get(part);
+        if (!next) {
+            cur->insert_or_assign(part, toml::table{});
+            next = cur->get(part);
+        }
+        if (!next->is_table())
+            throw InputError(fmt::format("--set '{}': '{}' is not a table in the case", assignment,
+                                         key.substr(0, dot)));
+        cur = next->as_table();
+        start = dot + 1;
+    }
+}
+
+}  // namespace rheo

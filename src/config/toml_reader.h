@@ -1,0 +1,113 @@
+// toml_reader.h: typed, range-checked reading of a TOML case with full key tracking.
+//
+// Every value is read through a TomlReader so that three things come for free:
+//   - errors name the file, the line, the dotted key, the value and what is allowed;
+//   - every key read (with its default if absent) is recorded into `resolved()`, the fully
+//     resolved configuration that manifest.json echoes;
+//   - after reading, check_unknown() reports any key of the file that nothing asked for
+//     (a misspelt key is an error, not silently ignored).
+// A Section is a view of one table by its dotted path ("pairs.particle-particle"); an absent
+// table reads as all defaults.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "core/vec3.h"
+
+namespace rheo {
+
+// An allowed interval for a number; both ends optional, each open or closed.
+struct Range {
+    std::optional<double> lo, hi;
+    bool lo_open = false, hi_open = false;
+    static Range any() { return {}; }
+    static Range positive() { return {0.0, std::nullopt, true, false}; }
+    static Range non_negative() { return {0.0, std::nullopt, false, false}; }
+    static Range closed(double a, double b) { return {a, b, false, false}; }
+    static Range open(double a, double b) { return {a, b, true, true}; }
+    static Range open_closed(double a, double b) { return {a, b, true, false}; }
+    bool contains(double v) const;
+    std::string describe() const;  // "0 < x <= 1"
+};
+
+class TomlReader;
+
+class Section {
+public:
+    Section(TomlReader* reader, const toml::table* table, std::string path)
+        : reader_(reader), table_(table), path_(std::move(path)) {}
+
+    bool present() const { return table_ != nullptr; }
+    bool has(std::string_view key) const;
+    const std::string& path() const { return path_; }
+    std::string key_path(std::string_view key) const;
+
+    double number(std::string_view key, double def, const Range& range = Range::any(),
+                  std::string_view what = {}) const;
+    std::int64_t integer(std::string_view key, std::int64_t def, const Range& range = Range::any(),
+                         std::string_view what = {}) const;
+    bool boolean(std::string_view key, bool def) const;
+    std::string string(std::string_view key, const std::string& def) const;
+    // A string that must be one of `allowed`.
+    std::string choice(std::string_view key, const std::string& def,
+                       const std::vector<std::string_view>& allowed) const;
+    Vec3 vec3(std::string_view key, const Vec3& def) const;
+    // Required variants: error if absent.
+    double required_number(std::string_view key, const Range& range,
+                           std::string_view what = {}) const;
+    Vec3 required_vec3(std::string_view key) const;
+
+    Section section(std::string_view key) const;           // sub-table (maybe absent)
+    std::vector<std::string> table_keys() const;           // keys of sub-tables, file order
+    std::vector<Section> array_of_tables(std::string_view key) const;
+
+    // An error at this key: "FILE:LINE: key 'a.b.c' ...". Throws InputError.
+    [[noreturn]] void fail(std::string_view key, const std::string& msg) const;
+
+private:
+    const toml::node* node(std::string_view key) const;
+    void record(std::string_view key, nlohmann::json value) const;
+
+    TomlReader* reader_;
+    const toml::table* table_;
+    std::string path_;
+};
+
+class TomlReader {
+public:
+    TomlReader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
+
+    Section root() { return Section(this, &root_, ""); }
+    const std::string& file() const { return file_; }
+    const nlohmann::json& resolved() const { return resolved_; }
+
+    // Any key in the file that no Section read: InputError naming the first one.
+    void check_unknown() const;
+
+    // Location text "FILE:LINE" of a node (FILE is "--set" for command-line overrides).
+    std::string where(const toml::node* node) const;
+
+private:
+    friend class Section;
+    void check_table(const toml::table& t, const std::string& path) const;
+
+    const toml::table& root_;
+    std::string file_;
+    std::set<std::string> known_;   // dotted paths read (leaves and tables)
+    nlohmann::json resolved_ = nlohmann::json::object();
+};
+
+// Applies one `--set key=value` override to a parsed table (creating tables on the way).
+// The value is parsed as TOML ("0.5", "true", "[0,0,1]", "\"hertz\"") and, failing that, taken
+// as a bare string. InputError if the key is malformed or crosses a non-table.
+void apply_override(toml::table& root, const std::string& assignment);
+
+}  // namespace rheo

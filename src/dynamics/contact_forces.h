@@ -1,0 +1,22 @@
+// contact_forces.h: the contact force stages.
+//
+//   compute_pair_forces  one pass over the neighbour list: geometry, contact law, per-entry
+//                        force and torques written to the entry (parallel over rows, no shared
+//                        writes);
+//   compute_wall_forces  one pass over particles x analytic walls (parallel over particles);
+//   gather_forces        per particle, in a fixed order: gravity + own row + transposed entries
+//                        + walls. The order never depends on the thread count, so results are
+//                        bit-identical for any number of threads.
+// The contact law is chosen once per call from the model's enums (one indirect call per batch).
+#pragma once
+
+#include "model/model.h"
+#include "state/state.h"
+
+namespace rheo {
+
+void compute_pair_forces(const Model& m, State& s);
+void compute_wall_forces(const Model& m, State& s);
+void gather_forces(const Model& m, State& s);
+
+}  // namespace rheo

@@ -1,0 +1,103 @@
+// vtk_writer.cpp: see vtk_writer.h. The XML is written by hand (no VTK library dependency).
+#include "io/vtk_writer.h"
+
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "io/atomic_file.h"
+
+namespace rheo {
+
+namespace {
+
+std::string base64(const unsigned char* data, std::size_t len) {
+    static const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((len + 2) / 3 * 4);
+    std::size_t i = 0;
+    for (; i + 2 < len; i += 3) {
+        const std::uint32_t v = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
+        out += tbl[(v >> 18) & 63];
+        out += tbl[(v >> 12) & 63];
+        out += tbl[(v >> 6) & 63];
+        out += tbl[v & 63];
+    }
+    if (i < len) {
+        std::uint32_t v = data[i] << 16;
+        if (i + 1 < len) v |= data[i + 1] << 8;
+        out += tbl[(v >> 18) & 63];
+        out += tbl[(v >> 12) & 63];
+        out += i + 1 < len ? tbl[(v >> 6) & 63] : '=';
+        out += '=';
+    }
+    return out;
+}
+
+// A DataArray element; `values` has n_comp components per point.
+template <class T>
+void data_array(std::ostream& os, const char* type, const char* name, int n_comp,
+                const std::vector<T>& values, bool binary) {
+    os << fmt::format("        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
+                      "format=\"{}\">\n", type, name, n_comp, binary ? "binary" : "ascii");
+    if (binary) {
+        const std::uint32_t bytes = static_cast<std::uint32_t>(values.size() * sizeof(T));
+        std::vector<unsigned char> buf(sizeof(bytes) + bytes);
+        std::memcpy(buf.data(), &bytes, sizeof(bytes));
+        if (bytes) std::memcpy(buf.data() + sizeof(bytes), values.data(), bytes);
+        os << "          " << base64(buf.data(), buf.size()) << "\n";
+    } else {
+        os << "         ";
+        for (const T& v : values) os << ' ' << fmt::format("{}", v);
+        os << "\n";
+    }
+    os << "        </DataArray>\n";
+}
+
+std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b,
+                               const std::vector<double>& c, int n) {
+    std::vector<double> out(3 * static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        out[3 * i] = a[i];
+        out[3 * i + 1] = b[i];
+        out[3 * i + 2] = c[i];
+    }
+    return out;
+}
+
+}  // namespace
+
+void write_particles_vtp(const std::string& path, const State& s, bool binary) {
+    std::ostringstream os;
+    const int n = s.n;
+    os << "<?xml version=\"1.0\"?>\n"
+          "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt32\">\n  <PolyData>\n";
+    os << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
+                      "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", n);
+    os << "      <Points>\n";
+    data_array(os, "Float64", "position", 3, interleave(s.x, s.y, s.z, n), binary);
+    os << "      </Points>\n      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
+    data_array(os, "Float64", "radius", 1, s.radius, binary);
+    data_array(os, "Float64", "velocity", 3, interleave(s.vx, s.vy, s.vz, n), binary);
+    data_array(os, "Float64", "angular_velocity", 3, interleave(s.wx, s.wy, s.wz, n), binary);
+    data_array(os, "Float64", "force", 3, interleave(s.fx, s.fy, s.fz, n), binary);
+    data_array(os, "Int32", "material", 1, s.material, binary);
+    data_array(os, "Int64", "id", 1, s.id, binary);
+    os << "      </PointData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+    write_file_atomic(path, os.str());
+}
+
+void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& frames) {
+    std::ostringstream os;
+    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n"
+          "  <Collection>\n";
+    for (const auto& [t, f] : frames)
+        os << fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, f);
+    os << "  </Collection>\n</VTKFile>\n";
+    write_file_atomic(path, os.str());
+}
+
+}  // namespace rheo

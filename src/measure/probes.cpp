@@ -1,0 +1,51 @@
+// probes.cpp: see probes.h.
+#include "measure/probes.h"
+
+#include <cmath>
+
+namespace rheo {
+
+EnergySample kinetic_energy(const State& s) {
+    EnergySample e;
+    for (int i = 0; i < s.n; ++i) {
+        e.translational += 0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
+        e.rotational += 0.5 / s.inv_inertia[i] * (s.wx[i] * s.wx[i] + s.wy[i] * s.wy[i] + s.wz[i] * s.wz[i]);
+    }
+    return e;
+}
+
+std::int64_t pair_contacts(const State& s) {
+    std::int64_t c = 0;
+    const std::int64_t total = s.n ? s.nbr.start[s.n] : 0;
+    for (std::int64_t k = 0; k < total; ++k) c += s.nbr.touching[k];
+    return c;
+}
+
+std::int64_t wall_contacts(const State& s) {
+    std::int64_t c = 0;
+    for (char t : s.wall_touch) c += t;
+    return c;
+}
+
+void wall_loads(const State& s, std::vector<Vec3>& out) {
+    out.assign(s.n_walls, Vec3{});
+    for (int i = 0; i < s.n; ++i)
+        for (int w = 0; w < s.n_walls; ++w) {
+            const std::size_t slot = static_cast<std::size_t>(i) * s.n_walls + w;
+            out[w] -= Vec3{s.wall_fx[slot], s.wall_fy[slot], s.wall_fz[slot]};
+        }
+}
+
+Vec3 linear_momentum(const State& s) {
+    Vec3 p;
+    for (int i = 0; i < s.n; ++i) p += s.mass[i] * Vec3{s.vx[i], s.vy[i], s.vz[i]};
+    return p;
+}
+
+double bed_top(const State& s) {
+    double top = -INFINITY;
+    for (int i = 0; i < s.n; ++i) top = std::max(top, s.z[i] + s.radius[i]);
+    return top;
+}
+
+}  // namespace rheo

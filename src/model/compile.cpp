@@ -1,0 +1,240 @@
+// compile.cpp: Config -> Model + initial particles. All derivation happens here, once:
+// material indices, per-pair contact constants, time step, skin, checks of the initial state.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "contact/registry.h"
+#include "core/error.h"
+#include "model/model.h"
+#include "model/particle_sources.h"
+
+namespace rheo {
+
+double rayleigh_time(double radius, double youngs, double poisson, double density) {
+    const double shear = youngs / (2.0 * (1.0 + poisson));
+    return M_PI * radius * std::sqrt(density / shear) / (0.1631 * poisson + 0.8766);
+}
+
+namespace {
+
+PairParams make_pair_params(const MaterialConfig& a, const MaterialConfig& b, const PairConfig& pc,
+                            const ContactConfig& cc) {
+    PairParams p;
+    const double na = a.poisson_ratio, nb = b.poisson_ratio;
+    // Mixing of the elastic constants as LIGGGHTS (contact-models.md section 1.1).
+    p.y_eff = 1.0 / ((1.0 - na * na) / a.youngs_modulus + (1.0 - nb * nb) / b.youngs_modulus);
+    p.g_eff = 1.0 / (2.0 * (2.0 - na) * (1.0 + na) / a.youngs_modulus +
+                     2.0 * (2.0 - nb) * (1.0 + nb) / b.youngs_modulus);
+    p.restitution = pc.restitution;
+    const double le = std::log(pc.restitution);
+    p.beta = le / std::sqrt(le * le + M_PI * M_PI);
+    p.friction = pc.friction;
+    p.rolling_friction = pc.rolling_friction;
+    p.rolling_damping = pc.rolling_damping;
+    p.rolling_stiffness = pc.rolling_stiffness;
+    p.cohesion_energy_density = pc.cohesion_energy_density;
+    p.surface_energy = pc.surface_energy;
+    p.limit_force = cc.limit_force;
+    p.tangential_damping = cc.tangential_damping;
+    p.tangential_reduce = cc.tangential_reduce;
+    return p;
+}
+
+// Deepest initial overlap between particles and with walls; throws if beyond the allowed
+// fraction of the smaller radius.
+void check_initial_overlaps(const Config& config, const Model& m, const ParticleSet& ps) {
+    const std::size_t n = ps.size();
+    if (n == 0) return;
+    const double frac = config.checks.max_initial_overlap;
+    double rmax = 0;
+    for (double r : ps.radius) rmax = std::max(rmax, r);
+    const double cell = 2.0 * rmax;
+    std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
+    auto key = [&](const Vec3& x) {
+        return std::array<long, 3>{static_cast<long>(std::floor(x.x / cell)),
+                                   static_cast<long>(std::floor(x.y / cell)),
+                                   static_cast<long>(std::floor(x.z / cell))};
+    };
+    for (std::size_t i = 0; i < n; ++i) grid[key(ps.position[i])].push_back(i);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto k = key(ps.position[i]);
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dz = -1; dz <= 1; ++dz) {
+                    auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+                    if (it == grid.end()) continue;
+                    for (std::size_t j : it->second) {
+                        if (j <= i) continue;
+                        const double d = norm(ps.position[i] - ps.position[j]);
+                        const double ov = ps.radius[i] + ps.radius[j] - d;
+                        const double rmin = std::min(ps.radius[i], ps.radius[j]);
+                        if (ov > frac * rmin)
+                            throw InputError(fmt::format(
+                                "{}: particles {} and {} start in deep overlap: {:.4g} m = "
+                                "{:.3g} of the smaller radius (allowed: checks.max_initial_overlap"
+                                " = {})", config.source, ps.id[i], ps.id[j], ov, ov / rmin, frac));
+                    }
+                }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        for (const Wall& w : m.walls) {
+            double ov = 0;
+            const Vec3& x = ps.position[i];
+            if (w.kind == WallKind::plane) {
+                ov = ps.radius[i] - dot(x - w.point, w.normal);
+            } else if (x.z >= w.z_min && x.z <= w.z_max) {
+                const double rho = std::hypot(x.x - w.center_x, x.y - w.center_y);
+                ov = ps.radius[i] + rho - w.radius;
+            }
+            if (ov > frac * ps.radius[i])
+                throw InputError(fmt::format(
+                    "{}: particle {} at ({:.4g}, {:.4g}, {:.4g}) m starts {:.4g} m into wall '{}' "
+                    "(allowed: checks.max_initial_overlap = {} of its radius)",
+                    config.source, ps.id[i], x.x, x.y, x.z, ov, w.name, frac));
+        }
+    }
+}
+
+}  // namespace
+
+CompiledCase compile(const Config& config) {
+    CompiledCase out;
+    Model& m = out.model;
+
+    // ---- materials
+    m.n_materials = static_cast<int>(config.materials.size());
+    std::map<std::string, int> mat_index;
+    for (int i = 0; i < m.n_materials; ++i) {
+        const auto& mc = config.materials[i];
+        mat_index[mc.name] = i;
+        m.material_name.push_back(mc.name);
+        m.material_youngs.push_back(mc.youngs_modulus);
+        m.material_poisson.push_back(mc.poisson_ratio);
+        m.material_density.push_back(mc.density);
+    }
+    MaterialLookup lookup = [&](const std::string& name, const std::string& where) {
+        auto it = mat_index.find(name);
+        if (it == mat_index.end()) {
+            std::string list;
+            for (const auto& n : m.material_name) list += (list.empty() ? "" : ", ") + n;
+            throw InputError(fmt::format("{}: {}: unknown material '{}' (defined: {})",
+                                         config.source, where, name, list));
+        }
+        return it->second;
+    };
+
+    // ---- pairs
+    m.pair_params.assign(m.n_materials * m.n_materials, PairParams{});
+    m.pair_defined.assign(m.n_materials * m.n_materials, 0);
+    for (const auto& pc : config.pairs) {
+        const int a = lookup(pc.a, "pairs"), b = lookup(pc.b, "pairs");
+        const PairParams p =
+            make_pair_params(config.materials[a], config.materials[b], pc, config.contact);
+        m.pair_params[a * m.n_materials + b] = p;
+        m.pair_params[b * m.n_materials + a] = p;
+        m.pair_defined[a * m.n_materials + b] = m.pair_defined[b * m.n_materials + a] = 1;
+    }
+
+    // ---- contact models
+    m.models = config.contact.models;
+    if (!has_kernels(m.models))
+        throw InputError(fmt::format(
+            "{}: [contact] cohesion = \"{}\", rolling = \"{}\": no kernel is registered for this "
+            "combination in this build", config.source,
+            model_name(kCohesionNames, m.models.cohesion), model_name(kRollingNames, m.models.rolling)));
+    m.history_stride = history_slots(m.models);
+    m.limit_force = config.contact.limit_force;
+
+    // ---- walls
+    for (const auto& wc : config.walls) {
+        Wall w;
+        w.name = wc.name;
+        w.kind = wc.kind;
+        w.material = lookup(wc.material, fmt::format("wall '{}'", wc.name));
+        w.point = wc.point;
+        w.normal = normalized(wc.normal);
+        w.velocity = reject(wc.velocity, w.normal);
+        w.center_x = wc.center_x;
+        w.center_y = wc.center_y;
+        w.radius = wc.radius;
+        w.z_min = wc.z_min;
+        w.z_max = wc.z_max;
+        m.walls.push_back(w);
+    }
+
+    // ---- particles
+    build_particles(config, lookup, out.particles);
+    const ParticleSet& ps = out.particles;
+    std::vector<char> used(m.n_materials, 0);
+    double r_min = INFINITY, r_max = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.material[i] < 0 || ps.material[i] >= m.n_materials)
+            throw InputError(fmt::format("{}: particle {}: material index {} out of range 0..{}",
+                                         config.source, ps.id[i], ps.material[i], m.n_materials - 1));
+        if (!(ps.radius[i] > 0))
+            throw InputError(fmt::format("{}: particle {}: radius = {} m: must be > 0",
+                                         config.source, ps.id[i], ps.radius[i]));
+        used[ps.material[i]] = 1;
+        r_min = std::min(r_min, ps.radius[i]);
+        r_max = std::max(r_max, ps.radius[i]);
+    }
+    // Every pair that can touch must be defined: no mixing of e, mu, mu_r, k.
+    for (int a = 0; a < m.n_materials; ++a) {
+        if (!used[a]) continue;
+        auto need = [&](int b, const std::string& why) {
+            if (!m.pair_defined[a * m.n_materials + b])
+                throw InputError(fmt::format(
+                    "{}: no [pairs.{}-{}] table: {} (restitution and friction are given per pair, "
+                    "never mixed)", config.source, m.material_name[a], m.material_name[b], why));
+        };
+        for (int b = 0; b < m.n_materials; ++b)
+            if (used[b]) need(b, "both materials are particles");
+        for (const Wall& w : m.walls) need(w.material, fmt::format("wall '{}' uses it", w.name));
+    }
+
+    // ---- time step
+    m.rayleigh_time = INFINITY;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const int k = ps.material[i];
+        m.rayleigh_time = std::min(m.rayleigh_time,
+                                   rayleigh_time(ps.radius[i], m.material_youngs[k],
+                                                 m.material_poisson[k], m.material_density[k]));
+    }
+    if (config.run.dt > 0) {
+        m.dt = config.run.dt;
+        if (std::isfinite(m.rayleigh_time) && m.dt > 0.3 * m.rayleigh_time)
+            out.warnings.push_back(fmt::format(
+                "run.dt = {:.3g} s is {:.2f} of the Rayleigh time T_R = {:.3g} s (above 0.3: "
+                "contacts may be under-resolved)", m.dt, m.dt / m.rayleigh_time, m.rayleigh_time));
+    } else {
+        if (!std::isfinite(m.rayleigh_time))
+            throw InputError(fmt::format("{}: run.dt is required when the case has no particles",
+                                         config.source));
+        m.dt = config.run.rayleigh_fraction * m.rayleigh_time;
+    }
+    m.steps = config.run.steps > 0
+                  ? config.run.steps
+                  : static_cast<std::int64_t>(std::ceil(config.run.duration / m.dt - 1e-9));
+    m.gravity = config.run.gravity;
+    m.threads = config.run.threads;
+    m.seed = config.run.seed;
+
+    // ---- neighbour search
+    m.skin = config.neighbor.skin > 0 ? config.neighbor.skin
+                                      : config.neighbor.skin_fraction * (ps.size() ? r_min : 1e-3);
+    m.interaction_range = 0;
+    for (const auto& p : m.pair_params)
+        m.interaction_range =
+            std::max(m.interaction_range, interaction_range(m.models.cohesion, p, r_max));
+    m.capacity_per_particle = config.neighbor.capacity_per_particle;
+    m.checks = config.checks;
+    m.output = config.output;
+
+    check_initial_overlaps(config, m, ps);
+    return out;
+}
+
+}  // namespace rheo

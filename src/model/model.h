@@ -1,0 +1,107 @@
+// model.h: the compiled, immutable description of a run (MuJoCo's mjModel).
+//
+// compile() (model/compile.cpp) turns a Config into a Model once: it validates, resolves material
+// names to indices, precomputes every per-pair contact constant (PairParams), derives the time
+// step and the neighbour skin, and picks the contact kernels for the selected models from the
+// registry. Nothing in a Model changes during a run; every stage takes `const Model&`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "contact/contact_types.h"
+#include "contact/models.h"
+#include "core/vec3.h"
+
+namespace rheo {
+
+struct State;
+
+// Batch kernels chosen once in compile(): one indirect call per batch, none per contact.
+// Both write per-contact results only (no shared accumulators), so they run in parallel.
+using PairBatchFn = void (*)(const struct Model& m, State& s, std::int64_t begin, std::int64_t end);
+using WallBatchFn = void (*)(const struct Model& m, State& s, int begin, int end);
+
+struct Wall {
+    std::string name;
+    WallKind kind = WallKind::plane;
+    int material = 0;        // index into Model::material_*
+    Vec3 point;              // [m] plane point
+    Vec3 normal{0, 0, 1};    // [-] plane unit normal, towards the particles
+    Vec3 velocity;           // [m/s] plane surface velocity
+    double center_x = 0, center_y = 0, radius = 0, z_min = 0, z_max = 0;  // cylinder [m]
+};
+
+struct Model {
+    // ---- run options
+    double dt = 0;                 // [s] time step
+    double rayleigh_time = 0;      // [s] T_R of the softest/smallest particle material
+    std::int64_t steps = 0;        // number of steps to run
+    Vec3 gravity;                  // [m/s^2]
+    int threads = 1;               // OpenMP threads for the step
+    std::uint64_t seed = 1;
+
+    // ---- contact
+    ContactModels models;
+    int history_stride = 0;        // doubles of history per contact (all sub-models)
+    bool limit_force = false;
+
+    // ---- materials (n_materials entries) and pairs (n_materials^2, symmetric)
+    int n_materials = 0;
+    std::vector<std::string> material_name;
+    std::vector<double> material_youngs;   // [Pa]
+    std::vector<double> material_poisson;  // [-]
+    std::vector<double> material_density;  // [kg/m^3]
+    std::vector<PairParams> pair_params;   // [a * n_materials + b]
+    std::vector<char> pair_defined;        // 1 where the case (or defaults) defines the pair
+    const PairParams& pair(int a, int b) const { return pair_params[a * n_materials + b]; }
+
+    // ---- walls
+    std::vector<Wall> walls;
+
+    // ---- neighbour search
+    double skin = 0;               // [m] Verlet skin; rebuild when a particle moved > skin/2
+    double interaction_range = 0;  // [m] largest separation at which a contact may still act
+    int capacity_per_particle = 24;
+
+    // ---- checks and output
+    ChecksConfig checks;
+    OutputConfig output;
+
+    // ---- kernels
+    PairBatchFn pair_batch = nullptr;
+    WallBatchFn wall_batch = nullptr;
+};
+
+// Initial particles, as compile() resolved them from the case (lists, files, generators).
+struct ParticleSet {
+    std::vector<Vec3> position, velocity, angular_velocity;
+    std::vector<double> radius;
+    std::vector<int> material;
+    std::vector<std::int64_t> id;
+    std::size_t size() const { return radius.size(); }
+    void add(const Vec3& x, const Vec3& v, const Vec3& w, double r, int mat, std::int64_t ident) {
+        position.push_back(x);
+        velocity.push_back(v);
+        angular_velocity.push_back(w);
+        radius.push_back(r);
+        material.push_back(mat);
+        id.push_back(ident);
+    }
+};
+
+struct CompiledCase {
+    Model model;
+    ParticleSet particles;
+    std::vector<std::string> warnings;  // e.g. dt above 0.3 T_R
+};
+
+// Validates and derives. Throws InputError (exit 2) naming the key, value and allowed range.
+CompiledCase compile(const Config& config);
+
+// Rayleigh time step T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2 (1 + nu)).
+double rayleigh_time(double radius, double youngs, double poisson, double density);
+
+}  // namespace rheo

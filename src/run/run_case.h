@@ -1,0 +1,33 @@
+// run_case.h: `rheodem run`: one case from file to run directory.
+//
+// Order of events (docs/outputs.md): the case is read and compiled first, so bad input exits 2
+// before anything is written; then DIR/manifest.json (status "running"), the steps with
+// series.csv rows and optional VTK frames, and at the end summary.json (success only) and the
+// manifest with its final status: "complete", "failed" (numerical failure, exit 3) or
+// "interrupted" (SIGINT/SIGTERM, exit 130).
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace rheo {
+
+struct RunOptions {
+    std::string case_path;
+    std::string out_dir;
+    std::vector<std::string> overrides;  // --set key=value, in order
+    int threads = -1;                    // --threads; -1 = from the case
+    bool quiet = false;
+};
+
+// Set by the CLI's signal handler; the run stops after the current step.
+extern std::atomic<bool> g_stop_requested;
+
+// Returns the process exit code (0, 2, 3, 130).
+int run_case(const RunOptions& options);
+
+// `rheodem validate`: reads and compiles; prints a summary of the resolved case. Exit 0 or 2.
+int validate_case(const std::string& case_path, const std::vector<std::string>& overrides);
+
+}  // namespace rheo

@@ -1,0 +1,78 @@
+// make_state.cpp: allocates every array once (the step never allocates) and computes the
+// initial forces so that the first half kick is correct.
+#include <algorithm>
+#include <cmath>
+
+#include "state/state.h"
+#include "step/step.h"
+
+namespace rheo {
+
+State make_state(const Model& m, const ParticleSet& ps) {
+    State s;
+    const int n = static_cast<int>(ps.size());
+    s.n = n;
+    s.id = ps.id;
+    s.material = ps.material;
+    s.radius = ps.radius;
+    auto arr = [n](std::vector<double>& v) { v.assign(n, 0.0); };
+    for (auto* v : {&s.mass, &s.inv_mass, &s.inv_inertia, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz,
+                    &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz,
+                    &s.row_max_overlap})
+        arr(*v);
+    for (int i = 0; i < n; ++i) {
+        const double r = ps.radius[i];
+        const double mass = m.material_density[ps.material[i]] * (4.0 / 3.0) * M_PI * r * r * r;
+        s.mass[i] = mass;
+        s.inv_mass[i] = 1.0 / mass;
+        s.inv_inertia[i] = 1.0 / (0.4 * mass * r * r);
+        s.x[i] = ps.position[i].x;
+        s.y[i] = ps.position[i].y;
+        s.z[i] = ps.position[i].z;
+        s.vx[i] = ps.velocity[i].x;
+        s.vy[i] = ps.velocity[i].y;
+        s.vz[i] = ps.velocity[i].z;
+        s.wx[i] = ps.angular_velocity[i].x;
+        s.wy[i] = ps.angular_velocity[i].y;
+        s.wz[i] = ps.angular_velocity[i].z;
+    }
+
+    // Neighbour list with explicit capacity (neighbor.capacity_per_particle).
+    NeighborList& nl = s.nbr;
+    const int stride = m.history_stride;
+    nl.capacity = std::max<std::int64_t>(64, static_cast<std::int64_t>(m.capacity_per_particle) * n);
+    const auto cap = static_cast<std::size_t>(nl.capacity);
+    nl.start.assign(n + 1, 0);
+    nl.start_old.assign(n + 1, 0);
+    nl.j.assign(cap, 0);
+    nl.j_old.assign(cap, 0);
+    nl.hist.assign(cap * stride, 0.0);
+    nl.hist_old.assign(cap * stride, 0.0);
+    nl.touching.assign(cap, 0);
+    for (auto* v : {&nl.fx, &nl.fy, &nl.fz, &nl.ti_x, &nl.ti_y, &nl.ti_z, &nl.tj_x, &nl.tj_y,
+                    &nl.tj_z})
+        v->assign(cap, 0.0);
+    nl.rev_start.assign(n + 1, 0);
+    nl.rev_entry.assign(cap, 0);
+    nl.row_count.assign(n, 0);
+    nl.x0.assign(n, 0.0);
+    nl.y0.assign(n, 0.0);
+    nl.z0.assign(n, 0.0);
+
+    s.grid.max_cells = std::max<std::int64_t>(4096, 8 * static_cast<std::int64_t>(n));
+    s.grid.cell_start.assign(s.grid.max_cells + 2, 0);
+    s.grid.cell_particles.assign(n, 0);
+    s.grid.particle_cell.assign(n, 0);
+
+    s.n_walls = static_cast<int>(m.walls.size());
+    const std::size_t nw = static_cast<std::size_t>(n) * s.n_walls;
+    s.wall_hist.assign(nw * stride, 0.0);
+    s.wall_touch.assign(nw, 0);
+    for (auto* v : {&s.wall_fx, &s.wall_fy, &s.wall_fz, &s.wall_tx, &s.wall_ty, &s.wall_tz})
+        v->assign(nw, 0.0);
+
+    compute_forces(m, s);
+    return s;
+}
+
+}  // namespace rheo

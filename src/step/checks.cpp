@@ -1,0 +1,48 @@
+// checks.cpp: numerical failure detection (tier c of the error policy). Cheap per-particle tests
+// after each step; the lowest offending index is reported so the message is deterministic.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "step/step.h"
+
+namespace rheo {
+
+void check_state(const Model& m, State& s) {
+    if (s.diag.failed) return;
+    const double vmax2 = m.checks.max_speed * m.checks.max_speed;
+    int bad = s.n;
+#pragma omp parallel for reduction(min : bad) schedule(static)
+    for (int i = 0; i < s.n; ++i) {
+        const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+        const bool finite = std::isfinite(s.x[i] + s.y[i] + s.z[i]) && std::isfinite(v2) &&
+                            std::isfinite(s.wx[i] + s.wy[i] + s.wz[i]);
+        if (!finite || v2 > vmax2 || s.row_max_overlap[i] > m.checks.max_overlap) bad = i < bad ? i : bad;
+    }
+    double worst = 0;
+    for (int i = 0; i < s.n; ++i) worst = std::max(worst, s.row_max_overlap[i]);
+    s.diag.max_overlap_ratio = worst;
+    if (bad == s.n) return;
+    const int i = bad;
+    const double v = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
+    std::string what;
+    if (!std::isfinite(s.x[i] + s.y[i] + s.z[i]) || !std::isfinite(v))
+        what = "its position or velocity is NaN/Inf";
+    else if (v > m.checks.max_speed)
+        what = fmt::format("its speed {:.4g} m/s exceeds checks.max_speed = {} m/s", v,
+                           m.checks.max_speed);
+    else
+        what = fmt::format("an overlap of {:.3g} of the smaller radius exceeds checks.max_overlap "
+                           "= {}", s.row_max_overlap[i], m.checks.max_overlap);
+    s.diag.failed = true;
+    s.diag.fail_particle = s.id[i];
+    s.diag.fail_step = s.step;
+    s.diag.failure = fmt::format(
+        "numerical failure at step {} (t = {:.6g} s): particle {} at ({:.4g}, {:.4g}, {:.4g}) m: "
+        "{}. Likely cause: the time step dt = {:.3g} s is {:.2f} of the Rayleigh time T_R = {:.3g} s"
+        "{}; or the contacts are too stiff for dt, or a wall or body is driven into a jammed bed",
+        s.step, s.time, s.id[i], s.x[i], s.y[i], s.z[i], what, m.dt, m.dt / m.rayleigh_time,
+        m.rayleigh_time, m.dt > 0.3 * m.rayleigh_time ? " (above 0.3: too large)" : "");
+}
+
+}  // namespace rheo

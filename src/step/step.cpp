@@ -1,0 +1,66 @@
+// step.cpp: the pipeline. Each stage is timed into s.profile.
+#include "step/step.h"
+
+#include <chrono>
+
+#include "collide/neighbor_list.h"
+#include "dynamics/contact_forces.h"
+#include "dynamics/integrate.h"
+
+namespace rheo {
+
+namespace {
+
+class StageTimer {
+public:
+    explicit StageTimer(double& slot) : slot_(slot), t0_(std::chrono::steady_clock::now()) {}
+    ~StageTimer() {
+        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    }
+
+private:
+    double& slot_;
+    std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace
+
+void compute_forces(const Model& m, State& s) {
+    {
+        StageTimer t(s.profile.neighbor);
+        if (neighbor_list_stale(m, s)) build_neighbor_list(m, s);
+    }
+    {
+        StageTimer t(s.profile.pair_forces);
+        compute_pair_forces(m, s);
+    }
+    {
+        StageTimer t(s.profile.wall_forces);
+        compute_wall_forces(m, s);
+    }
+    {
+        StageTimer t(s.profile.gather);
+        gather_forces(m, s);
+    }
+}
+
+void step(const Model& m, State& s) {
+    StageTimer total(s.profile.total);
+    {
+        StageTimer t(s.profile.integrate);
+        integrate_first_half(m, s);       // kick + drift with last step's forces
+    }
+    compute_forces(m, s);                 // neighbour list, pair, wall, gather
+    {
+        StageTimer t(s.profile.integrate);
+        integrate_second_half(m, s);      // kick with the new forces
+    }
+    s.time += m.dt;
+    ++s.step;
+    {
+        StageTimer t(s.profile.checks);
+        check_state(m, s);
+    }
+}
+
+}  // namespace rheo
