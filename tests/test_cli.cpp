@@ -1,0 +1,146 @@
+// test_cli.cpp: `rheodem` end to end as a user runs it: exit codes and the run directory.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+    fs::path d = fs::temp_directory_path() / ("rheodem_cli_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Runs the CLI; returns its exit code, stderr+stdout into `out`.
+int run_cli(const std::string& args, std::string* out = nullptr) {
+    const fs::path log = fs::temp_directory_path() / ("rheodem_cli_log_" + std::to_string(::getpid()));
+    const std::string cmd = std::string(RHEODEM_EXE) + " " + args + " > " + log.string() + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (out) *out = slurp(log);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+const char* kCase = R"(
+[run]
+dt = 1e-5
+duration = 0.02
+[vessel]
+preset = "ft4-25mm"
+[particles.random]
+region = "cylinder"
+radius_region = 0.0125
+z_min = 0.0
+z_max = 0.02
+count = 50
+diameter = 0.002
+[output]
+series_interval = 0.005
+vtk_interval = 0.01
+)";
+
+}  // namespace
+
+TEST(Cli, RunWritesCompleteRunDirectory) {
+    const fs::path d = temp_dir("ok");
+    std::ofstream(d / "case.toml") << kCase;
+    std::string out;
+    ASSERT_EQ(run_cli("run " + (d / "case.toml").string() + " -o " + (d / "run").string(), &out), 0) << out;
+    const auto manifest = nlohmann::json::parse(slurp(d / "run" / "manifest.json"));
+    EXPECT_EQ(manifest["status"], "complete");
+    EXPECT_EQ(manifest["seed"], 1);
+    EXPECT_TRUE(manifest.contains("git_revision"));
+    EXPECT_DOUBLE_EQ(manifest["config"]["pairs"]["particle-particle"]["restitution"].get<double>(), 0.85);
+    const auto summary = nlohmann::json::parse(slurp(d / "run" / "summary.json"));
+    EXPECT_EQ(summary["particles"], 50);
+    EXPECT_EQ(summary["steps"], 2000);
+    const std::string series = slurp(d / "run" / "series.csv");
+    EXPECT_EQ(series.rfind("time_s,kinetic_energy_J", 0), 0u);
+    EXPECT_GE(std::count(series.begin(), series.end(), '\n'), 5);
+    EXPECT_TRUE(fs::exists(d / "run" / "particles.pvd"));
+    EXPECT_TRUE(fs::exists(d / "run" / "vtk" / "particles_000002.vtp"));
+    // No temporary files left behind.
+    for (const auto& e : fs::recursive_directory_iterator(d / "run"))
+        EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+}
+
+TEST(Cli, SameSeedSameBits) {
+    const fs::path d = temp_dir("det");
+    std::ofstream(d / "case.toml") << kCase;
+    ASSERT_EQ(run_cli("run " + (d / "case.toml").string() + " -o " + (d / "a").string() + " --threads 1"), 0);
+    ASSERT_EQ(run_cli("run " + (d / "case.toml").string() + " -o " + (d / "b").string() + " --threads 2"), 0);
+    EXPECT_EQ(slurp(d / "a" / "series.csv"), slurp(d / "b" / "series.csv"));
+}
+
+TEST(Cli, BadInputExitsTwoAndLeavesNoRunDirectory) {
+    const fs::path d = temp_dir("bad");
+    std::ofstream(d / "case.toml") << std::string(kCase) + "[pairs.particle-particle]\nrestitution = 1.5\n";
+    std::string out;
+    EXPECT_EQ(run_cli("run " + (d / "case.toml").string() + " -o " + (d / "run").string(), &out), 2);
+    EXPECT_NE(out.find("pairs.particle-particle.restitution"), std::string::npos) << out;
+    EXPECT_NE(out.find("case.toml:"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(d / "run"));
+    EXPECT_EQ(run_cli("run " + (d / "missing.toml").string() + " -o " + (d / "run").string(), &out), 2);
+    EXPECT_NE(out.find("cannot open"), std::string::npos) << out;
+    EXPECT_EQ(run_cli("run " + (d / "case.toml").string() + " -o " + (d / "run").string() +
+                      " --set contact.normal=hooke", &out), 2);
+    EXPECT_EQ(run_cli("bogus", &out), 2);
+}
+
+TEST(Cli, ValidateAndVersion) {
+    const fs::path d = temp_dir("val");
+    std::ofstream(d / "case.toml") << kCase;
+    std::string out;
+    EXPECT_EQ(run_cli("validate " + (d / "case.toml").string(), &out), 0) << out;
+    EXPECT_NE(out.find("valid"), std::string::npos);
+    EXPECT_EQ(run_cli("--version", &out), 0);
+    EXPECT_NE(out.find("rheodem"), std::string::npos);
+    EXPECT_EQ(run_cli("run --help", &out), 0);
+    EXPECT_NE(out.find("--set"), std::string::npos);
+}
+
+TEST(Cli, NumericalBlowUpExitsThreeWithoutSummary) {
+    const fs::path d = temp_dir("blow");
+    // dt far above the Rayleigh time: the bed explodes.
+    std::ofstream(d / "case.toml") << std::string(kCase);
+    std::string out;
+    EXPECT_EQ(run_cli("run " + (d / "case.toml").string() + " -o " + (d / "run").string() +
+                      " --set run.dt=2e-3 --set run.duration=0.5", &out), 3) << out;
+    EXPECT_NE(out.find("numerical failure"), std::string::npos) << out;
+    EXPECT_NE(out.find("Rayleigh"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(d / "run" / "summary.json"));
+    const auto manifest = nlohmann::json::parse(slurp(d / "run" / "manifest.json"));
+    EXPECT_EQ(manifest["status"], "failed");
+    EXPECT_TRUE(fs::exists(d / "run" / "failure_snapshot.vtp"));
+}
+
+TEST(Cli, ParticleFileInput) {
+    const fs::path d = temp_dir("file");
+    std::ofstream(d / "bed.csv") << "# a bed\nid,x,y,z,radius,vz\n7,0,0,0.002,0.001,0\n9,0.005,0,0.002,0.001,-0.1\n";
+    std::ofstream(d / "case.toml") << "[run]\ndt = 1e-5\nsteps = 100\n[vessel]\npreset = \"ft4-25mm\"\n"
+                                      "[[particles.files]]\npath = \"bed.csv\"\n";
+    std::string out;
+    ASSERT_EQ(run_cli("run " + (d / "case.toml").string() + " -o " + (d / "run").string(), &out), 0) << out;
+    const auto summary = nlohmann::json::parse(slurp(d / "run" / "summary.json"));
+    EXPECT_EQ(summary["particles"], 2);
+    std::ofstream(d / "bad.csv") << "x,y,z,radius\n0,0,abc,0.001\n";
+    std::ofstream(d / "case2.toml") << "[run]\ndt = 1e-5\nsteps = 100\n[[particles.files]]\npath = \"bad.csv\"\n";
+    EXPECT_EQ(run_cli("run " + (d / "case2.toml").string() + " -o " + (d / "run2").string(), &out), 2);
+    EXPECT_NE(out.find("bad.csv:2"), std::string::npos) << out;
+    EXPECT_NE(out.find("'z'"), std::string::npos) << out;
+}
