@@ -303,6 +303,10 @@ TEST(Jkr, ScaledRootSolvesQuartic) {
         EXPECT_NEAR(u / ub, 1.0, tol) << "t = " << t;
     }
     EXPECT_NEAR(CohesionJkr::scaled_root(0.0), std::cbrt(2.0), 1e-15);
+    EXPECT_NEAR(CohesionJkr::kTMin, t_min, 1e-15);
+    EXPECT_NEAR(CohesionJkr::kUTurn, u_turn, 1e-15);
+    EXPECT_EQ(CohesionJkr::scaled_root(-2.0), CohesionJkr::kUTurn);  // below the branch end
+    EXPECT_NEAR(CohesionJkr::scaled_root(1e40), 1e10, 1e-6);         // overflow guard
     EXPECT_NEAR(CohesionJkr::scaled_root(-std::cbrt(3.0 / 16.0)), std::cbrt(1.5), 1e-14);
 }
 

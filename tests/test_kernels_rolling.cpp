@@ -294,13 +294,18 @@ TEST(RollingSign, TorqueOnIOpposesRelativeRotation) {
 // A sphere rolling on a horizontal plane (the kernel's own contact law, symplectic Euler):
 // it must decelerate, with a = -(5/7) mu_r g once the rolling torque is mobilised, and stop after
 // 7 v0^2 / (10 mu_r g) (benchmarks.md section 3.1). Ball R = 5 mm, rho = 2500, E = 10 MPa,
-// nu = 0.25, mu = 0.8, e = 0.5, mu_r = 0.1, v0 = 0.5 m/s: 0.1784 m.
+// nu = 0.25, mu = 0.8, e = 0.5, mu_r = 0.1, eta_r = 0.3, v0 = 0.5 m/s: 0.1784 m.
+// The contact forms while the ball already rolls, so EPSD/EPSD3 start with an unsaturated spring
+// and their (uncapped, as in LIGGGHTS) dashpot gives eta_r 2 sqrt(I_r k_r) w ~ 60 M_max for the
+// ~3 steps until the spring saturates: the spin drops by ~1.6 % and the tangential spring rings
+// for ~2 ms, during which v_x may rise by ~1e-5 m/s. Monotonic deceleration is therefore checked
+// after the first 5 ms (and v_x must never exceed v0).
 
 struct RollResult {
     double distance = 0.0;  // x when v_x first reaches 0
     double time = 0.0;
     bool stopped = false;
-    bool decelerating = true;  // v_x never increased
+    bool decelerating = true;  // v_x never increased after the first 5 ms, never above v0
 };
 
 template <RollingModel R>
@@ -328,7 +333,7 @@ RollResult roll_on_plane(double v0) {
         ContactResult out;
         if (!Law::evaluate(p, g, dt, hist.data(), out)) out = ContactResult{};
         const double vx_new = vx + out.force.x / m * dt;
-        if (vx_new > vx) res.decelerating = false;
+        if ((vx_new > vx && k * dt > 5e-3) || vx_new > v0) res.decelerating = false;
         vx = vx_new;
         vz += (out.force.z / m - kGravity) * dt;
         w += out.torque_i.y / inertia * dt;
@@ -350,8 +355,8 @@ void expect_stops() {
     const RollResult r = roll_on_plane<R>(v0);
     ASSERT_TRUE(r.stopped);
     EXPECT_TRUE(r.decelerating);
-    // 2 %: the transients of the tangential spring and (EPSD) of the rolling spring at the start,
-    // and the lever arm R - delta/2, are well below that.
+    // 2 %: the start-up transients (EPSD: the dashpot kick above, -1 % in distance) and the
+    // lever arm R - delta/2 stay below that.
     EXPECT_NEAR(r.distance / (7.0 * v0 * v0 / (10.0 * mu_r * kGravity)), 1.0, 0.02);
     EXPECT_NEAR(r.time / (7.0 * v0 / (5.0 * mu_r * kGravity)), 1.0, 0.02);
 }

@@ -1,0 +1,47 @@
+// cohesion_sjkr2.h: simplified JKR cohesion with a linearised area (LIGGGHTS `cohesion sjkr2`).
+//
+// Design note. As cohesion_sjkr.h (purely normal attraction while delta > 0, nothing beyond
+// contact, Hertz normal force underneath), but with the areas LIGGGHTS 3.8 uses for sjkr2
+// (contact-models.md section 1.4, benchmarks.md section 4.1):
+//   F_coh = -k A                          (k = cohesion_energy_density [J/m^3])
+//   pair: A = 2 pi delta (2 R*) = 4 pi R* delta
+//   wall: A = 2 pi R_i delta
+// This convention is internally inconsistent by a factor 2: at small overlap the pair area is
+// twice the exact lens area (2 pi R* delta, see sjkr), while the wall area equals the exact one
+// (for a wall R* = R_i, so the pair formula would give 4 pi R_i delta). It is reproduced as is so
+// that cases calibrated in LIGGGHTS with sjkr2 carry over; prefer sjkr for new calibrations.
+#pragma once
+
+#include <numbers>
+
+#include "contact/contact_types.h"
+#include "contact/hertz.h"
+
+namespace rheo {
+
+struct CohesionSjkr2 {
+    static constexpr int kHistorySlots = 0;
+    static constexpr bool kLongRange = false;
+
+    static double interaction_range(const PairParams&, double) noexcept { return 0.0; }
+
+    static bool in_contact(const PairParams&, const ContactGeometry& g, const double*) noexcept {
+        return g.overlap > 0.0;
+    }
+
+    // [m^2] the sjkr2 area for the geometry g; 0 when not overlapping.
+    static double contact_area(const ContactGeometry& g) noexcept {
+        const double d = g.overlap;
+        if (!(d > 0.0)) return 0.0;
+        constexpr double two_pi = 2.0 * std::numbers::pi;
+        return g.wall ? two_pi * g.r_i * d : two_pi * d * (2.0 * g.r_eff);
+    }
+
+    static void normal(const PairParams& p, const ContactGeometry& g, double v_n, double*,
+                       NormalState& ns) noexcept {
+        HertzNormal::evaluate(p, g, v_n, ns);
+        ns.f_cohesion = -p.cohesion_energy_density * contact_area(g);
+    }
+};
+
+}  // namespace rheo
