@@ -67,7 +67,8 @@ if(RHEO_BUILD_TESTS)
     target_link_libraries(${test_name} PRIVATE rheo_test_support GTest::gtest_main)
     target_compile_definitions(${test_name} PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>")
     add_dependencies(${test_name} rheodem)
-    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
   endforeach()
 endif()
 

@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "mesh/blade.h"
+#include "mesh/stl.h"
 #include "rheo_version.h"
 #include "run/run_case.h"
 
@@ -37,6 +39,18 @@ int main(int argc, char** argv) {
     cmd_validate->add_option("--set", validate_overrides, "Override a case key (repeatable)")
         ->take_all();
 
+    double blade_diameter_mm = 48.0;
+    int blade_count = 2;
+    std::string blade_out;
+    bool blade_ascii = false;
+    auto* cmd_blade = app.add_subcommand(
+        "blade", "Write the generated FT4 twisted blade as STL (in mm), to view or use elsewhere");
+    cmd_blade->add_option("--diameter", blade_diameter_mm, "Tip diameter in mm (48 or 23.5 for the FT4)")
+        ->check(CLI::Range(1.0, 1000.0));
+    cmd_blade->add_option("--blades", blade_count, "Number of arms")->check(CLI::Range(1, 12));
+    cmd_blade->add_option("-o,--out", blade_out, "Output STL file")->required();
+    cmd_blade->add_flag("--ascii", blade_ascii, "ASCII STL (default binary)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -49,6 +63,17 @@ int main(int argc, char** argv) {
     try {
         if (*cmd_run) return rheo::run_case(run);
         if (*cmd_validate) return rheo::validate_case(validate_path, validate_overrides);
+        if (*cmd_blade) {
+            rheo::BladeParams p = rheo::scale_blade(rheo::ft4_blade_48mm(), blade_diameter_mm / 48.0);
+            p.blades = blade_count;
+            rheo::validate_blade(p);
+            const rheo::TriangleMesh mesh = rheo::generate_blade(p);
+            rheo::write_stl(blade_out, mesh, !blade_ascii, 1000.0, "rheodem_ft4_blade");
+            std::cout << "wrote " << blade_out << ": " << mesh.triangles.size()
+                      << " triangles, units mm, tip diameter " << blade_diameter_mm << " mm, "
+                      << blade_count << " blades; lowest point of the blade at z = 0, axis +z\n";
+            return 0;
+        }
     } catch (const rheo::InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return rheo::kExitBadInput;

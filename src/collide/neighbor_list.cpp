@@ -12,7 +12,7 @@ bool neighbor_list_stale(const Model& m, const State& s) {
     if (s.nbr.builds == 0) return true;
     const double lim2 = 0.25 * m.skin * m.skin;
     bool stale = false;
-#pragma omp parallel for reduction(|| : stale) schedule(static)
+#pragma omp parallel for reduction(|| : stale) schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
         const double dx = s.x[i] - s.nbr.x0[i], dy = s.y[i] - s.nbr.y0[i], dz = s.z[i] - s.nbr.z0[i];
         if (dx * dx + dy * dy + dz * dz > lim2) stale = true;
@@ -101,7 +101,7 @@ void build_neighbor_list(const Model& m, State& s) {
     for (int i = 0; i < n; ++i) r_max = std::max(r_max, s.radius[i]);
     bin_particles(s, std::max(2.0 * r_max + reach, 1e-12));
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < n; ++i) {
         std::int64_t count = 0;
         for_each_near(s, i, reach, [&](int) { ++count; });
@@ -122,7 +122,7 @@ void build_neighbor_list(const Model& m, State& s) {
         return;
     }
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < n; ++i) {
         std::int64_t k = nl.start[i];
         for_each_near(s, i, reach, [&](int j) { nl.j[k++] = j; });

@@ -53,6 +53,38 @@ struct WallConfig {
     double z_max = 0;        // [m]
 };
 
+// One segment of a mesh body's prescribed motion (docs/config.md, [[meshes.motion]]).
+enum class MotionKind { move, helix, pause };
+
+struct MotionSegmentConfig {
+    MotionKind kind = MotionKind::move;
+    std::string label;           // free text carried into outputs (e.g. "test", "conditioning")
+    double duration = 0;         // [s]  (move, pause; helix if distance/to_height not given)
+    Vec3 velocity;               // [m/s] move: velocity of the body origin
+    double angular_velocity = 0; // [rad/s] move: rotation rate about the body axis
+    bool down = true;            // helix: traverse direction along -axis (down) or +axis (up)
+    double tip_speed = 0.1;      // [m/s] helix: blade tip speed v_tip = omega R
+    double helix_angle_deg = -5; // [deg] helix: tan(alpha) = v_axial / v_tip, signed (FT4 sense)
+    double distance = 0;         // [m]  helix: axial travel (> 0), or
+    double to_height = 0;        // [m]  helix: target height of the body origin along the axis
+    bool has_to_height = false;
+};
+
+// A triangle-mesh body: the FT4 blade, a vessel given as a mesh, or any STL.
+struct MeshConfig {
+    std::string name;
+    std::string preset = "none";   // "ft4-48mm", "ft4-23.5mm", "ft4-vessel-25mm", ... or "none"
+    std::string stl;               // STL file (relative to the case file) when preset = "none"
+    double scale = 1.0;            // STL length unit [m] (1e-3 for mm)
+    double blade_diameter = 0;     // [m] blade presets: override the tip diameter (scales all)
+    int blade_count = 2;           // blade presets: number of arms
+    std::string material = "blade";
+    Vec3 position;                 // [m] world position of the mesh origin at t = 0
+    Vec3 axis{0, 0, 1};            // rotation axis through the origin (world)
+    bool two_sided = false;        // contacts from both sides of each triangle (open sheets)
+    std::vector<MotionSegmentConfig> motion;
+};
+
 struct SphereConfig {  // one explicitly listed particle
     Vec3 position, velocity, angular_velocity;
     double radius = 0;
@@ -117,6 +149,7 @@ struct NeighborConfig {
     double skin = 0;                 // [m] > 0; 0 = 0.1 x the smallest particle diameter... see docs
     double skin_fraction = 0.25;     // [-] skin = fraction x smallest radius when skin is not given
     int capacity_per_particle = 24;  // average neighbour-list entries per particle (half list)
+    int mesh_contacts_per_particle = 8;  // mesh-triangle contacts one particle may have at once
 };
 
 struct OutputConfig {
@@ -138,6 +171,7 @@ struct Config {
     std::vector<MaterialConfig> materials;
     std::vector<PairConfig> pairs;
     std::vector<WallConfig> walls; // explicit walls plus those the vessel preset adds
+    std::vector<MeshConfig> meshes;// mesh bodies (blade, mesh vessel, STL)
     ParticlesConfig particles;
     NeighborConfig neighbor;
     OutputConfig output;

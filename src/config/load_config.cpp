@@ -217,6 +217,65 @@ void read_walls(const Section& root, std::vector<WallConfig>& walls) {
     }
 }
 
+void read_motion(const Section& m, MotionSegmentConfig& seg) {
+    const std::string kind = m.choice("kind", "move", {"move", "helix", "pause"});
+    seg.label = m.string("label", kind);
+    if (kind == "pause") {
+        seg.kind = MotionKind::pause;
+        seg.duration = m.required_number("duration", Range::positive(), "s");
+    } else if (kind == "move") {
+        seg.kind = MotionKind::move;
+        seg.duration = m.required_number("duration", Range::positive(), "s");
+        seg.velocity = m.vec3("velocity", {0, 0, 0});
+        seg.angular_velocity = m.number("angular_velocity", 0.0, Range::any(), "rad/s");
+    } else {
+        seg.kind = MotionKind::helix;
+        seg.down = m.choice("direction", "down", {"down", "up"}) == "down";
+        seg.tip_speed = m.number("tip_speed", 0.1, Range::positive(), "blade tip speed in m/s");
+        seg.helix_angle_deg = m.number("helix_angle_deg", seg.down ? -5.0 : 5.0,
+                                       Range::open(-90.0, 90.0), "helix angle in degrees");
+        if (seg.helix_angle_deg == 0.0)
+            m.fail("helix_angle_deg", "= 0: a helix needs a non-zero angle (use kind = \"move\")");
+        const int given = m.has("distance") + m.has("duration") + m.has("to_height");
+        if (given != 1)
+            m.fail("distance", "give exactly one of distance (m), duration (s) or to_height (m)");
+        seg.distance = m.number("distance", 0.0, Range::positive(), "axial travel in m");
+        seg.duration = m.number("duration", 0.0, Range::positive(), "s");
+        seg.has_to_height = m.has("to_height");
+        seg.to_height = m.number("to_height", 0.0, Range::any(), "m");
+    }
+}
+
+void read_meshes(const Section& root, std::vector<MeshConfig>& meshes) {
+    int index = 0;
+    for (const Section& s : root.array_of_tables("meshes")) {
+        MeshConfig mc;
+        mc.name = s.string("name", fmt::format("mesh{}", index++));
+        if (!valid_name(mc.name)) s.fail("name", "mesh names use letters, digits and '_' only");
+        mc.preset = s.choice("preset", "none", {"none", "ft4-48mm", "ft4-23.5mm"});
+        mc.stl = s.string("stl", "");
+        if (mc.preset == "none" && mc.stl.empty())
+            s.fail("stl", "give an STL file, or a preset (\"ft4-48mm\", \"ft4-23.5mm\")");
+        if (mc.preset != "none" && !mc.stl.empty())
+            s.fail("stl", "give a preset or an STL file, not both");
+        mc.scale = s.number("scale", 1.0, Range::positive(), "STL length unit in m");
+        mc.blade_diameter = s.number("diameter", 0.0, Range::non_negative(),
+                                     "blade tip diameter in m; 0 = the preset's");
+        mc.blade_count = static_cast<int>(s.integer("blades", 2, Range::closed(1, 12), "arms"));
+        mc.material = s.string("material", "blade");
+        mc.position = s.vec3("position", {0, 0, 0});
+        mc.axis = s.vec3("axis", {0, 0, 1});
+        if (norm(mc.axis) == 0.0) s.fail("axis", "must not be the zero vector");
+        mc.two_sided = s.boolean("two_sided", !mc.stl.empty());
+        for (const Section& m : s.array_of_tables("motion")) {
+            MotionSegmentConfig seg;
+            read_motion(m, seg);
+            mc.motion.push_back(seg);
+        }
+        meshes.push_back(mc);
+    }
+}
+
 double radius_of(const Section& s, bool required) {
     // A size is given as `radius` or as `diameter` (m).
     if (s.has("radius") && s.has("diameter")) s.fail("diameter", "give radius or diameter, not both");
@@ -293,6 +352,8 @@ void read_neighbor(const Section& s, NeighborConfig& n) {
                                "skin as a fraction of the smallest radius");
     n.capacity_per_particle = static_cast<int>(
         s.integer("capacity_per_particle", 24, Range::closed(1, 10000), "neighbour capacity"));
+    n.mesh_contacts_per_particle = static_cast<int>(s.integer(
+        "mesh_contacts_per_particle", 8, Range::closed(1, 256), "mesh contacts per particle"));
 }
 
 void read_output(const Section& s, OutputConfig& o) {
@@ -323,6 +384,7 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
     read_pairs(root, c.materials, c.pairs);
     read_vessel(root, c.walls);
     read_walls(root, c.walls);
+    read_meshes(root, c.meshes);
     read_particles(root, c.particles);
     read_neighbor(root.section("neighbor"), c.neighbor);
     read_output(root.section("output"), c.output);

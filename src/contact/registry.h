@@ -105,3 +105,27 @@ inline double interaction_range(CohesionModel model, const PairParams& p, double
 }
 
 }  // namespace rheo
+
+namespace rheo {
+
+template <class T>
+struct TypeTag {
+    using type = T;
+};
+
+// Calls f(TypeTag<Law>{}) with the contact law of the combination; false if none registered.
+template <class F>
+bool dispatch_law(const ContactModels& m, F&& f) {
+    bool found = false;
+    dispatch_enum<kTangentialKernels>(m.tangential, [&](auto t) {
+        dispatch_enum<kCohesionKernels>(m.cohesion, [&](auto c) {
+            dispatch_enum<kRollingKernels>(m.rolling, [&](auto r) {
+                f(TypeTag<LawOf<decltype(t)::value, decltype(c)::value, decltype(r)::value>>{});
+                found = true;
+            });
+        });
+    });
+    return found;
+}
+
+}  // namespace rheo

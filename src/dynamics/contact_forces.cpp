@@ -137,14 +137,10 @@ struct KernelPair {
 
 KernelPair select(const ContactModels& models) {
     KernelPair k;
-    dispatch_enum<kTangentialKernels>(models.tangential, [&](auto t) {
-        dispatch_enum<kCohesionKernels>(models.cohesion, [&](auto c) {
-            dispatch_enum<kRollingKernels>(models.rolling, [&](auto r) {
-                using Law = LawOf<decltype(t)::value, decltype(c)::value, decltype(r)::value>;
-                k.pair = &pair_batch<Law>;
-                k.wall = &wall_batch<Law>;
-            });
-        });
+    dispatch_law(models, [&](auto tag) {
+        using Law = typename decltype(tag)::type;
+        k.pair = &pair_batch<Law>;
+        k.wall = &wall_batch<Law>;
     });
     return k;
 }
@@ -158,7 +154,7 @@ constexpr int kChunk = 256;
 void compute_pair_forces(const Model& m, State& s) {
     const RowFn fn = select(m.models).pair;
     const int chunks = (s.n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (s.n >= kParallelMinParticles)
     for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
 }
 
@@ -166,14 +162,14 @@ void compute_wall_forces(const Model& m, State& s) {
     if (s.n_walls == 0) return;
     const RowFn fn = select(m.models).wall;
     const int chunks = (s.n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (s.n >= kParallelMinParticles)
     for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
 }
 
 void gather_forces(const Model& m, State& s) {
     const NeighborList& nl = s.nbr;
     const int nw = s.n_walls;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
         const double mi = s.mass[i];
         double fx = mi * m.gravity.x, fy = mi * m.gravity.y, fz = mi * m.gravity.z;
@@ -194,6 +190,16 @@ void gather_forces(const Model& m, State& s) {
             tx += nl.tj_x[k];
             ty += nl.tj_y[k];
             tz += nl.tj_z[k];
+        }
+        const MeshContacts& mc = s.mesh;
+        for (int c = 0; c < mc.count[i]; ++c) {
+            const std::size_t slot = static_cast<std::size_t>(i) * mc.slots + c;
+            fx += mc.fx[slot];
+            fy += mc.fy[slot];
+            fz += mc.fz[slot];
+            tx += mc.tx[slot];
+            ty += mc.ty[slot];
+            tz += mc.tz[slot];
         }
         for (int w = 0; w < nw; ++w) {
             const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;

@@ -5,7 +5,7 @@ namespace rheo {
 
 void integrate_first_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt, dt = m.dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
         const double im = s.inv_mass[i], ii = s.inv_inertia[i];
         s.vx[i] += h * s.fx[i] * im;
@@ -22,7 +22,7 @@ void integrate_first_half(const Model& m, State& s) {
 
 void integrate_second_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
         const double im = s.inv_mass[i], ii = s.inv_inertia[i];
         s.vx[i] += h * s.fx[i] * im;

@@ -90,6 +90,36 @@ void write_particles_vtp(const std::string& path, const State& s, bool binary) {
     write_file_atomic(path, os.str());
 }
 
+void write_mesh_vtp(const std::string& path, const MeshBody& body, const MeshBodyState& pose,
+                    bool binary) {
+    std::ostringstream os;
+    const std::size_t nv = body.mesh.vertices.size(), nt = body.mesh.triangles.size();
+    std::vector<double> pts(3 * nv);
+    for (std::size_t v = 0; v < nv; ++v) {
+        const Vec3 w = pose.origin + rotate_about(body.motion.axis, pose.theta, body.mesh.vertices[v]);
+        pts[3 * v] = w.x;
+        pts[3 * v + 1] = w.y;
+        pts[3 * v + 2] = w.z;
+    }
+    std::vector<std::int32_t> conn(3 * nt), offs(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+        for (int k = 0; k < 3; ++k) conn[3 * t + k] = body.mesh.triangles[t][k];
+        offs[t] = static_cast<std::int32_t>(3 * (t + 1));
+    }
+    os << "<?xml version=\"1.0\"?>\n"
+          "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt32\">\n  <PolyData>\n";
+    os << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
+                      "NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n", nv, nt);
+    os << "      <Points>\n";
+    data_array(os, "Float64", "position", 3, pts, binary);
+    os << "      </Points>\n      <Polys>\n";
+    data_array(os, "Int32", "connectivity", 1, conn, binary);
+    data_array(os, "Int32", "offsets", 1, offs, binary);
+    os << "      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+    write_file_atomic(path, os.str());
+}
+
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& frames) {
     std::ostringstream os;
     os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n"

@@ -15,6 +15,10 @@ namespace rheo {
 
 void write_particles_vtp(const std::string& path, const State& s, bool binary);
 
+// A mesh body at its current pose (world coordinates), triangles as polygons.
+void write_mesh_vtp(const std::string& path, const MeshBody& body, const MeshBodyState& pose,
+                    bool binary);
+
 // The collection: (time, file name relative to the .pvd) pairs.
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& frames);
 

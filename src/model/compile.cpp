@@ -2,6 +2,7 @@
 // material indices, per-pair contact constants, time step, skin, checks of the initial state.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include <fmt/format.h>
@@ -165,6 +166,17 @@ CompiledCase compile(const Config& config) {
         m.walls.push_back(w);
     }
 
+    // ---- mesh bodies
+    const std::string case_dir = std::filesystem::path(config.source).parent_path().string();
+    for (const auto& mc : config.meshes) {
+        for (const auto& other : m.meshes)
+            if (other.name == mc.name)
+                throw InputError(fmt::format("{}: two meshes are named '{}'", config.source, mc.name));
+        m.meshes.push_back(build_mesh_body(mc, lookup(mc.material, fmt::format("meshes '{}'", mc.name)),
+                                           case_dir, config.source));
+    }
+    m.mesh_slots = config.neighbor.mesh_contacts_per_particle;
+
     // ---- particles
     build_particles(config, lookup, out.particles);
     const ParticleSet& ps = out.particles;
@@ -193,6 +205,7 @@ CompiledCase compile(const Config& config) {
         for (int b = 0; b < m.n_materials; ++b)
             if (used[b]) need(b, "both materials are particles");
         for (const Wall& w : m.walls) need(w.material, fmt::format("wall '{}' uses it", w.name));
+        for (const MeshBody& b : m.meshes) need(b.material, fmt::format("mesh '{}' uses it", b.name));
     }
 
     // ---- time step

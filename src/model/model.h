@@ -14,15 +14,11 @@
 #include "contact/contact_types.h"
 #include "contact/models.h"
 #include "core/vec3.h"
+#include "model/mesh_body.h"
 
 namespace rheo {
 
 struct State;
-
-// Batch kernels chosen once in compile(): one indirect call per batch, none per contact.
-// Both write per-contact results only (no shared accumulators), so they run in parallel.
-using PairBatchFn = void (*)(const struct Model& m, State& s, std::int64_t begin, std::int64_t end);
-using WallBatchFn = void (*)(const struct Model& m, State& s, int begin, int end);
 
 struct Wall {
     std::string name;
@@ -61,6 +57,10 @@ struct Model {
     // ---- walls
     std::vector<Wall> walls;
 
+    // ---- mesh bodies (blade, mesh walls)
+    std::vector<MeshBody> meshes;
+    int mesh_slots = 8;            // mesh contacts one particle may hold at once
+
     // ---- neighbour search
     double skin = 0;               // [m] Verlet skin; rebuild when a particle moved > skin/2
     double interaction_range = 0;  // [m] largest separation at which a contact may still act
@@ -70,9 +70,6 @@ struct Model {
     ChecksConfig checks;
     OutputConfig output;
 
-    // ---- kernels
-    PairBatchFn pair_batch = nullptr;
-    WallBatchFn wall_batch = nullptr;
 };
 
 // Initial particles, as compile() resolved them from the case (lists, files, generators).

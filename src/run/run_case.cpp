@@ -60,18 +60,33 @@ Loaded load_and_compile(const std::string& path, const std::vector<std::string>&
 // One row of series.csv: window-averaged wall loads, instantaneous energies and counts.
 class SeriesWriter {
 public:
-    SeriesWriter(const std::string& path, const Model& m) : out_(path), walls_(m.walls.size()) {
+    SeriesWriter(const std::string& path, const Model& m)
+        : out_(path), walls_(m.walls.size()), bodies_(m.meshes.size()) {
         auto& os = out_.stream();
         os << "time_s,kinetic_energy_J,rotational_energy_J,pair_contacts,wall_contacts,"
               "max_overlap_ratio,bed_top_m";
         for (const Wall& w : m.walls)
             os << fmt::format(",{0}_Fx_N,{0}_Fy_N,{0}_Fz_N", w.name);
+        for (const MeshBody& b : m.meshes)
+            os << fmt::format(",{0}_height_m,{0}_Fx_N,{0}_Fy_N,{0}_Fz_N,{0}_Tx_Nm,{0}_Ty_Nm,"
+                              "{0}_Tz_Nm,{0}_F_axial_N,{0}_T_resist_Nm,{0}_power_W,{0}_work_J,"
+                              "{0}_ft4_energy_J,{0}_contacts", b.name);
         os << "\n";
         sum_.assign(walls_, Vec3{});
+        body_sum_.assign(bodies_, BodySum{});
     }
     void accumulate(const State& s) {
         wall_loads(s, tmp_);
         for (std::size_t w = 0; w < walls_; ++w) sum_[w] += tmp_[w];
+        for (std::size_t b = 0; b < bodies_; ++b) {
+            const MeshBodyState& bs = s.bodies[b];
+            BodySum& a = body_sum_[b];
+            a.force += bs.force;
+            a.torque += bs.torque;
+            a.f_axial += bs.f_axial;
+            a.t_resist += bs.t_resist;
+            a.power += bs.power;
+        }
         ++count_;
     }
     void row(const State& s) {
@@ -84,16 +99,31 @@ public:
         for (std::size_t w = 0; w < walls_; ++w)
             os << fmt::format(",{:.9g},{:.9g},{:.9g}", sum_[w].x * inv, sum_[w].y * inv,
                               sum_[w].z * inv);
+        for (std::size_t b = 0; b < bodies_; ++b) {
+            const MeshBodyState& bs = s.bodies[b];
+            const BodySum& a = body_sum_[b];
+            os << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
+                              "{:.9g},{:.9g},{:.9g},{}", bs.origin.z, a.force.x * inv,
+                              a.force.y * inv, a.force.z * inv, a.torque.x * inv, a.torque.y * inv,
+                              a.torque.z * inv, a.f_axial * inv, a.t_resist * inv, a.power * inv,
+                              bs.work, bs.ft4_energy, bs.contacts);
+        }
         os << "\n";
         sum_.assign(walls_, Vec3{});
+        body_sum_.assign(bodies_, BodySum{});
         count_ = 0;
     }
     void commit() { out_.commit(); }
 
 private:
+    struct BodySum {
+        Vec3 force, torque;
+        double f_axial = 0, t_resist = 0, power = 0;
+    };
     AtomicOutput out_;
-    std::size_t walls_;
+    std::size_t walls_, bodies_;
     std::vector<Vec3> sum_, tmp_;
+    std::vector<BodySum> body_sum_;
     std::int64_t count_ = 0;
 };
 
@@ -174,12 +204,21 @@ int run_case(const RunOptions& opt) {
     const std::int64_t vtk_every =
         m.output.vtk_interval > 0 ? std::max<std::int64_t>(1, std::llround(m.output.vtk_interval / m.dt)) : 0;
     std::vector<std::pair<double, std::string>> frames;
+    std::vector<std::vector<std::pair<double, std::string>>> mesh_frames(m.meshes.size());
     if (vtk_every) fs::create_directories(dir / "vtk");
     auto write_frame = [&]() {
         const std::string name = fmt::format("particles_{:06d}.vtp", frames.size());
         write_particles_vtp((dir / "vtk" / name).string(), s, m.output.vtk_binary);
         frames.emplace_back(s.time, "vtk/" + name);
         write_pvd((dir / "particles.pvd").string(), frames);
+        for (std::size_t b = 0; b < m.meshes.size(); ++b) {
+            const std::string mesh_name =
+                fmt::format("{}_{:06d}.vtp", m.meshes[b].name, frames.size() - 1);
+            write_mesh_vtp((dir / "vtk" / mesh_name).string(), m.meshes[b], s.bodies[b],
+                           m.output.vtk_binary);
+            mesh_frames[b].emplace_back(s.time, "vtk/" + mesh_name);
+            write_pvd((dir / (m.meshes[b].name + ".pvd")).string(), mesh_frames[b]);
+        }
     };
 
     SeriesWriter series((dir / "series.csv").string(), m);
@@ -253,8 +292,16 @@ int run_case(const RunOptions& opt) {
     summary["neighbor_builds"] = s.nbr.builds;
     summary["wall_time_s"] = wall_s;
     summary["particle_steps_per_s"] = wall_s > 0 ? s.n * static_cast<double>(s.step) / wall_s : 0.0;
+    for (std::size_t b = 0; b < m.meshes.size(); ++b) {
+        const MeshBodyState& bs = s.bodies[b];
+        summary["bodies"][m.meshes[b].name] = {{"work_J", bs.work}, {"ft4_energy_J", bs.ft4_energy},
+                                                {"final_height_m", bs.origin.z},
+                                                {"tip_radius_m", m.meshes[b].tip_radius}};
+    }
     summary["profile_s"] = {{"neighbor", s.profile.neighbor}, {"pair_forces", s.profile.pair_forces},
-                            {"wall_forces", s.profile.wall_forces}, {"gather", s.profile.gather},
+                            {"wall_forces", s.profile.wall_forces},
+                            {"mesh_forces", s.profile.mesh_forces},
+                            {"kinematics", s.profile.kinematics}, {"gather", s.profile.gather},
                             {"integrate", s.profile.integrate}, {"checks", s.profile.checks},
                             {"step_total", s.profile.total}};
     write_file_atomic((dir / "summary.json").string(), summary.dump(2) + "\n");

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
+#include "dynamics/mesh_forces.h"
+#include "mesh/sphere_mesh_contact.h"
 #include "state/state.h"
 #include "step/step.h"
 
@@ -70,6 +74,33 @@ State make_state(const Model& m, const ParticleSet& ps) {
     s.wall_touch.assign(nw, 0);
     for (auto* v : {&s.wall_fx, &s.wall_fy, &s.wall_fz, &s.wall_tx, &s.wall_ty, &s.wall_tz})
         v->assign(nw, 0.0);
+
+    // Mesh bodies and per-particle mesh contact slots.
+    s.bodies.assign(m.meshes.size(), MeshBodyState{});
+    MeshContacts& mc = s.mesh;
+    mc.slots = m.mesh_slots;
+    const std::size_t ms = m.meshes.empty() ? 0 : static_cast<std::size_t>(n) * mc.slots;
+    mc.count.assign(n, 0);
+    mc.body.assign(ms, 0);
+    mc.triangle.assign(ms, 0);
+    mc.hist.assign(ms * stride, 0.0);
+    for (auto* v : {&mc.fx, &mc.fy, &mc.fz, &mc.tx, &mc.ty, &mc.tz, &mc.bx, &mc.by, &mc.bz,
+                    &mc.px, &mc.py, &mc.pz})
+        v->assign(ms, 0.0);
+    std::size_t max_tris = 0;
+    for (const auto& b : m.meshes) max_tris = std::max(max_tris, b.mesh.triangles.size());
+    const int threads = std::max(1, omp_get_max_threads());
+    mc.scratch_candidates.assign(threads, {});
+    mc.scratch_contacts.assign(threads, {});
+    mc.scratch_hist.assign(threads, {});
+    mc.scratch_ids.assign(threads, {});
+    for (int t = 0; t < threads; ++t) {
+        mc.scratch_candidates[t].reserve(max_tris);
+        mc.scratch_contacts[t].assign(64, MeshContact{});
+        mc.scratch_hist[t].assign(static_cast<std::size_t>(mc.slots) * std::max(stride, 1), 0.0);
+        mc.scratch_ids[t].assign(2 * static_cast<std::size_t>(mc.slots), 0);
+    }
+    update_kinematics(m, s, 0.0);
 
     compute_forces(m, s);
     return s;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/sphere_mesh_contact.h"
 #include "model/model.h"
 
 namespace rheo {
@@ -49,6 +50,43 @@ struct CellGrid {
     std::int64_t max_cells = 0;
 };
 
+// Pose and loads of one mesh body (the blade). Loads are those of the particles on the body in
+// the last force pass, in the world frame; the torque is about the body origin (on its axis).
+struct MeshBodyState {
+    Vec3 origin;          // [m] body origin (world)
+    double theta = 0;     // [rad] rotation about the axis since t = 0
+    Vec3 velocity;        // [m/s] origin velocity
+    double omega = 0;     // [rad/s] about the axis
+    Vec3 force;           // [N] of the particles on the body
+    Vec3 torque;          // [N m] of the particles on the body, about the origin
+    int contacts = 0;     // particle-triangle contacts this step
+    // Measurement (docs/mesh.md): resisting loads and energy, positive against the motion.
+    double f_axial = 0;   // [N] axial force resisting the traverse: -sign(v_ax) F.a (down if v_ax = 0)
+    double t_resist = 0;  // [N m] torque resisting the rotation: -sign(omega) T.a (+ if omega = 0)
+    double power = 0;     // [W] delivered to the particles: -(F.V + T.(omega a))
+    double work = 0;      // [J] running integral of power dt
+    double ft4_energy = 0;// [J] running FT4 integral of (T/(R tan a) + F) dh over helix segments
+};
+
+// Mesh contacts of each particle: up to Model::mesh_slots (body, triangle) partners with their
+// history, rebuilt every step (a partner not seen this step is dropped; its history is copied to
+// a coplanar neighbour triangle that takes over the contact).
+struct MeshContacts {
+    int slots = 0;                       // per particle
+    std::vector<int> count;              // (n) contacts in use
+    std::vector<int> body, triangle;     // (n x slots)
+    std::vector<double> hist;            // (n x slots x stride)
+    std::vector<double> fx, fy, fz;      // [N] (n x slots) force of the mesh on the particle
+    std::vector<double> tx, ty, tz;      // [N m] (n x slots) torque on the particle
+    std::vector<double> bx, by, bz;      // [N m] (n x slots) couple on the body (rolling), world
+    std::vector<double> px, py, pz;      // [m] (n x slots) contact point on the triangle, world
+    // Per-thread scratch (allocated once): candidate triangles, raw contacts, saved old slots.
+    std::vector<std::vector<int>> scratch_candidates;
+    std::vector<std::vector<MeshContact>> scratch_contacts;
+    std::vector<std::vector<double>> scratch_hist;
+    std::vector<std::vector<int>> scratch_ids;
+};
+
 // Counted numerical anomalies (tier c of the error policy): the run driver decides to stop.
 struct Diagnostics {
     bool failed = false;
@@ -60,7 +98,8 @@ struct Diagnostics {
 
 // Time per stage [s], accumulated over the run (Box2D b2Profile).
 struct Profile {
-    double neighbor = 0, pair_forces = 0, wall_forces = 0, gather = 0, integrate = 0, checks = 0;
+    double neighbor = 0, pair_forces = 0, wall_forces = 0, mesh_forces = 0, gather = 0;
+    double integrate = 0, checks = 0, kinematics = 0;
     double total = 0;
 };
 
@@ -93,6 +132,8 @@ struct State {
     std::vector<double> wall_fx, wall_fy, wall_fz;  // [N] (n x n_walls) force of the wall on i
     std::vector<double> wall_tx, wall_ty, wall_tz;  // [N m] (n x n_walls) torque of the wall on i
     std::vector<double> row_max_overlap;            // (n) deepest overlap / smaller radius, this step
+    MeshContacts mesh;
+    std::vector<MeshBodyState> bodies;              // (meshes)
 
     //---- time
     double time = 0;                 // [s]

@@ -12,7 +12,7 @@ void check_state(const Model& m, State& s) {
     if (s.diag.failed) return;
     const double vmax2 = m.checks.max_speed * m.checks.max_speed;
     int bad = s.n;
-#pragma omp parallel for reduction(min : bad) schedule(static)
+#pragma omp parallel for reduction(min : bad) schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
         const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
         const bool finite = std::isfinite(s.x[i] + s.y[i] + s.z[i]) && std::isfinite(v2) &&

@@ -6,6 +6,7 @@
 #include "collide/neighbor_list.h"
 #include "dynamics/contact_forces.h"
 #include "dynamics/integrate.h"
+#include "dynamics/mesh_forces.h"
 
 namespace rheo {
 
@@ -25,7 +26,14 @@ private:
 
 }  // namespace
 
-void compute_forces(const Model& m, State& s) {
+namespace {
+void compute_forces_impl(const Model& m, State& s, bool accumulate);
+}
+
+void compute_forces(const Model& m, State& s) { compute_forces_impl(m, s, false); }
+
+namespace {
+void compute_forces_impl(const Model& m, State& s, bool accumulate) {
     {
         StageTimer t(s.profile.neighbor);
         if (neighbor_list_stale(m, s)) build_neighbor_list(m, s);
@@ -39,10 +47,16 @@ void compute_forces(const Model& m, State& s) {
         compute_wall_forces(m, s);
     }
     {
+        StageTimer t(s.profile.mesh_forces);
+        compute_mesh_forces(m, s);
+        sum_body_loads(m, s, accumulate);
+    }
+    {
         StageTimer t(s.profile.gather);
         gather_forces(m, s);
     }
 }
+}  // namespace
 
 void step(const Model& m, State& s) {
     StageTimer total(s.profile.total);
@@ -50,12 +64,18 @@ void step(const Model& m, State& s) {
         StageTimer t(s.profile.integrate);
         integrate_first_half(m, s);       // kick + drift with last step's forces
     }
-    compute_forces(m, s);                 // neighbour list, pair, wall, gather
+    {
+        StageTimer t(s.profile.kinematics);
+        update_kinematics(m, s, s.time + m.dt);  // mesh bodies at the new time
+    }
+    // Forces at the new positions and time. The body loads' power is integrated with the time
+    // of the new state, so the step's segment is the one containing t_{n+1}.
+    s.time += m.dt;
+    compute_forces_impl(m, s, true);      // neighbour list, pair, wall, mesh, gather
     {
         StageTimer t(s.profile.integrate);
         integrate_second_half(m, s);      // kick with the new forces
     }
-    s.time += m.dt;
     ++s.step;
     {
         StageTimer t(s.profile.checks);

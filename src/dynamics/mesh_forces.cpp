@@ -1,0 +1,195 @@
+// mesh_forces.cpp: see mesh_forces.h.
+#include "dynamics/mesh_forces.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include <fmt/format.h>
+
+#include "contact/registry.h"
+#include "mesh/sphere_mesh_contact.h"
+
+namespace rheo {
+
+void update_kinematics(const Model& m, State& s, double t) {
+    for (std::size_t b = 0; b < m.meshes.size(); ++b) {
+        MeshBodyState& bs = s.bodies[b];
+        m.meshes[b].motion.pose(t, bs.origin, bs.theta);
+        m.meshes[b].motion.velocity(t, bs.velocity, bs.omega);
+    }
+}
+
+namespace {
+
+// True if triangles ta and tb of a body lie in one plane and share a vertex: a contact moving
+// from one to the other keeps its history.
+bool coplanar_neighbours(const MeshBody& mb, int ta, int tb) {
+    if (!normals_coplanar(mb.topology.normals[ta], mb.topology.normals[tb])) return false;
+    const auto& a = mb.mesh.triangles[ta];
+    const auto& b = mb.mesh.triangles[tb];
+    for (int u : a)
+        for (int v : b)
+            if (u == v) return true;
+    return false;
+}
+
+template <class Law>
+void mesh_batch(const Model& m, State& s, int begin, int end) {
+    MeshContacts& mc = s.mesh;
+    const int stride = Law::kHistorySlots;
+    const int slots = mc.slots;
+    const int tid = omp_get_thread_num();
+    std::vector<int>& cand = mc.scratch_candidates[tid];
+    std::span<MeshContact> raw(mc.scratch_contacts[tid]);
+    double* old_hist = mc.scratch_hist[tid].data();
+    int* old_ids = mc.scratch_ids[tid].data();  // (body, triangle) pairs
+    for (int i = begin; i < end; ++i) {
+        const std::size_t base = static_cast<std::size_t>(i) * slots;
+        const int old_n = mc.count[i];
+        for (int c = 0; c < old_n; ++c) {
+            old_ids[2 * c] = mc.body[base + c];
+            old_ids[2 * c + 1] = mc.triangle[base + c];
+            std::copy_n(mc.hist.data() + (base + c) * stride, stride, old_hist + c * stride);
+        }
+        const Vec3 x{s.x[i], s.y[i], s.z[i]};
+        const double r = s.radius[i];
+        double worst = s.row_max_overlap[i];
+        int nn = 0;
+        for (std::size_t b = 0; b < m.meshes.size(); ++b) {
+            const MeshBody& mb = m.meshes[b];
+            const MeshBodyState& bs = s.bodies[b];
+            const Vec3& a = mb.motion.axis;
+            const Vec3 p = rotate_about(a, -bs.theta, x - bs.origin);  // body frame
+            if (p.x < mb.box.lo.x - r || p.y < mb.box.lo.y - r || p.z < mb.box.lo.z - r ||
+                p.x > mb.box.hi.x + r || p.y > mb.box.hi.y + r || p.z > mb.box.hi.z + r)
+                continue;
+            mb.grid.query_sphere(p, r, cand);
+            if (cand.empty()) continue;
+            const int nc = collide_sphere_mesh(p, r, mb.mesh, mb.topology, cand, raw, mb.two_sided);
+            if (nc > static_cast<int>(raw.size()) || nn + nc > slots) {
+                // Reported by check_state through the overlap guard is not enough: say why.
+#pragma omp critical(rheo_mesh_capacity)
+                if (!s.diag.failed) {
+                    s.diag.failed = true;
+                    s.diag.fail_particle = s.id[i];
+                    s.diag.fail_step = s.step;
+                    s.diag.failure = fmt::format(
+                        "particle {} touches {} mesh triangles at once, more than "
+                        "neighbor.mesh_contacts_per_particle = {}: raise it", s.id[i], nn + nc, slots);
+                }
+                break;
+            }
+            for (int c = 0; c < nc; ++c) {
+                const MeshContact& rc = raw[c];
+                const std::size_t slot = base + nn;
+                double* hist = mc.hist.data() + slot * stride;
+                // History: the same triangle, else a coplanar neighbour it slid over from.
+                int from = -1;
+                for (int o = 0; o < old_n && from < 0; ++o)
+                    if (old_ids[2 * o] == static_cast<int>(b) && old_ids[2 * o + 1] == rc.triangle) from = o;
+                for (int o = 0; o < old_n && from < 0; ++o)
+                    if (old_ids[2 * o] == static_cast<int>(b) &&
+                        coplanar_neighbours(mb, old_ids[2 * o + 1], rc.triangle))
+                        from = o;
+                if (from >= 0) std::copy_n(old_hist + from * stride, stride, hist);
+                else std::fill_n(hist, stride, 0.0);
+
+                ContactGeometry g;
+                g.n = rotate_about(a, bs.theta, rc.normal);
+                g.overlap = rc.overlap;
+                g.r_i = r;
+                g.r_eff = r;
+                g.m_i = s.mass[i];
+                g.m_eff = g.m_i;
+                const Vec3 point = bs.origin + rotate_about(a, bs.theta, rc.point);
+                const Vec3 v_wall = bs.velocity + bs.omega * cross(a, point - bs.origin);
+                g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - v_wall;
+                g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
+                g.w_j = bs.omega * a;
+                g.wall = true;
+                ContactResult res;
+                if (!Law::evaluate(m.pair(s.material[i], mb.material), g, m.dt, hist, res)) continue;
+                mc.body[slot] = static_cast<int>(b);
+                mc.triangle[slot] = rc.triangle;
+                mc.fx[slot] = res.force.x;
+                mc.fy[slot] = res.force.y;
+                mc.fz[slot] = res.force.z;
+                mc.tx[slot] = res.torque_i.x;
+                mc.ty[slot] = res.torque_i.y;
+                mc.tz[slot] = res.torque_i.z;
+                mc.bx[slot] = res.torque_j.x;
+                mc.by[slot] = res.torque_j.y;
+                mc.bz[slot] = res.torque_j.z;
+                mc.px[slot] = point.x;
+                mc.py[slot] = point.y;
+                mc.pz[slot] = point.z;
+                worst = std::max(worst, rc.overlap / r);
+                ++nn;
+            }
+        }
+        mc.count[i] = nn;
+        s.row_max_overlap[i] = worst;
+    }
+}
+
+using RowFn = void (*)(const Model&, State&, int, int);
+
+constexpr int kChunk = 256;
+
+}  // namespace
+
+void compute_mesh_forces(const Model& m, State& s) {
+    if (m.meshes.empty()) return;
+    RowFn fn = nullptr;
+    dispatch_law(m.models, [&](auto tag) { fn = &mesh_batch<typename decltype(tag)::type>; });
+    const int chunks = (s.n + kChunk - 1) / kChunk;
+    // One scratch set per thread was allocated in make_state; never use more threads than that.
+    const int threads = std::min<int>(omp_get_max_threads(),
+                                      static_cast<int>(s.mesh.scratch_candidates.size()));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (s.n >= kParallelMinParticles)
+    for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
+}
+
+void sum_body_loads(const Model& m, State& s, bool accumulate) {
+    for (auto& bs : s.bodies) {
+        bs.force = {};
+        bs.torque = {};
+        bs.contacts = 0;
+    }
+    if (m.meshes.empty()) return;
+    const MeshContacts& mc = s.mesh;
+    for (int i = 0; i < s.n; ++i) {
+        for (int c = 0; c < mc.count[i]; ++c) {
+            const std::size_t slot = static_cast<std::size_t>(i) * mc.slots + c;
+            MeshBodyState& bs = s.bodies[mc.body[slot]];
+            const Vec3 f{-mc.fx[slot], -mc.fy[slot], -mc.fz[slot]};  // on the body
+            const Vec3 p{mc.px[slot], mc.py[slot], mc.pz[slot]};
+            bs.force += f;
+            bs.torque += cross(p - bs.origin, f) + Vec3{mc.bx[slot], mc.by[slot], mc.bz[slot]};
+            ++bs.contacts;
+        }
+    }
+    for (std::size_t b = 0; b < m.meshes.size(); ++b) {
+        MeshBodyState& bs = s.bodies[b];
+        const MeshBody& mb = m.meshes[b];
+        const Vec3& a = mb.motion.axis;
+        const double v_ax = dot(bs.velocity, a);
+        const double f_a = dot(bs.force, a), t_a = dot(bs.torque, a);
+        bs.f_axial = v_ax > 0 ? -f_a : f_a;
+        bs.t_resist = bs.omega < 0 ? t_a : -t_a;
+        bs.power = -(dot(bs.force, bs.velocity) + t_a * bs.omega);
+        if (!accumulate) continue;
+        bs.work += bs.power * m.dt;
+        const int k = mb.motion.segment_at(s.time);
+        if (k >= 0 && mb.motion.segments[k].helix) {
+            // dE/dh = T/(R tan|alpha|) + F, with dh = |v_ax| dt (ft4.md section 3.2).
+            const double tan_a = std::tan(std::fabs(mb.motion.segments[k].helix_angle_deg) * M_PI / 180.0);
+            bs.ft4_energy += (bs.t_resist / (mb.tip_radius * tan_a) + bs.f_axial) * std::fabs(v_ax) * m.dt;
+        }
+    }
+}
+
+}  // namespace rheo

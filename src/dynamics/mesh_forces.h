@@ -1,0 +1,25 @@
+// mesh_forces.h: contacts of particles with triangle-mesh bodies (the blade, mesh walls).
+//
+//   update_kinematics   pose and velocity of every mesh body at the state's time (from its
+//                       prescribed motion, in closed form);
+//   compute_mesh_forces per particle (parallel): the particle centre is taken into each body's
+//                       frame, candidate triangles come from the body's grid, the narrow phase
+//                       (mesh/sphere_mesh_contact.h) returns de-duplicated face/edge/vertex
+//                       contacts, and the contact law (as for walls: R* = R, m* = m) gives the
+//                       force; results go to the particle's own contact slots;
+//   sum_body_loads      force and torque (about the body origin) of the particles on each body,
+//                       summed serially in particle order (deterministic).
+// The velocity of the mesh at a contact point p is V + omega a x (p - O), exact for rigid motion.
+#pragma once
+
+#include "model/model.h"
+#include "state/state.h"
+
+namespace rheo {
+
+void update_kinematics(const Model& m, State& s, double t);
+void compute_mesh_forces(const Model& m, State& s);
+// With `accumulate`, also integrates the power and the FT4 energy over this step (dt).
+void sum_body_loads(const Model& m, State& s, bool accumulate);
+
+}  // namespace rheo

@@ -1,0 +1,34 @@
+// mesh_body.h: a rigid triangle-mesh body with prescribed motion (the FT4 blade, a mesh vessel,
+// any STL). The triangles are stored once in the body frame with their topology (for contact
+// de-duplication) and a uniform grid (broad phase); the pose at time t comes from the Motion.
+#pragma once
+
+#include <string>
+
+#include "config/config.h"
+#include "mesh/mesh_grid.h"
+#include "mesh/mesh_topology.h"
+#include "mesh/triangle_mesh.h"
+#include "model/motion.h"
+
+namespace rheo {
+
+struct MeshBody {
+    std::string name;
+    int material = 0;
+    TriangleMesh mesh;        // body frame [m]; world = origin + R(theta) * body
+    MeshTopology topology;
+    MeshGrid grid;
+    MeshAabb box;             // body-frame bounding box of the triangles
+    Motion motion;
+    double tip_radius = 0;    // [m] largest distance of a vertex from the axis (helix R)
+    bool two_sided = false;
+    bool moving = false;      // any segment with non-zero velocity
+};
+
+// Builds the body from its case entry: preset or STL (relative paths resolved against
+// `case_dir`), motion timeline compiled from the segments. Throws InputError.
+MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& case_dir,
+                         const std::string& case_name);
+
+}  // namespace rheo

@@ -1,0 +1,55 @@
+// motion.h: prescribed motion of mesh bodies as a timeline of segments.
+//
+// A body moves rigidly: its origin O(t) translates and it rotates by theta(t) about a fixed unit
+// axis a through O. Within a segment the velocities are constant, so the pose is integrated in
+// closed form (no drift, exact at segment ends):
+//   O(t) = O_0 + sum_k V_k * clamp(t - t0_k, 0, t1_k - t0_k),   theta(t) likewise with omega_k.
+// The FT4 helix is given the FT4 way (ft4.md section 3.1): tip speed v_tip and helix angle alpha,
+//   omega = v_tip / R   (R = blade tip radius),   v_axial = v_tip tan|alpha|,
+// with the sign convention (docs/mesh.md, docs/ft4.md):
+//   rotation sense  omega = sign(alpha) * sign(v_axial_signed) * v_tip / R  about +axis,
+// so a downward traverse (along -axis) with alpha < 0 turns the blade counter-clockwise seen from
+// +axis (the paper's "anticlockwise"): the twisted plates' lower faces lead and push the powder
+// down and ahead of the blade, the FT4 compacting ("bulldozing") sense; alpha > 0 on the way
+// down turns it clockwise: the slicing sense.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace rheo {
+
+struct MotionSegment {
+    double t0 = 0, t1 = 0;       // [s] active on [t0, t1)
+    Vec3 velocity;               // [m/s] of the origin
+    double omega = 0;            // [rad/s] about the axis
+    std::string label;           // from the case ("helix", "pause", or the user's label)
+    bool helix = false;
+    double helix_angle_deg = 0;  // [deg] signed, helix only
+    double tip_speed = 0;        // [m/s] helix only
+    bool down = true;            // helix only
+};
+
+struct Motion {
+    Vec3 origin0;                // [m] origin at t = 0
+    Vec3 axis{0, 0, 1};          // unit rotation axis
+    std::vector<MotionSegment> segments;  // sorted, contiguous from t = 0
+
+    // Pose at time t: origin and angle.
+    void pose(double t, Vec3& origin, double& theta) const;
+    // Velocity at time t (the segment containing t; zero outside every segment).
+    void velocity(double t, Vec3& v, double& omega) const;
+    // Index of the segment containing t, or -1.
+    int segment_at(double t) const;
+    double end_time() const { return segments.empty() ? 0.0 : segments.back().t1; }
+};
+
+// Rotation of p by angle theta about unit axis a (Rodrigues' formula).
+inline Vec3 rotate_about(const Vec3& a, double theta, const Vec3& p) {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return c * p + s * cross(a, p) + ((1.0 - c) * dot(a, p)) * a;
+}
+
+}  // namespace rheo
