@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
     cmd_run->add_option("--threads", run.threads, "Threads (overrides run.threads; 0 = all cores)")
         ->check(CLI::Range(0, 4096));
     cmd_run->add_flag("-q,--quiet", run.quiet, "No progress or summary lines");
+    cmd_run->add_option("--from-bed", run.from_bed,
+                        "Start from a saved bed (bed_settled.csv, bed_split.csv of an earlier run)");
 
     std::string validate_path;
     std::vector<std::string> validate_overrides;

@@ -164,6 +164,59 @@ struct ChecksConfig {
     double max_speed = 100.0;           // [m/s] speed bound: blow-up
 };
 
+// Filling the vessel for an FT4 test (issue 5): spheres placed at random without overlap in a tall
+// cylinder above the floor, then left to fall and settle.
+struct FillConfig {
+    bool enabled = false;
+    int count = 0;                  // spheres (one of count, mass, bed_height)
+    double mass = 0;                // [kg]
+    double bed_height = 0;          // [m] target settled bed height
+    double packing_fraction = 0.58; // [-] assumed settled solid fraction for mass/bed_height -> count
+    double insertion_fraction = 0.25;// [-] solid fraction of the random insertion region
+    double diameter = 0;            // [m] sphere diameter
+    bool cohesion = false;          // cohesion on while filling (false: switched on after settling)
+    double settle_speed = 2e-3;     // [m/s] settled when the RMS particle speed falls below this
+    double settle_min_time = 0.05;  // [s]
+    double settle_max_time = 3.0;   // [s] give up settling (reported) after this
+};
+
+enum class ProgramStepKind { fill, settle, condition, split, test, traverse, pause };
+
+struct ProgramStepConfig {
+    ProgramStepKind kind = ProgramStepKind::test;
+    std::string label;
+    bool down = true;               // traverse direction
+    double tip_speed = 0.1;         // [m/s]
+    double helix_angle_deg = -5;    // [deg]
+    double start_height = -1;       // [m] tip height above the floor; < 0: automatic (bed top + clearance)
+    double stop_height = -1;        // [m] < 0: program.stop_height (down) / automatic (up)
+    double duration = 0;            // [s] pause
+    int test_number = 0;            // FT4 test number (1..11) for test steps, 0 otherwise
+};
+
+struct ProgramConfig {
+    std::string preset = "none";    // none | paper | stability-variable-flow-rate | specific-energy | custom
+    double start_clearance = 0.002; // [m] gap between the bed top and the blade tip at a traverse start
+    double stop_height = 0.004;     // [m] lowest tip height above the floor (unverified FT4 value)
+    double test_tip_speed = 0.1;    // [m/s]
+    double test_helix_angle_deg = -5;
+    double up_helix_angle_deg = 5;  // upward traverses (test cycle return, SE)
+    double conditioning_tip_speed = 0.06;        // unverified FT4 value
+    double conditioning_helix_angle_deg = 5;     // slicing sense
+    int conditioning_cycles = 1;    // before the split and before each test
+    double split_height = 0;        // [m] 0 = the vessel preset's nominal volume height
+    int stability_tests = 7;
+    std::vector<double> vfr_tip_speeds{0.1, 0.07, 0.04, 0.01};
+    int se_tests = 7;               // specific-energy preset: test cycles; SE from the last two up traverses
+    double pause = 0;               // [s] pause after each traverse
+    double row_spacing = 2.5e-4;    // [m] traverse CSV row spacing in blade height
+    std::vector<ProgramStepConfig> steps;  // expanded program (presets fill this in)
+};
+
+struct BladeConfig {
+    std::string preset = "none";    // none | auto | ft4-23.5mm | ft4-48mm | stl
+};
+
 struct Config {
     std::string source;            // the case file path (for messages)
     RunConfig run;
@@ -176,6 +229,12 @@ struct Config {
     NeighborConfig neighbor;
     OutputConfig output;
     ChecksConfig checks;
+    FillConfig fill;
+    ProgramConfig program;
+    double vessel_diameter = 0;    // [m] of the [vessel] (0: none)
+    double vessel_floor_z = 0;     // [m]
+    double vessel_nominal_height = 0;  // [m] split height of the preset (25 mL / 160 mL)
+    bool vessel_height_given = false;
 };
 
 }  // namespace rheo

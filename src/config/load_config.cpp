@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "config/program_presets.h"
 #include "config/toml_reader.h"
 #include "core/error.h"
 
@@ -121,7 +122,11 @@ void read_pairs(const Section& root, const std::vector<MaterialConfig>& mats,
             s.fail(key, "pair tables are named MATERIAL-MATERIAL, e.g. [pairs.particle-blade]");
         const std::string a = key.substr(0, dash), b = key.substr(dash + 1);
         for (const auto& n : {a, b})
-            if (!known_material(n)) s.fail(key, fmt::format("unknown material '{}'", n));
+            if (!known_material(n)) {
+                std::string list;
+                for (const auto& m : mats) list += (list.empty() ? "" : ", ") + m.name;
+                s.fail(key, fmt::format("unknown material '{}' (defined: {})", n, list));
+            }
         PairConfig* pc = nullptr;
         for (auto& p : pairs)
             if ((p.a == a && p.b == b) || (p.a == b && p.b == a)) pc = &p;
@@ -161,17 +166,23 @@ void read_pairs(const Section& root, const std::vector<MaterialConfig>& mats,
     }
 }
 
-void read_vessel(const Section& root, std::vector<WallConfig>& walls) {
+void read_vessel(const Section& root, Config& c) {
+    std::vector<WallConfig>& walls = c.walls;
     const Section s = root.section("vessel");
     const std::string preset = s.choice("preset", "none", {"none", "ft4-25mm", "ft4-50mm", "custom"});
-    double diameter = 0, height = 0;
-    if (preset == "ft4-25mm") { diameter = 0.025; height = 0.085; }
-    if (preset == "ft4-50mm") { diameter = 0.050; height = 0.120; }
+    double diameter = 0, height = 0, nominal = 0;
+    // Split-vessel nominal volumes: 25 mm x 25 mL (50.93 mm) and 50 mm x 160 mL (81.49 mm).
+    if (preset == "ft4-25mm") { diameter = 0.025; height = 0.085; nominal = 25e-6 / (M_PI * 0.0125 * 0.0125); }
+    if (preset == "ft4-50mm") { diameter = 0.050; height = 0.120; nominal = 160e-6 / (M_PI * 0.025 * 0.025); }
     diameter = s.number("diameter", diameter, Range::non_negative(), "bore in m");
+    c.vessel_height_given = s.has("height");
     height = s.number("height", height, Range::non_negative(), "wall height in m");
     const std::string material = s.string("material", "vessel");
     const double floor_z = s.number("floor_z", 0.0, Range::any(), "floor height in m");
     if (preset == "none") return;
+    c.vessel_diameter = diameter;
+    c.vessel_floor_z = floor_z;
+    c.vessel_nominal_height = nominal;
     if (diameter <= 0) s.fail("diameter", "must be > 0 for a vessel (m)");
     if (height <= 0) s.fail("height", "must be > 0 for a vessel (m)");
     WallConfig floor;
@@ -346,6 +357,138 @@ void read_particles(const Section& root, ParticlesConfig& pc) {
     }
 }
 
+void read_fill(const Section& root, Config& c) {
+    const Section s = root.section("particles").section("fill");
+    FillConfig& f = c.fill;
+    if (!s.present()) return;
+    f.enabled = true;
+    const int given = s.has("count") + s.has("mass") + s.has("bed_height");
+    if (given != 1) s.fail("count", "give exactly one of count, mass (kg) or bed_height (m)");
+    f.count = static_cast<int>(s.integer("count", 0, Range::closed(1, 1e8), "spheres"));
+    f.mass = s.number("mass", 0.0, Range::positive(), "bed mass in kg");
+    f.bed_height = s.number("bed_height", 0.0, Range::positive(), "settled bed height in m");
+    f.packing_fraction = s.number("packing_fraction", 0.58, Range::open(0.0, 0.75),
+                                  "settled solid fraction used to turn bed_height into a count");
+    f.insertion_fraction = s.number("insertion_fraction", 0.25, Range::open(0.0, 0.35),
+                                    "solid fraction of the random insertion region");
+    f.diameter = s.required_number("diameter", Range::positive(), "sphere diameter in m");
+    f.cohesion = s.boolean("cohesion", false);
+    f.settle_speed = s.number("settle_speed", 2e-3, Range::positive(), "RMS speed in m/s");
+    f.settle_min_time = s.number("settle_min_time", 0.05, Range::non_negative(), "s");
+    f.settle_max_time = s.number("settle_max_time", 3.0, Range::positive(), "s");
+    if (c.vessel_diameter <= 0)
+        s.fail("count", "filling needs a [vessel] (preset = \"ft4-25mm\" or \"ft4-50mm\")");
+    if (c.particles.random.enabled)
+        s.fail("count", "give [particles.fill] or [particles.random], not both");
+    const double r = 0.5 * f.diameter;
+    const double vp = 4.0 / 3.0 * M_PI * r * r * r;
+    const double rv = 0.5 * c.vessel_diameter;
+    double density = 0;
+    for (const auto& m : c.materials)
+        if (m.name == c.particles.material) density = m.density;
+    if (f.mass > 0) f.count = static_cast<int>(std::llround(f.mass / (density * vp)));
+    if (f.bed_height > 0)
+        f.count = static_cast<int>(std::llround(f.packing_fraction * M_PI * rv * rv * f.bed_height / vp));
+    if (f.count < 1) s.fail("count", "the bed would hold no sphere");
+    // Insertion region: the vessel bore, tall enough to hold the spheres at insertion_fraction.
+    RandomFillConfig& rf = c.particles.random;
+    rf.enabled = true;
+    rf.region = RegionKind::cylinder;
+    rf.center_x = rf.center_y = 0;
+    rf.cylinder_radius = rv;
+    rf.z_min = c.vessel_floor_z;
+    rf.z_max = c.vessel_floor_z + 2 * r + f.count * vp / (f.insertion_fraction * M_PI * (rv - r) * (rv - r));
+    rf.count = f.count;
+    rf.radius = r;
+    rf.max_attempts = 10000;
+    // The analytic vessel is as tall as the insertion region needs (nothing can leave it).
+    if (!c.vessel_height_given)
+        for (auto& w : c.walls)
+            if (w.name == "vessel_wall") w.z_max = std::max(w.z_max, rf.z_max + 0.03);
+}
+
+ProgramStepKind step_kind(const Section& s) {
+    const std::string k = s.choice("kind", "traverse",
+                                   {"fill", "settle", "condition", "split", "test", "traverse", "pause"});
+    if (k == "fill") return ProgramStepKind::fill;
+    if (k == "settle") return ProgramStepKind::settle;
+    if (k == "condition") return ProgramStepKind::condition;
+    if (k == "split") return ProgramStepKind::split;
+    if (k == "test") return ProgramStepKind::test;
+    if (k == "pause") return ProgramStepKind::pause;
+    return ProgramStepKind::traverse;
+}
+
+void read_program(const Section& root, Config& c, bool with_fill) {
+    const Section s = root.section("program");
+    ProgramConfig& p = c.program;
+    p.preset = s.choice("preset", "none",
+                        {"none", "paper", "stability-variable-flow-rate", "specific-energy", "custom"});
+    p.start_clearance = s.number("start_clearance", 0.002, Range::non_negative(), "m");
+    p.stop_height = s.number("stop_height", 0.004, Range::non_negative(), "m above the floor");
+    p.test_tip_speed = s.number("test_tip_speed", 0.1, Range::positive(), "m/s");
+    p.test_helix_angle_deg = s.number("test_helix_angle_deg", -5.0, Range::open(-90, 90), "deg");
+    p.up_helix_angle_deg = s.number("up_helix_angle_deg", 5.0, Range::open(-90, 90), "deg");
+    p.conditioning_tip_speed = s.number("conditioning_tip_speed", 0.06, Range::positive(), "m/s");
+    p.conditioning_helix_angle_deg =
+        s.number("conditioning_helix_angle_deg", 5.0, Range::open(-90, 90), "deg");
+    p.conditioning_cycles = static_cast<int>(s.integer("conditioning_cycles", 1, Range::closed(0, 100)));
+    p.split_height = s.number("split_height", c.vessel_nominal_height, Range::non_negative(), "m");
+    p.stability_tests = static_cast<int>(s.integer("stability_tests", 7, Range::closed(1, 100)));
+    p.se_tests = static_cast<int>(s.integer("se_tests", 7, Range::closed(2, 100)));
+    p.pause = s.number("pause", 0.0, Range::non_negative(), "s");
+    p.row_spacing = s.number("row_spacing", 2.5e-4, Range::positive(), "m of blade travel per CSV row");
+    p.vfr_tip_speeds = s.number_list("vfr_tip_speeds", {0.1, 0.07, 0.04, 0.01}, Range::positive());
+    for (double a : {p.test_helix_angle_deg, p.up_helix_angle_deg, p.conditioning_helix_angle_deg})
+        if (a == 0.0) s.fail("test_helix_angle_deg", "helix angles must not be 0");
+    for (const Section& st : s.array_of_tables("step")) {
+        ProgramStepConfig ps;
+        ps.kind = step_kind(st);
+        ps.label = st.string("label", step_kind_name(ps.kind));
+        ps.down = st.choice("direction", "down", {"down", "up"}) == "down";
+        ps.tip_speed = st.number("tip_speed", ps.kind == ProgramStepKind::condition
+                                                  ? p.conditioning_tip_speed : p.test_tip_speed,
+                                 Range::positive(), "m/s");
+        ps.helix_angle_deg = st.number("helix_angle_deg",
+                                       ps.kind == ProgramStepKind::condition ? p.conditioning_helix_angle_deg
+                                       : ps.down ? p.test_helix_angle_deg : p.up_helix_angle_deg,
+                                       Range::open(-90, 90), "deg");
+        if (ps.helix_angle_deg == 0.0) st.fail("helix_angle_deg", "must not be 0");
+        ps.start_height = st.number("start_height", -1.0, Range::any(), "m; < 0 = automatic");
+        ps.stop_height = st.number("stop_height", -1.0, Range::any(), "m; < 0 = automatic");
+        ps.duration = st.number("duration", 0.0, Range::non_negative(), "s");
+        ps.test_number = static_cast<int>(st.integer("test_number", 0, Range::closed(0, 1000)));
+        p.steps.push_back(ps);
+    }
+    if (!p.steps.empty() && p.preset != "custom")
+        s.fail("step", "[[program.step]] needs preset = \"custom\"");
+    expand_program(p, with_fill);
+    if (p.preset != "none" && c.vessel_diameter <= 0)
+        s.fail("preset", "an FT4 program needs a [vessel] (preset = \"ft4-25mm\" or \"ft4-50mm\")");
+}
+
+void read_blade(const Section& root, Config& c) {
+    const Section s = root.section("blade");
+    const std::string def = c.program.preset != "none" ? "auto" : "none";
+    std::string preset = s.choice("preset", def, {"none", "auto", "ft4-23.5mm", "ft4-48mm", "stl"});
+    if (preset == "none") return;
+    MeshConfig mc;
+    mc.name = "blade";
+    if (preset == "auto") preset = c.vessel_diameter > 0.03 ? "ft4-48mm" : "ft4-23.5mm";
+    mc.preset = preset == "stl" ? "none" : preset;
+    mc.stl = s.string("stl", "");
+    if (preset == "stl" && mc.stl.empty()) s.fail("stl", "preset = \"stl\" needs stl = \"FILE.stl\"");
+    mc.scale = s.number("scale", 1e-3, Range::positive(), "STL length unit in m (default mm)");
+    mc.blade_diameter = s.number("diameter", 0.0, Range::non_negative(), "tip diameter in m; 0 = preset");
+    mc.blade_count = static_cast<int>(s.integer("blades", 2, Range::closed(1, 12)));
+    mc.material = s.string("material", "blade");
+    mc.two_sided = s.boolean("two_sided", false);
+    mc.position = {0, 0, 1.0};  // parked; the program places it
+    for (const auto& m : c.meshes)
+        if (m.name == "blade") s.fail("preset", "a [[meshes]] entry is already named 'blade'");
+    c.meshes.push_back(mc);
+}
+
 void read_neighbor(const Section& s, NeighborConfig& n) {
     n.skin = s.number("skin", 0.0, Range::non_negative(), "Verlet skin in m; 0 = skin_fraction");
     n.skin_fraction = s.number("skin_fraction", 0.25, Range::open_closed(0.0, 10.0),
@@ -371,7 +514,7 @@ void read_checks(const Section& s, ChecksConfig& c) {
 }
 
 LoadedConfig read_all(toml::table& table, const std::string& name,
-                      const std::vector<std::string>& overrides) {
+                      const std::vector<std::string>& overrides, bool from_bed) {
     for (const auto& o : overrides) apply_override(table, o);
     TomlReader reader(table, name);
     Section root = reader.root();
@@ -382,10 +525,13 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
     read_contact(root.section("contact"), c.contact);
     read_materials(root, c.materials);
     read_pairs(root, c.materials, c.pairs);
-    read_vessel(root, c.walls);
+    read_vessel(root, c);
     read_walls(root, c.walls);
     read_meshes(root, c.meshes);
     read_particles(root, c.particles);
+    read_fill(root, c);
+    read_program(root, c, !from_bed);
+    read_blade(root, c);
     read_neighbor(root.section("neighbor"), c.neighbor);
     read_output(root.section("output"), c.output);
     read_checks(root.section("checks"), c.checks);
@@ -397,7 +543,7 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
 }  // namespace
 
 LoadedConfig load_config_string(const std::string& toml_text, const std::string& name,
-                                const std::vector<std::string>& overrides) {
+                                const std::vector<std::string>& overrides, bool from_bed) {
     toml::table table;
     try {
         table = toml::parse(toml_text, std::string_view(name));
@@ -406,15 +552,16 @@ LoadedConfig load_config_string(const std::string& toml_text, const std::string&
                                      e.source().begin.line, e.source().begin.column,
                                      e.description()));
     }
-    return read_all(table, name, overrides);
+    return read_all(table, name, overrides, from_bed);
 }
 
-LoadedConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+LoadedConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides,
+                              bool from_bed) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open the case file", path));
     std::ostringstream ss;
     ss << in.rdbuf();
-    return load_config_string(ss.str(), path, overrides);
+    return load_config_string(ss.str(), path, overrides, from_bed);
 }
 
 }  // namespace rheo

@@ -17,11 +17,15 @@ struct LoadedConfig {
 
 // Reads `path`, applies each "key=value" of `overrides` in order, checks every value and
 // rejects unknown keys. Throws InputError (exit code 2) with file, line, key, value and range.
-LoadedConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides);
+// `from_bed`: the bed comes from a saved bed file (--from-bed), so an FT4 program skips its fill
+// and settle steps.
+LoadedConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides,
+                              bool from_bed = false);
 
 // Same from TOML text (tests, and studies that build cases in memory). `name` labels messages.
 LoadedConfig load_config_string(const std::string& toml_text, const std::string& name,
-                                const std::vector<std::string>& overrides = {});
+                                const std::vector<std::string>& overrides = {},
+                                bool from_bed = false);
 
 // The paper's Table 1 materials (particle, blade, vessel) and their pair table.
 std::vector<MaterialConfig> default_materials();

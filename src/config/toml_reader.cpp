@@ -202,6 +202,27 @@ Vec3 Section::vec3(std::string_view key, const Vec3& def) const {
     return v;
 }
 
+std::vector<double> Section::number_list(std::string_view key, const std::vector<double>& def,
+                                         const Range& range) const {
+    const toml::node* n = node(key);
+    std::vector<double> v = def;
+    if (n) {
+        const auto* arr = n->as_array();
+        if (!arr || arr->empty()) fail(key, "expected a non-empty array of numbers");
+        v.clear();
+        for (const auto& e : *arr) {
+            double x;
+            if (auto d = e.value_exact<double>()) x = *d;
+            else if (auto k = e.value_exact<std::int64_t>()) x = static_cast<double>(*k);
+            else fail(key, "expected an array of numbers");
+            if (!range.contains(x)) fail(key, fmt::format("element {}: must be {}", x, range.describe()));
+            v.push_back(x);
+        }
+    }
+    record(key, v);
+    return v;
+}
+
 Vec3 Section::required_vec3(std::string_view key) const {
     if (!has(key)) {
         node(key);

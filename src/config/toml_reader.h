@@ -60,6 +60,9 @@ public:
     std::string choice(std::string_view key, const std::string& def,
                        const std::vector<std::string_view>& allowed) const;
     Vec3 vec3(std::string_view key, const Vec3& def) const;
+    // An array of numbers, each in `range`.
+    std::vector<double> number_list(std::string_view key, const std::vector<double>& def,
+                                    const Range& range) const;
     // Required variants: error if absent.
     double required_number(std::string_view key, const Range& range,
                            std::string_view what = {}) const;

@@ -7,7 +7,7 @@ namespace rheo {
 
 void Motion::pose(double t, Vec3& origin, double& theta) const {
     origin = origin0;
-    theta = 0.0;
+    theta = theta0;
     for (const MotionSegment& s : segments) {
         const double d = std::clamp(t - s.t0, 0.0, s.t1 - s.t0);
         if (d <= 0.0) break;

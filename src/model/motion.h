@@ -33,7 +33,8 @@ struct MotionSegment {
 };
 
 struct Motion {
-    Vec3 origin0;                // [m] origin at t = 0
+    Vec3 origin0;                // [m] origin before the first segment
+    double theta0 = 0;           // [rad] angle before the first segment
     Vec3 axis{0, 0, 1};          // unit rotation axis
     std::vector<MotionSegment> segments;  // sorted, contiguous from t = 0
 

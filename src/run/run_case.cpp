@@ -15,6 +15,8 @@
 #include "config/load_config.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/series_writer.h"
+#include "ft4/program_runner.h"
 #include "io/vtk_writer.h"
 #include "measure/probes.h"
 #include "model/model.h"
@@ -46,9 +48,19 @@ struct Loaded {
 };
 
 Loaded load_and_compile(const std::string& path, const std::vector<std::string>& overrides,
-                        int threads_override) {
+                        int threads_override, const std::string& from_bed) {
     Loaded l;
-    l.config = load_config_file(path, overrides);
+    l.config = load_config_file(path, overrides, !from_bed.empty());
+    if (!from_bed.empty()) {
+        // The saved bed replaces every particle source of the case (its fill settings still size
+        // the vessel, so the geometry is the one the bed was prepared in).
+        ParticlesConfig& pc = l.config.config.particles;
+        pc.spheres.clear();
+        pc.lattice.enabled = false;
+        pc.random.enabled = false;
+        pc.files = {ParticleFileConfig{fs::absolute(from_bed).string(), 1.0}};
+        l.config.resolved["from_bed"] = fs::absolute(from_bed).string();
+    }
     if (threads_override >= 0) {
         l.config.config.run.threads = threads_override;
         l.config.resolved["run"]["threads"] = threads_override;
@@ -57,85 +69,68 @@ Loaded load_and_compile(const std::string& path, const std::vector<std::string>&
     return l;
 }
 
-// One row of series.csv: window-averaged wall loads, instantaneous energies and counts.
-class SeriesWriter {
-public:
-    SeriesWriter(const std::string& path, const Model& m)
-        : out_(path), walls_(m.walls.size()), bodies_(m.meshes.size()) {
-        auto& os = out_.stream();
-        os << "time_s,kinetic_energy_J,rotational_energy_J,pair_contacts,wall_contacts,"
-              "max_overlap_ratio,bed_top_m";
-        for (const Wall& w : m.walls)
-            os << fmt::format(",{0}_Fx_N,{0}_Fy_N,{0}_Fz_N", w.name);
-        for (const MeshBody& b : m.meshes)
-            os << fmt::format(",{0}_height_m,{0}_Fx_N,{0}_Fy_N,{0}_Fz_N,{0}_Tx_Nm,{0}_Ty_Nm,"
-                              "{0}_Tz_Nm,{0}_F_axial_N,{0}_T_resist_Nm,{0}_power_W,{0}_work_J,"
-                              "{0}_ft4_energy_J,{0}_contacts", b.name);
-        os << "\n";
-        sum_.assign(walls_, Vec3{});
-        body_sum_.assign(bodies_, BodySum{});
-    }
-    void accumulate(const State& s) {
-        wall_loads(s, tmp_);
-        for (std::size_t w = 0; w < walls_; ++w) sum_[w] += tmp_[w];
-        for (std::size_t b = 0; b < bodies_; ++b) {
-            const MeshBodyState& bs = s.bodies[b];
-            BodySum& a = body_sum_[b];
-            a.force += bs.force;
-            a.torque += bs.torque;
-            a.f_axial += bs.f_axial;
-            a.t_resist += bs.t_resist;
-            a.power += bs.power;
-        }
-        ++count_;
-    }
-    void row(const State& s) {
-        const EnergySample e = kinetic_energy(s);
-        auto& os = out_.stream();
-        os << fmt::format("{:.9g},{:.9g},{:.9g},{},{},{:.6g},{:.9g}", s.time, e.translational,
-                          e.rotational, pair_contacts(s), wall_contacts(s),
-                          s.diag.max_overlap_ratio, bed_top(s));
-        const double inv = count_ ? 1.0 / count_ : 0.0;
-        for (std::size_t w = 0; w < walls_; ++w)
-            os << fmt::format(",{:.9g},{:.9g},{:.9g}", sum_[w].x * inv, sum_[w].y * inv,
-                              sum_[w].z * inv);
-        for (std::size_t b = 0; b < bodies_; ++b) {
-            const MeshBodyState& bs = s.bodies[b];
-            const BodySum& a = body_sum_[b];
-            os << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
-                              "{:.9g},{:.9g},{:.9g},{}", bs.origin.z, a.force.x * inv,
-                              a.force.y * inv, a.force.z * inv, a.torque.x * inv, a.torque.y * inv,
-                              a.torque.z * inv, a.f_axial * inv, a.t_resist * inv, a.power * inv,
-                              bs.work, bs.ft4_energy, bs.contacts);
-        }
-        os << "\n";
-        sum_.assign(walls_, Vec3{});
-        body_sum_.assign(bodies_, BodySum{});
-        count_ = 0;
-    }
-    void commit() { out_.commit(); }
-
-private:
-    struct BodySum {
-        Vec3 force, torque;
-        double f_axial = 0, t_resist = 0, power = 0;
-    };
-    AtomicOutput out_;
-    std::size_t walls_, bodies_;
-    std::vector<Vec3> sum_, tmp_;
-    std::vector<BodySum> body_sum_;
-    std::int64_t count_ = 0;
-};
-
 void write_manifest(const fs::path& dir, json& manifest) {
     write_file_atomic((dir / "manifest.json").string(), manifest.dump(2) + "\n");
 }
 
+int run_program_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest) {
+    ProgramRunOptions po;
+    po.out_dir = dir.string();
+    po.quiet = opt.quiet;
+    po.from_bed = !opt.from_bed.empty();
+    int code = kExitOk;
+    json result;
+    try {
+        result = run_program(l.config.config, l.compiled, po, code);
+    } catch (const InputError& e) {
+        manifest["status"] = "failed";
+        manifest["failure"] = e.what();
+        manifest["end_time"] = utc_now();
+        write_manifest(dir, manifest);
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    manifest["end_time"] = utc_now();
+    manifest["status"] = result["status"];
+    if (result.contains("failure")) manifest["failure"] = result["failure"];
+    if (code != kExitOk) {
+        write_manifest(dir, manifest);
+        if (code == kExitNumerical)
+            std::cerr << "error: " << result["failure"].get<std::string>() << "\n";
+        else
+            std::cerr << "interrupted; partial series and traverses in " << dir.string() << "\n";
+        return code;
+    }
+    write_file_atomic((dir / "summary.json").string(), result.dump(2) + "\n");
+    manifest["wall_time_s"] = result["wall_time_s"];
+    write_manifest(dir, manifest);
+    if (!opt.quiet) {
+        std::cout << fmt::format("done: FT4 program '{}', {} particles, bed {:.2f} mm, {:.1f} s wall\n",
+                                 result["program"].get<std::string>(), result["particles"].get<int>(),
+                                 result["bed_height_mm"].get<double>(), result["wall_time_s"].get<double>());
+        for (const auto& t : result["traverses"])
+            if (t["kind"] == "test")
+                std::cout << fmt::format("  test {:2d}: {} at {:g} mm/s, {:+g} deg, {:.2f} -> {:.2f} mm: "
+                                         "flow energy {:.3f} mJ (work integral {:.3f} mJ)\n",
+                                         t["test_number"].get<int>(), t["direction"].get<std::string>(),
+                                         t["tip_speed_mm_per_s"].get<double>(),
+                                         t["helix_angle_deg"].get<double>(),
+                                         t["start_height_mm"].get<double>(),
+                                         t["stop_height_mm"].get<double>(), t["energy_mJ"].get<double>(),
+                                         t["work_mJ"].get<double>());
+        for (const char* k : {"flow_energy_mJ", "bfe_mJ", "si", "fri", "se_mJ_per_g", "cbd_g_per_mL"})
+            if (result.contains(k)) std::cout << fmt::format("  {} = {:.4g}\n", k, result[k].get<double>());
+        std::cout << "  outputs: " << dir.string() << " (summary.json, traverse_NN.csv, series.csv)\n";
+    }
+    return kExitOk;
+}
+
 }  // namespace
 
-int validate_case(const std::string& case_path, const std::vector<std::string>& overrides) {
+int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,
+                  const std::string& from_bed) {
     try {
-        Loaded l = load_and_compile(case_path, overrides, -1);
+        Loaded l = load_and_compile(case_path, overrides, -1, from_bed);
         const Model& m = l.compiled.model;
         for (const auto& w : l.compiled.warnings) std::cerr << "warning: " << w << "\n";
         std::cout << fmt::format(
@@ -154,8 +149,8 @@ int validate_case(const std::string& case_path, const std::vector<std::string>& 
 int run_case(const RunOptions& opt) {
     Loaded l;
     try {
-        l = load_and_compile(opt.case_path, opt.overrides, opt.threads);
-        if (l.compiled.model.steps <= 0)
+        l = load_and_compile(opt.case_path, opt.overrides, opt.threads, opt.from_bed);
+        if (l.compiled.model.steps <= 0 && l.config.config.program.preset == "none")
             throw InputError(fmt::format("{}: nothing to run: set run.duration (s) or run.steps",
                                          opt.case_path));
     } catch (const InputError& e) {
@@ -194,6 +189,8 @@ int run_case(const RunOptions& opt) {
     manifest["status"] = "running";
     manifest["config"] = l.config.resolved;
     write_manifest(dir, manifest);
+
+    if (l.config.config.program.preset != "none") return run_program_case(opt, l, dir, manifest);
 
     const auto wall_t0 = std::chrono::steady_clock::now();
     State s = make_state(m, l.compiled.particles);

@@ -19,6 +19,7 @@ struct RunOptions {
     std::vector<std::string> overrides;  // --set key=value, in order
     int threads = -1;                    // --threads; -1 = from the case
     bool quiet = false;
+    std::string from_bed;                // --from-bed FILE: the bed instead of the case's particles
 };
 
 // Set by the CLI's signal handler; the run stops after the current step.
@@ -28,6 +29,7 @@ extern std::atomic<bool> g_stop_requested;
 int run_case(const RunOptions& options);
 
 // `rheodem validate`: reads and compiles; prints a summary of the resolved case. Exit 0 or 2.
-int validate_case(const std::string& case_path, const std::vector<std::string>& overrides);
+int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,
+                  const std::string& from_bed = "");
 
 }  // namespace rheo

@@ -1,0 +1,438 @@
+// program_runner.cpp: see program_runner.h.
+#include "ft4/program_runner.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "config/program_presets.h"
+#include "core/error.h"
+#include "dynamics/mesh_forces.h"
+#include "ft4/indices.h"
+#include "ft4/traverse.h"
+#include "io/bed_file.h"
+#include "io/series_writer.h"
+#include "io/vtk_writer.h"
+#include "measure/probes.h"
+#include "model/particle_sources.h"
+#include "run/run_case.h"
+#include "state/state.h"
+#include "step/step.h"
+
+namespace rheo {
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+struct Stop {};  // thrown inside the runner (never inside a step) to end the program early
+
+class ProgramRunner {
+public:
+    ProgramRunner(const Config& c, const CompiledCase& cc, const ProgramRunOptions& o)
+        : cfg_(c), full_(cc.model), opt_(o), dir_(o.out_dir),
+          series_((dir_ / "series.csv").string(), cc.model) {
+        for (std::size_t b = 0; b < full_.meshes.size(); ++b)
+            if (full_.meshes[b].name == "blade") blade_ = static_cast<int>(b);
+        fill_ = full_;
+        if (!c.fill.cohesion)
+            for (auto& p : fill_.pair_params) {
+                p.cohesion_energy_density = 0;
+                p.surface_energy = 0;
+            }
+        floor_z_ = c.vessel_floor_z;
+        vessel_r_ = 0.5 * c.vessel_diameter;
+        park_z_ = floor_z_ + 0.01;
+        for (double z = 0; const auto& p : cc.particles.position) park_z_ = std::max(park_z_, (z = p.z) + 0.01);
+        phase_ = full_;
+        set_blade_still(park_z_, 0.0);
+        s_ = make_state(phase_, cc.particles);
+        if (o.from_bed) {
+            prepared_bed_height_ = bed_top();
+            s_.time = 0.0;
+        }
+        tty_ = isatty(2) && !o.quiet;
+        t0_ = std::chrono::steady_clock::now();
+    }
+
+    json run() {
+        json out;
+        int step_no = 0;
+        const auto& steps = cfg_.program.steps;
+        try {
+            for (const ProgramStepConfig& st : steps) {
+                ++step_no;
+                announce(fmt::format("[{}/{}] {}", step_no, steps.size(), st.label));
+                switch (st.kind) {
+                    case ProgramStepKind::fill: break;  // particles were placed at compile time
+                    case ProgramStepKind::settle: settle(); break;
+                    case ProgramStepKind::condition: cycle(st, "conditioning"); break;
+                    case ProgramStepKind::split: split(); break;
+                    case ProgramStepKind::test: cycle(st, "test"); break;
+                    case ProgramStepKind::traverse: single_traverse(st); break;
+                    case ProgramStepKind::pause: pause(st.duration); break;
+                }
+            }
+            status_ = "complete";
+        } catch (const Stop&) {
+        }
+        series_.commit();
+        out["status"] = status_;
+        if (!failure_.empty()) out["failure"] = failure_;
+        write_summary_entries(out);
+        return out;
+    }
+
+    int exit_code() const {
+        if (status_ == "complete") return kExitOk;
+        if (status_ == "interrupted") return kExitInterrupted;
+        return kExitNumerical;
+    }
+
+private:
+    bool has_step(ProgramStepKind k) const {
+        for (const auto& s : cfg_.program.steps)
+            if (s.kind == k) return true;
+        return false;
+    }
+
+    void announce(const std::string& line) {
+        if (opt_.quiet) return;
+        if (tty_) std::cerr << "\r\033[K";
+        std::cerr << line << "\n";
+    }
+
+    void progress(const std::string& what, double frac) {
+        if (opt_.quiet) return;
+        const auto now = std::chrono::steady_clock::now();
+        const double since = std::chrono::duration<double>(now - last_progress_).count();
+        if (since < (tty_ ? 0.5 : 10.0)) return;
+        last_progress_ = now;
+        const double el = std::chrono::duration<double>(now - t0_).count();
+        if (tty_) {
+            const int w = 30, fill = static_cast<int>(frac * w);
+            std::cerr << fmt::format("\r\033[K  {} [{}{}] {:5.1f}%  t = {:.4f} s  blade {:.2f} mm  "
+                                     "elapsed {:.0f} s", what, std::string(fill, '#'),
+                                     std::string(w - fill, '.'), 100 * frac, s_.time,
+                                     blade_height() * 1e3, el);
+        } else {
+            std::cerr << fmt::format("  {} {:5.1f}%  t = {:.4f} s  blade {:.2f} mm  elapsed {:.0f} s\n",
+                                     what, 100 * frac, s_.time, blade_height() * 1e3, el);
+        }
+    }
+
+    double blade_height() const {
+        return blade_ >= 0 ? s_.bodies[blade_].origin.z - floor_z_ : 0.0;
+    }
+
+    // Blade held at tip height z (absolute) with angle theta, from now on.
+    void set_blade_still(double z, double theta) {
+        if (blade_ < 0) return;
+        Motion& mo = phase_.meshes[blade_].motion;
+        mo.origin0 = {0, 0, z};
+        mo.theta0 = theta;
+        mo.segments.clear();
+    }
+
+    // One step of the phase model with series output and the run's stop conditions.
+    void advance(const Model& m) {
+        step(m, s_);
+        ++steps_done_;
+        if (s_.diag.failed) {
+            status_ = "failed";
+            failure_ = s_.diag.failure;
+            write_particles_snapshot();
+            throw Stop{};
+        }
+        series_.accumulate(s_);
+        if (++since_row_ >= row_every_) {
+            series_.row(s_);
+            since_row_ = 0;
+        }
+        if (g_stop_requested.load(std::memory_order_relaxed)) {
+            status_ = "interrupted";
+            throw Stop{};
+        }
+    }
+
+    void write_particles_snapshot();
+
+    void settle() {
+        phase_ = fill_;
+        set_blade_still(park_z_, 0.0);
+        const double t_start = s_.time;
+        double rms = INFINITY;
+        while (true) {
+            for (int k = 0; k < 100; ++k) advance(phase_);
+            const double el = s_.time - t_start;
+            double sum = 0;
+            for (int i = 0; i < s_.n; ++i) sum += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i] + s_.vz[i] * s_.vz[i];
+            rms = s_.n ? std::sqrt(sum / s_.n) : 0.0;
+            progress("settle", std::min(1.0, el / cfg_.fill.settle_max_time));
+            if (el >= cfg_.fill.settle_min_time && rms < cfg_.fill.settle_speed) break;
+            if (el >= cfg_.fill.settle_max_time) {
+                settle_reached_ = false;
+                break;
+            }
+        }
+        settle_time_ = s_.time - t_start;
+        settle_rms_ = rms;
+        settled_once_ = true;
+        reload_bed("bed_settled.csv");
+    }
+
+    // Writes the bed and continues from the file (same path as --from-bed).
+    void reload_bed(const std::string& name) {
+        const std::string path = (dir_ / name).string();
+        write_bed_file(path, full_, s_);
+        ParticleSet ps;
+        MaterialLookup lookup = [&](const std::string& n, const std::string& where) {
+            for (int k = 0; k < full_.n_materials; ++k)
+                if (full_.material_name[k] == n) return k;
+            throw InputError(fmt::format("{}: unknown material '{}'", where, n));
+        };
+        read_particle_file(path, 1.0, lookup, 0, ps);
+        prepared_bed_height_ = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            if (std::hypot(ps.position[i].x, ps.position[i].y) <= vessel_r_)
+                prepared_bed_height_ = std::max(prepared_bed_height_, ps.position[i].z + ps.radius[i] - floor_z_);
+        phase_ = full_;
+        set_blade_still(park_z_, 0.0);
+        s_ = make_state(phase_, ps);
+        s_.time = 0.0;
+        beds_.push_back(name);
+    }
+
+    double bed_top() const {
+        double top = floor_z_;
+        for (int i = 0; i < s_.n; ++i)
+            if (std::hypot(s_.x[i], s_.y[i]) <= vessel_r_) top = std::max(top, s_.z[i] + s_.radius[i]);
+        return top - floor_z_;
+    }
+
+    void count_lost() {
+        int lost = 0;
+        for (int i = 0; i < s_.n; ++i)
+            if (std::hypot(s_.x[i], s_.y[i]) > vessel_r_ + 1e-9 || s_.z[i] < floor_z_ - s_.radius[i]) ++lost;
+        particles_lost_ = std::max(particles_lost_, lost);
+    }
+
+    // A blade traverse between tip heights h0 -> h1 (above the floor).
+    TraverseResult traverse(const std::string& kind, int test_number, bool down, double tip_speed,
+                            double angle_deg, double h0, double h1) {
+        if (blade_ < 0)
+            throw InputError(fmt::format("{}: the program traverses the blade, but the case has no "
+                                         "blade ([blade] preset)", cfg_.source));
+        if ((down && !(h1 < h0)) || (!down && !(h1 > h0)))
+            throw InputError(fmt::format("{}: traverse {} ({}): start height {:.4g} m and stop height "
+                                         "{:.4g} m do not go {}", cfg_.source, traverses_.size() + 1,
+                                         kind, h0, h1, down ? "down" : "up"));
+        const MeshBodyState& bs = s_.bodies[blade_];
+        // Place the blade at the start height (it is clear of the bed between traverses).
+        phase_ = full_;
+        Motion& mo = phase_.meshes[blade_].motion;
+        mo.origin0 = {0, 0, floor_z_ + h0};
+        mo.theta0 = bs.theta;
+        mo.segments.clear();
+        const MeshBody& body = full_.meshes[blade_];
+        const double alpha = angle_deg * M_PI / 180.0;
+        const double v_ax = tip_speed * std::tan(std::fabs(alpha));
+        const double dist = std::fabs(h1 - h0);
+        const std::int64_t n = std::max<std::int64_t>(1, std::llround(dist / v_ax / full_.dt));
+        MotionSegment seg;
+        seg.t0 = s_.time;
+        seg.t1 = s_.time + n * full_.dt + 0.5 * full_.dt;  // covers exactly n steps
+        seg.velocity = {0, 0, (down ? -1.0 : 1.0) * v_ax};
+        seg.omega = (alpha > 0 ? 1.0 : -1.0) * (down ? -1.0 : 1.0) * tip_speed / body.tip_radius;
+        seg.helix = true;
+        seg.helix_angle_deg = angle_deg;
+        seg.tip_speed = tip_speed;
+        seg.down = down;
+        seg.label = kind;
+        mo.segments.push_back(seg);
+        update_kinematics(phase_, s_, s_.time);
+
+        TraverseResult meta;
+        meta.index = static_cast<int>(traverses_.size()) + 1;
+        meta.kind = kind;
+        meta.test_number = test_number;
+        meta.down = down;
+        meta.tip_speed = tip_speed;
+        meta.helix_angle_deg = angle_deg;
+        meta.start_height = h0;
+        meta.stop_height = h0 + (down ? -1.0 : 1.0) * n * full_.dt * v_ax;
+        meta.file = fmt::format("traverse_{:02d}.csv", meta.index);
+        TraverseRecorder rec((dir_ / meta.file).string(), meta, body.tip_radius, floor_z_,
+                             cfg_.program.row_spacing);
+        rec.begin(s_.bodies[blade_]);
+        const double t_start = s_.time;
+        for (std::int64_t k = 0; k < n; ++k) {
+            advance(phase_);
+            rec.sample(s_.bodies[blade_], s_.time);
+            progress(kind, static_cast<double>(k + 1) / n);
+        }
+        TraverseResult res;
+        rec.finish(s_.bodies[blade_], res);
+        res.duration = s_.time - t_start;
+        // Hold the blade where it stopped.
+        const MeshBodyState& end = s_.bodies[blade_];
+        set_blade_still(end.origin.z, end.theta);
+        count_lost();
+        traverses_.push_back(res);
+        if (cfg_.program.pause > 0) pause(cfg_.program.pause);
+        return res;
+    }
+
+    double start_height() const { return bed_top() + cfg_.program.start_clearance; }
+
+    // A conditioning cycle or a test cycle: down, then back up.
+    void cycle(const ProgramStepConfig& st, const std::string& what) {
+        const double top = st.start_height >= 0 ? st.start_height : start_height();
+        const double bottom = st.stop_height >= 0 ? st.stop_height : cfg_.program.stop_height;
+        if (what == "conditioning") {
+            traverse("conditioning-down", 0, true, st.tip_speed, st.helix_angle_deg, top, bottom);
+            const double h = blade_height();
+            traverse("conditioning-up", 0, false, st.tip_speed, std::fabs(st.helix_angle_deg), h, top);
+        } else {
+            traverse("test", st.test_number, true, st.tip_speed, st.helix_angle_deg, top, bottom);
+            const double h = blade_height();
+            traverse("test-up", st.test_number, false, st.tip_speed, cfg_.program.up_helix_angle_deg, h, top);
+        }
+    }
+
+    void single_traverse(const ProgramStepConfig& st) {
+        double h0 = st.start_height >= 0 ? st.start_height : (st.down ? start_height() : blade_height());
+        double h1 = st.stop_height >= 0 ? st.stop_height : (st.down ? cfg_.program.stop_height : start_height());
+        traverse(st.label, st.test_number, st.down, st.tip_speed, st.helix_angle_deg, h0, h1);
+    }
+
+    void pause(double duration) {
+        const std::int64_t n = std::llround(duration / full_.dt);
+        for (std::int64_t k = 0; k < n; ++k) advance(phase_);
+    }
+
+    void split() {
+        const double h = cfg_.program.split_height;
+        if (!(h > 0))
+            throw InputError(fmt::format("{}: the program splits the bed but program.split_height is 0 "
+                                         "(no vessel preset volume): set it (m)", cfg_.source));
+        if (bed_top() < h)
+            warnings_.push_back(fmt::format("the bed top {:.4g} m is below the split height {:.4g} m: "
+                                            "nothing was removed and CBD uses the split volume",
+                                            bed_top(), h));
+        // Remove every particle whose centre is above the split plane.
+        ParticleSet keep;
+        double mass = 0;
+        int removed = 0;
+        for (int i = 0; i < s_.n; ++i) {
+            if (s_.z[i] - floor_z_ > h) {
+                ++removed;
+                continue;
+            }
+            mass += s_.mass[i];
+            keep.add({s_.x[i], s_.y[i], s_.z[i]}, {s_.vx[i], s_.vy[i], s_.vz[i]},
+                     {s_.wx[i], s_.wy[i], s_.wz[i]}, s_.radius[i], s_.material[i], s_.id[i]);
+        }
+        s_ = make_state(phase_, keep);
+        split_mass_ = mass;
+        split_volume_ = M_PI * vessel_r_ * vessel_r_ * h;
+        split_removed_ = removed;
+        split_done_ = true;
+        reload_bed("bed_split.csv");
+    }
+
+    void write_summary_entries(json& out);
+
+    const Config& cfg_;
+    Model full_, fill_, phase_;
+    ProgramRunOptions opt_;
+    fs::path dir_;
+    SeriesWriter series_;
+    State s_;
+    int blade_ = -1;
+    double floor_z_ = 0, vessel_r_ = 0, park_z_ = 0;
+    bool tty_ = false;
+    std::chrono::steady_clock::time_point t0_, last_progress_{};
+    std::string status_ = "running", failure_;
+    std::int64_t steps_done_ = 0, since_row_ = 0, row_every_ = 100;
+    std::int64_t particle_steps_ = 0;
+    std::vector<TraverseResult> traverses_;
+    std::vector<std::string> beds_, warnings_;
+    bool settled_once_ = false, settle_reached_ = true, split_done_ = false;
+    double settle_time_ = 0, settle_rms_ = 0;
+    double split_mass_ = 0, split_volume_ = 0;
+    int split_removed_ = 0, particles_lost_ = 0;
+    double prepared_bed_height_ = -1;
+
+public:
+    void set_row_every(std::int64_t n) { row_every_ = std::max<std::int64_t>(1, n); }
+};
+
+void ProgramRunner::write_particles_snapshot() {
+    // A diagnostic snapshot of the failing state next to the run's outputs.
+    write_particles_vtp((dir_ / "failure_snapshot.vtp").string(), s_, full_.output.vtk_binary);
+}
+
+void ProgramRunner::write_summary_entries(json& out) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    out["program"] = cfg_.program.preset;
+    Ft4Indices idx = compute_indices(traverses_, split_done_ ? split_mass_ : 0.0, split_volume_,
+                                     cfg_.program.preset == "specific-energy");
+    json ij;
+    to_json(ij, idx);
+    for (auto it = ij.begin(); it != ij.end(); ++it) out[it.key()] = it.value();
+    double mass = 0;
+    for (int i = 0; i < s_.n; ++i) mass += s_.mass[i];
+    out["particles"] = s_.n;
+    out["bed_mass_g"] = mass * 1e3;
+    // The prepared bed (after settling or the split; the bed as loaded with --from-bed).
+    out["bed_height_mm"] = (prepared_bed_height_ >= 0 ? prepared_bed_height_ : bed_top()) * 1e3;
+    out["particles_lost"] = particles_lost_;
+    if (settled_once_)
+        out["settle"] = {{"time_s", settle_time_}, {"rms_speed_m_per_s", settle_rms_},
+                         {"reached", settle_reached_}};
+    if (split_done_)
+        out["split"] = {{"height_mm", cfg_.program.split_height * 1e3}, {"mass_g", split_mass_ * 1e3},
+                        {"volume_mL", split_volume_ * 1e6}, {"removed", split_removed_}};
+    json tl = json::array();
+    for (const auto& t : traverses_)
+        tl.push_back({{"index", t.index}, {"kind", t.kind}, {"test_number", t.test_number},
+                      {"direction", t.down ? "down" : "up"}, {"tip_speed_mm_per_s", t.tip_speed * 1e3},
+                      {"helix_angle_deg", t.helix_angle_deg},
+                      {"start_height_mm", t.start_height * 1e3}, {"stop_height_mm", t.stop_height * 1e3},
+                      {"energy_mJ", t.energy * 1e3}, {"work_mJ", t.work * 1e3},
+                      {"max_force_N", t.max_force}, {"max_torque_mNm", t.max_torque * 1e3},
+                      {"duration_s", t.duration}, {"file", t.file}});
+    out["traverses"] = tl;
+    out["beds"] = beds_;
+    out["warnings"] = warnings_;
+    out["wall_time_s"] = wall;
+    out["steps"] = steps_done_;
+    out["dt_s"] = full_.dt;
+    out["particle_steps_per_s"] = wall > 0 ? static_cast<double>(s_.n) * steps_done_ / wall : 0.0;
+    const Profile& p = s_.profile;
+    out["profile_s"] = {{"neighbor", p.neighbor}, {"pair_forces", p.pair_forces},
+                        {"wall_forces", p.wall_forces}, {"mesh_forces", p.mesh_forces},
+                        {"kinematics", p.kinematics}, {"gather", p.gather}, {"integrate", p.integrate},
+                        {"checks", p.checks}, {"step_total", p.total}};
+}
+
+}  // namespace
+
+json run_program(const Config& config, const CompiledCase& compiled, const ProgramRunOptions& options,
+                 int& exit_code) {
+    ProgramRunner runner(config, compiled, options);
+    const double row_dt = config.output.series_interval > 0 ? config.output.series_interval : 1e-3;
+    runner.set_row_every(std::llround(row_dt / compiled.model.dt));
+    json out = runner.run();
+    exit_code = runner.exit_code();
+    return out;
+}
+
+}  // namespace rheo

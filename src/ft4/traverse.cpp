@@ -1,0 +1,71 @@
+// traverse.cpp: see traverse.h.
+#include "ft4/traverse.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace rheo {
+
+TraverseRecorder::TraverseRecorder(const std::string& path, const TraverseResult& meta,
+                                   double tip_radius, double floor_z, double row_spacing)
+    : out_(path), meta_(meta), tip_radius_(tip_radius), floor_z_(floor_z), row_spacing_(row_spacing),
+      tan_alpha_(std::tan(std::fabs(meta.helix_angle_deg) * M_PI / 180.0)) {
+    out_.stream() << fmt::format(
+        "# traverse {} ({}{}): {} at tip speed {} mm/s, helix angle {} deg, tip height {:.4f} -> "
+        "{:.4f} mm\n# force_N: axial force resisting the blade; torque_mNm: torque resisting its "
+        "rotation; energy_gradient_mJ_per_mm = T/(R tan|alpha|) + F (R = {:.4f} mm); energy_mJ: "
+        "running FT4 integral from the start height; work_mJ: running integral of the power\n",
+        meta.index, meta.kind, meta.test_number ? fmt::format(" {}", meta.test_number) : "",
+        meta.down ? "down" : "up", meta.tip_speed * 1e3, meta.helix_angle_deg,
+        meta.start_height * 1e3, meta.stop_height * 1e3, tip_radius * 1e3);
+    out_.stream() << "height_mm,time_s,force_N,torque_mNm,energy_gradient_mJ_per_mm,power_mW,"
+                     "energy_mJ,work_mJ,contacts,kind,test\n";
+}
+
+void TraverseRecorder::begin(const MeshBodyState& blade) {
+    started_ = true;
+    e0_ = blade.ft4_energy;
+    w0_ = blade.work;
+    last_row_height_ = meta_.start_height;
+}
+
+void TraverseRecorder::sample(const MeshBodyState& blade, double time) {
+    time_ = time;
+    sum_f_ += blade.f_axial;
+    sum_t_ += blade.t_resist;
+    sum_p_ += blade.power;
+    ++count_;
+    const double h = blade.origin.z - floor_z_;
+    if (std::fabs(h - last_row_height_) >= row_spacing_ * (1 - 1e-9)) {
+        last_row_height_ = h;
+        row(blade);
+    }
+}
+
+void TraverseRecorder::row(const MeshBodyState& blade) {
+    if (count_ == 0) return;
+    const double f = sum_f_ / count_, t = sum_t_ / count_, p = sum_p_ / count_;
+    max_f_ = std::max(max_f_, f);
+    max_t_ = std::max(max_t_, t);
+    const double grad = t / (tip_radius_ * tan_alpha_) + f;  // N = mJ/mm
+    out_.stream() << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{},{}\n",
+                                 (blade.origin.z - floor_z_) * 1e3, time_, f, t * 1e3, grad, p * 1e3,
+                                 (blade.ft4_energy - e0_) * 1e3, (blade.work - w0_) * 1e3,
+                                 blade.contacts, meta_.kind, meta_.test_number);
+    sum_f_ = sum_t_ = sum_p_ = 0;
+    count_ = 0;
+}
+
+void TraverseRecorder::finish(const MeshBodyState& blade, TraverseResult& out) {
+    row(blade);
+    out_.commit();
+    out = meta_;
+    out.energy = blade.ft4_energy - e0_;
+    out.work = blade.work - w0_;
+    out.max_force = max_f_;
+    out.max_torque = max_t_;
+}
+
+}  // namespace rheo

@@ -1,0 +1,61 @@
+// traverse.h: one blade traverse of an FT4 program and what is recorded about it.
+//
+// During a traverse the blade moves on its helix between two tip heights. Every step adds to
+// the running integrals (src/dynamics/mesh_forces.cpp): the FT4 energy
+//   E = integral of (T/(R tan|alpha|) + F) dh      (T, F resisting, h the tip height)
+// and the work of the blade on the powder, integral of P dt with P = -(F.V + T.omega). For the
+// prescribed helix the two agree step by step; both are reported. Rows of traverse_NN.csv are
+// averages over `row_spacing` of blade travel.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "model/model.h"
+#include "state/state.h"
+
+namespace rheo {
+
+struct TraverseResult {
+    int index = 0;              // 1-based traverse number in the run (file traverse_NN.csv)
+    std::string kind;           // "test", "test-up", "conditioning-down", "conditioning-up", label
+    int test_number = 0;        // FT4 test number for kind "test"/"test-up"
+    bool down = true;
+    double tip_speed = 0;       // [m/s]
+    double helix_angle_deg = 0; // [deg]
+    double start_height = 0;    // [m] tip height above the floor where integration starts
+    double stop_height = 0;     // [m] ... and stops
+    double energy = 0;          // [J] FT4 formula
+    double work = 0;            // [J] integral of P dt
+    double duration = 0;        // [s]
+    double max_force = 0;       // [N] largest row-averaged resisting axial force
+    double max_torque = 0;      // [N m] largest row-averaged resisting torque
+    std::string file;           // CSV name
+};
+
+// Accumulates rows of one traverse and writes traverse_NN.csv.
+class TraverseRecorder {
+public:
+    TraverseRecorder(const std::string& path, const TraverseResult& meta, double tip_radius,
+                     double floor_z, double row_spacing);
+    // Before the first step (the integrals start from the blade's accumulators here).
+    void begin(const MeshBodyState& blade);
+    // After every step of the traverse.
+    void sample(const MeshBodyState& blade, double time);
+    // Writes the last row and commits the file; fills energy/work/max in `out`.
+    void finish(const MeshBodyState& blade, TraverseResult& out);
+
+private:
+    void row(const MeshBodyState& blade);
+    AtomicOutput out_;
+    TraverseResult meta_;
+    double tip_radius_, floor_z_, row_spacing_, tan_alpha_;
+    double e0_ = 0, w0_ = 0, last_row_height_ = 0, time_ = 0;
+    bool started_ = false;
+    double sum_f_ = 0, sum_t_ = 0, sum_p_ = 0;
+    long count_ = 0;
+    double max_f_ = 0, max_t_ = 0;
+};
+
+}  // namespace rheo

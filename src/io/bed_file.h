@@ -1,0 +1,20 @@
+// bed_file.h: a prepared bed as a particle file (the engine's CSV particle format, with every
+// value printed to 17 significant digits so it reads back bit-identical). `rheodem run
+// --from-bed FILE` and [[particles.files]] read it; another DEM code's bed can be given the same
+// way.
+#pragma once
+
+#include <string>
+
+#include "model/model.h"
+#include "state/state.h"
+
+namespace rheo {
+
+// Columns: id,x,y,z,radius,material,vx,vy,vz,wx,wy,wz (SI; material by name).
+void write_bed_file(const std::string& path, const Model& m, const State& s);
+
+// The particles of the state as a ParticleSet (same order).
+ParticleSet particles_of(const State& s);
+
+}  // namespace rheo

@@ -1,0 +1,88 @@
+// series_writer.h: series.csv, one row per output interval: instantaneous energies and contact
+// counts, wall loads and mesh-body loads averaged over the interval (docs/outputs.md lists the
+// columns). Written to a temporary name and renamed by commit().
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "model/model.h"
+#include "state/state.h"
+#include "measure/probes.h"
+#include <fmt/format.h>
+
+namespace rheo {
+
+
+class SeriesWriter {
+public:
+    SeriesWriter(const std::string& path, const Model& m)
+        : out_(path), walls_(m.walls.size()), bodies_(m.meshes.size()) {
+        auto& os = out_.stream();
+        os << "time_s,kinetic_energy_J,rotational_energy_J,pair_contacts,wall_contacts,"
+              "max_overlap_ratio,bed_top_m";
+        for (const Wall& w : m.walls)
+            os << fmt::format(",{0}_Fx_N,{0}_Fy_N,{0}_Fz_N", w.name);
+        for (const MeshBody& b : m.meshes)
+            os << fmt::format(",{0}_height_m,{0}_Fx_N,{0}_Fy_N,{0}_Fz_N,{0}_Tx_Nm,{0}_Ty_Nm,"
+                              "{0}_Tz_Nm,{0}_F_axial_N,{0}_T_resist_Nm,{0}_power_W,{0}_work_J,"
+                              "{0}_ft4_energy_J,{0}_contacts", b.name);
+        os << "\n";
+        sum_.assign(walls_, Vec3{});
+        body_sum_.assign(bodies_, BodySum{});
+    }
+    void accumulate(const State& s) {
+        wall_loads(s, tmp_);
+        for (std::size_t w = 0; w < walls_; ++w) sum_[w] += tmp_[w];
+        for (std::size_t b = 0; b < bodies_; ++b) {
+            const MeshBodyState& bs = s.bodies[b];
+            BodySum& a = body_sum_[b];
+            a.force += bs.force;
+            a.torque += bs.torque;
+            a.f_axial += bs.f_axial;
+            a.t_resist += bs.t_resist;
+            a.power += bs.power;
+        }
+        ++count_;
+    }
+    void row(const State& s) {
+        const EnergySample e = kinetic_energy(s);
+        auto& os = out_.stream();
+        os << fmt::format("{:.9g},{:.9g},{:.9g},{},{},{:.6g},{:.9g}", s.time, e.translational,
+                          e.rotational, pair_contacts(s), wall_contacts(s),
+                          s.diag.max_overlap_ratio, bed_top(s));
+        const double inv = count_ ? 1.0 / count_ : 0.0;
+        for (std::size_t w = 0; w < walls_; ++w)
+            os << fmt::format(",{:.9g},{:.9g},{:.9g}", sum_[w].x * inv, sum_[w].y * inv,
+                              sum_[w].z * inv);
+        for (std::size_t b = 0; b < bodies_; ++b) {
+            const MeshBodyState& bs = s.bodies[b];
+            const BodySum& a = body_sum_[b];
+            os << fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},"
+                              "{:.9g},{:.9g},{:.9g},{}", bs.origin.z, a.force.x * inv,
+                              a.force.y * inv, a.force.z * inv, a.torque.x * inv, a.torque.y * inv,
+                              a.torque.z * inv, a.f_axial * inv, a.t_resist * inv, a.power * inv,
+                              bs.work, bs.ft4_energy, bs.contacts);
+        }
+        os << "\n";
+        sum_.assign(walls_, Vec3{});
+        body_sum_.assign(bodies_, BodySum{});
+        count_ = 0;
+    }
+    void commit() { out_.commit(); }
+
+private:
+    struct BodySum {
+        Vec3 force, torque;
+        double f_axial = 0, t_resist = 0, power = 0;
+    };
+    AtomicOutput out_;
+    std::size_t walls_, bodies_;
+    std::vector<Vec3> sum_, tmp_;
+    std::vector<BodySum> body_sum_;
+    std::int64_t count_ = 0;
+};
+
+
+}  // namespace rheo
