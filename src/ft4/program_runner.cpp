@@ -204,7 +204,9 @@ private:
                 prepared_bed_height_ = std::max(prepared_bed_height_, ps.position[i].z + ps.radius[i] - floor_z_);
         phase_ = full_;
         set_blade_still(park_z_, 0.0);
+        const Profile kept = s_.profile;  // stage timings continue across the reload
         s_ = make_state(phase_, ps);
+        s_.profile = kept;
         s_.time = 0.0;
         beds_.push_back(name);
     }
