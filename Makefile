@@ -4,7 +4,7 @@
 PRESET ?= release
 BUILD := build/$(PRESET)
 JOBS ?= $(shell nproc)
-DEMO_CASE ?= cases/default.toml
+DEMO_CASE ?= cases/ft4-25mm-paper-baseline.toml
 DEMO_OUT ?= out/demo
 
 .PHONY: all deps build test demo bench asan clean

@@ -332,3 +332,35 @@ preset = "ft4-23.5mm"
     EXPECT_NE(ss.str().find("bad.stl"), std::string::npos) << ss.str();
     EXPECT_FALSE(fs::exists(d / "out"));
 }
+
+// The FT4 vessel as a mesh ([vessel] mesh = true): a settled bed rests on the mesh floor with its
+// weight (within 1 %) and stays inside the bore, as in the analytic vessel.
+TEST(MeshEngine, MeshVesselHoldsASettledBed) {
+    const std::string text = R"(
+[run]
+dt = 1e-5
+steps = 1
+[vessel]
+preset = "ft4-25mm"
+mesh = true
+[particles.random]
+region = "cylinder"
+radius_region = 0.0125
+z_min = 0.0
+z_max = 0.02
+count = 200
+diameter = 0.002
+)";
+    Simulation sim = make_simulation_from_toml(text);
+    ASSERT_EQ(sim.model().meshes.size(), 1u);
+    EXPECT_TRUE(sim.model().walls.empty());
+    ASSERT_TRUE(sim.advance(30000)) << sim.state.diag.failure;  // 0.3 s
+    const State& s = sim.state;
+    double weight = 0;
+    for (int i = 0; i < s.n; ++i) {
+        weight += s.mass[i] * 9.81;
+        EXPECT_LE(std::hypot(s.x[i], s.y[i]), 0.0125 - 0.9 * s.radius[i]) << i;
+        EXPECT_GE(s.z[i], 0.9 * s.radius[i]) << i;
+    }
+    EXPECT_NEAR(-s.bodies[0].force.z, weight, 0.01 * weight);
+}

@@ -76,7 +76,10 @@ struct MeshConfig {
     std::string preset = "none";   // "ft4-48mm", "ft4-23.5mm", "ft4-vessel-25mm", ... or "none"
     std::string stl;               // STL file (relative to the case file) when preset = "none"
     double scale = 1.0;            // STL length unit [m] (1e-3 for mm)
-    double blade_diameter = 0;     // [m] blade presets: override the tip diameter (scales all)
+    double blade_diameter = 0;     // [m] blade presets: override the tip diameter (scales all);
+                                   // vessel preset: the bore
+    double vessel_height = 0;      // [m] vessel preset: wall height
+    double vessel_floor_z = 0;     // [m] vessel preset: floor height
     int blade_count = 2;           // blade presets: number of arms
     std::string material = "blade";
     Vec3 position;                 // [m] world position of the mesh origin at t = 0
@@ -192,6 +195,7 @@ struct ProgramStepConfig {
     double stop_height = -1;        // [m] < 0: program.stop_height (down) / automatic (up)
     double duration = 0;            // [s] pause
     int test_number = 0;            // FT4 test number (1..11) for test steps, 0 otherwise
+    bool return_up = true;          // test steps: the blade returns upward (measured, "test-up")
 };
 
 struct ProgramConfig {

@@ -179,6 +179,7 @@ void read_vessel(const Section& root, Config& c) {
     height = s.number("height", height, Range::non_negative(), "wall height in m");
     const std::string material = s.string("material", "vessel");
     const double floor_z = s.number("floor_z", 0.0, Range::any(), "floor height in m");
+    const bool as_mesh = s.boolean("mesh", false);
     if (preset == "none") return;
     c.vessel_diameter = diameter;
     c.vessel_floor_z = floor_z;
@@ -198,6 +199,18 @@ void read_vessel(const Section& root, Config& c) {
     side.radius = 0.5 * diameter;
     side.z_min = floor_z;
     side.z_max = floor_z + height;
+    if (as_mesh) {
+        // The same vessel as a static triangle mesh body named "vessel" (docs/config.md).
+        MeshConfig mc;
+        mc.name = "vessel";
+        mc.preset = "vessel";
+        mc.blade_diameter = diameter;
+        mc.vessel_height = height;
+        mc.vessel_floor_z = floor_z;
+        mc.material = material;
+        c.meshes.push_back(mc);
+        return;
+    }
     walls.push_back(floor);
     walls.push_back(side);
 }
@@ -402,9 +415,13 @@ void read_fill(const Section& root, Config& c) {
     rf.radius = r;
     rf.max_attempts = 10000;
     // The analytic vessel is as tall as the insertion region needs (nothing can leave it).
-    if (!c.vessel_height_given)
+    if (!c.vessel_height_given) {
         for (auto& w : c.walls)
             if (w.name == "vessel_wall") w.z_max = std::max(w.z_max, rf.z_max + 0.03);
+        for (auto& mc : c.meshes)
+            if (mc.preset == "vessel")
+                mc.vessel_height = std::max(mc.vessel_height, rf.z_max + 0.03 - mc.vessel_floor_z);
+    }
 }
 
 ProgramStepKind step_kind(const Section& s) {
@@ -458,6 +475,7 @@ void read_program(const Section& root, Config& c, bool with_fill) {
         ps.stop_height = st.number("stop_height", -1.0, Range::any(), "m; < 0 = automatic");
         ps.duration = st.number("duration", 0.0, Range::non_negative(), "s");
         ps.test_number = static_cast<int>(st.integer("test_number", 0, Range::closed(0, 1000)));
+        ps.return_up = st.boolean("return_up", true);
         p.steps.push_back(ps);
     }
     if (!p.steps.empty() && p.preset != "custom")

@@ -61,7 +61,10 @@ void expand_program(ProgramConfig& p, bool with_fill) {
         out.push_back(step(ProgramStepKind::settle, "settle"));
     }
     if (p.preset == "paper") {
-        out.push_back(test(p, 1, p.test_tip_speed));
+        // The paper measures the downward traverse only (its section 2.5).
+        ProgramStepConfig t = test(p, 1, p.test_tip_speed);
+        t.return_up = false;
+        out.push_back(t);
         return;
     }
     conditioning(p, out);

@@ -303,6 +303,7 @@ private:
             traverse("conditioning-up", 0, false, st.tip_speed, std::fabs(st.helix_angle_deg), h, top);
         } else {
             traverse("test", st.test_number, true, st.tip_speed, st.helix_angle_deg, top, bottom);
+            if (!st.return_up) return;
             const double h = blade_height();
             traverse("test-up", st.test_number, false, st.tip_speed, cfg_.program.up_helix_angle_deg, h, top);
         }

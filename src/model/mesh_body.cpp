@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "mesh/blade.h"
 #include "mesh/stl.h"
+#include "mesh/vessel.h"
 
 namespace rheo {
 
@@ -86,6 +87,8 @@ MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& 
             throw InputError(fmt::format("{}: meshes '{}': {}", case_name, mc.name, e.what()));
         }
         b.mesh = generate_blade(p);
+    } else if (mc.preset == "vessel") {
+        b.mesh = generate_vessel_mesh(mc.blade_diameter, mc.vessel_height, mc.vessel_floor_z);
     } else {
         std::filesystem::path path(mc.stl);
         if (path.is_relative() && !case_dir.empty() && !std::filesystem::exists(path))

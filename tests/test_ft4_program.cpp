@@ -1,0 +1,275 @@
+// test_ft4_program.cpp: the FT4 test programs end to end on a small bed (300 spheres of 2 mm in
+// the 25 mm vessel), through the command line as a user runs them, plus the program presets and
+// the index formulas.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "config/load_config.h"
+#include "config/program_presets.h"
+#include "ft4/indices.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using namespace rheo;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+const fs::path& root() {
+    static const fs::path d = [] {
+        fs::path p = fs::temp_directory_path() / ("rheodem_ft4_" + std::to_string(::getpid()));
+        fs::remove_all(p);
+        fs::create_directories(p);
+        return p;
+    }();
+    return d;
+}
+
+// The small-bed case; `program` is appended (a [program] table).
+std::string small_case(const std::string& program) {
+    return R"(
+[run]
+dt = 1e-5
+threads = 1
+[contact]
+cohesion = "sjkr"
+rolling = "epsd2"
+[vessel]
+preset = "ft4-25mm"
+[particles.fill]
+count = 300
+diameter = 0.002
+)" + program;
+}
+
+// One downward traverse from the bed top + 1 mm to 3 mm at the given helix angle.
+std::string one_traverse(double angle) {
+    return "[program]\npreset = \"custom\"\nstop_height = 0.003\nstart_clearance = 0.001\n"
+           "[[program.step]]\nkind = \"traverse\"\nlabel = \"test\"\ntest_number = 1\n"
+           "direction = \"down\"\nhelix_angle_deg = " + std::to_string(angle) + "\n";
+}
+
+int run(const std::string& name, const std::string& text, const std::string& extra, std::string* log = nullptr) {
+    const fs::path c = root() / (name + ".toml");
+    std::ofstream(c) << text;
+    const fs::path out = root() / name;
+    const std::string cmd = std::string(RHEODEM_EXE) + " run " + c.string() + " -o " + out.string() +
+                            " " + extra + " > " + (root() / (name + ".log")).string() + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (log) *log = slurp(root() / (name + ".log"));
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+json summary(const std::string& name) { return json::parse(slurp(root() / name / "summary.json")); }
+
+// The straight-through paper run: fill, settle, test down at -5 deg and back up. Prepared once.
+const json& paper() {
+    static const json s = [] {
+        std::string log;
+        const int rc = run("paper", small_case("[program]\npreset = \"paper\"\nstop_height = 0.003\n"
+                                               "start_clearance = 0.001\n"), "", &log);
+        EXPECT_EQ(rc, 0) << log;
+        return summary("paper");
+    }();
+    return s;
+}
+
+std::string bed() { return "--from-bed " + (root() / "paper" / "bed_settled.csv").string(); }
+
+}  // namespace
+
+TEST(Ft4Program, PaperRunWritesTheFt4Outputs) {
+    const json& s = paper();
+    for (const char* k : {"flow_energy_mJ", "particles", "bed_mass_g", "bed_height_mm", "particles_lost",
+                          "traverses", "wall_time_s", "particle_steps_per_s", "settle", "beds"})
+        EXPECT_TRUE(s.contains(k)) << k;
+    EXPECT_EQ(s["particles"], 300);
+    EXPECT_EQ(s["particles_lost"], 0);
+    EXPECT_TRUE(s["settle"]["reached"].get<bool>());
+    ASSERT_EQ(s["traverses"].size(), 1u);  // the paper measures the downward traverse only
+    const json& t = s["traverses"][0];
+    EXPECT_EQ(t["kind"], "test");
+    EXPECT_EQ(t["direction"], "down");
+    EXPECT_DOUBLE_EQ(t["helix_angle_deg"].get<double>(), -5.0);
+    EXPECT_DOUBLE_EQ(t["tip_speed_mm_per_s"].get<double>(), 100.0);
+    EXPECT_NEAR(t["stop_height_mm"].get<double>(), 3.0, 0.01);
+    EXPECT_NEAR(t["start_height_mm"].get<double>(), s["bed_height_mm"].get<double>() + 1.0, 1e-9);
+    EXPECT_GT(t["energy_mJ"].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(s["flow_energy_mJ"].get<double>(), t["energy_mJ"].get<double>());
+    // 300 spheres of 2 mm at 2500 kg/m^3.
+    EXPECT_NEAR(s["bed_mass_g"].get<double>(), 300 * 2500 * 4.0 / 3 * M_PI * 1e-9 * 1e3, 1e-9);
+    // The traverse CSV has rows from the start height down to the stop height.
+    const std::string csv = slurp(root() / "paper" / "traverse_01.csv");
+    EXPECT_NE(csv.find("height_mm,time_s,force_N,torque_mNm,energy_gradient_mJ_per_mm"), std::string::npos);
+    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 20);
+}
+
+// The FT4 formula and the power integral agree within 0.5 % (they are the same integral for a
+// prescribed helix; measured agreement is to round-off).
+TEST(Ft4Program, TwoEnergyComputationsAgree) {
+    for (const json& t : paper()["traverses"]) {
+        const double e = t["energy_mJ"].get<double>(), w = t["work_mJ"].get<double>();
+        EXPECT_NEAR(e, w, 0.005 * std::fabs(w)) << t["kind"];
+    }
+}
+
+// Starting from the saved bed gives bit-identical results to running straight through.
+TEST(Ft4Program, FromSavedBedIsBitIdentical) {
+    paper();
+    std::string log;
+    ASSERT_EQ(run("paper_from_bed", small_case("[program]\npreset = \"paper\"\nstop_height = 0.003\n"
+                                               "start_clearance = 0.001\n"), bed(), &log), 0) << log;
+    EXPECT_EQ(slurp(root() / "paper" / "traverse_01.csv"), slurp(root() / "paper_from_bed" / "traverse_01.csv"));
+    const json b = summary("paper_from_bed");
+    EXPECT_EQ(paper()["traverses"], b["traverses"]);
+}
+
+// A downward traverse at -5 deg (compacting) takes more energy than at +5 deg (slicing).
+TEST(Ft4Program, CompactingHelixTakesMoreEnergyThanSlicing) {
+    paper();
+    ASSERT_EQ(run("minus5", small_case(one_traverse(-5)), bed()), 0);
+    ASSERT_EQ(run("plus5", small_case(one_traverse(5)), bed()), 0);
+    const double em = summary("minus5")["flow_energy_mJ"].get<double>();
+    const double ep = summary("plus5")["flow_energy_mJ"].get<double>();
+    std::printf("flow energy: -5 deg %.4f mJ, +5 deg %.4f mJ\n", em, ep);
+    EXPECT_GT(em, 1.2 * ep);
+}
+
+// Friction mu_s = 0.5 takes clearly more energy than mu_s = 0.05 (same bed, same seed).
+TEST(Ft4Program, HigherFrictionTakesMoreEnergy) {
+    paper();
+    ASSERT_EQ(run("mu005", small_case(one_traverse(-5)), bed()), 0);
+    ASSERT_EQ(run("mu05", small_case(one_traverse(-5)), bed() + " --set pairs.particle-particle.friction=0.5"), 0);
+    const double lo = summary("mu005")["flow_energy_mJ"].get<double>();
+    const double hi = summary("mu05")["flow_energy_mJ"].get<double>();
+    std::printf("flow energy: mu_s 0.05 %.4f mJ, mu_s 0.5 %.4f mJ\n", lo, hi);
+    EXPECT_GT(hi, 1.5 * lo);
+}
+
+// Split removes exactly the particles whose centre is above the split height; CBD = m / V.
+TEST(Ft4Program, SplitRemovesParticlesAboveTheSplitHeightAndGivesCbd) {
+    paper();
+    const double h = 0.004;
+    const std::string prog = "[program]\npreset = \"custom\"\nsplit_height = 0.004\nstop_height = 0.003\n"
+                             "start_clearance = 0.001\n[[program.step]]\nkind = \"split\"\n"
+                             "[[program.step]]\nkind = \"traverse\"\ndirection = \"down\"\n";
+    std::string log;
+    ASSERT_EQ(run("split", small_case(prog), bed(), &log), 0) << log;
+    // Count the bed file's particles above the split plane.
+    std::istringstream in(slurp(root() / "paper" / "bed_settled.csv"));
+    std::string line;
+    int above = 0, total = 0;
+    double kept_volume = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'i') continue;
+        std::stringstream ls(line);
+        std::string f[12];
+        for (auto& x : f) std::getline(ls, x, ',');
+        ++total;
+        const double z = std::stod(f[3]), r = std::stod(f[4]);
+        if (z > h) ++above;
+        else kept_volume += 4.0 / 3.0 * M_PI * r * r * r;
+    }
+    const json s = summary("split");
+    EXPECT_EQ(total, 300);
+    EXPECT_EQ(s["split"]["removed"].get<int>(), above);
+    EXPECT_EQ(s["particles"].get<int>(), 300 - above);
+    const double mass_g = kept_volume * 2500 * 1e3;
+    const double vol_ml = M_PI * 0.0125 * 0.0125 * h * 1e6;
+    EXPECT_NEAR(s["split"]["mass_g"].get<double>(), mass_g, 1e-9 * mass_g);
+    EXPECT_NEAR(s["cbd_g_per_mL"].get<double>(), mass_g / vol_ml, 1e-9 * mass_g / vol_ml);
+    std::printf("split at 4 mm: removed %d of 300, CBD %.4f g/mL\n", above, s["cbd_g_per_mL"].get<double>());
+    EXPECT_TRUE(fs::exists(root() / "split" / "bed_split.csv"));
+}
+
+TEST(Ft4Program, StabilityVariableFlowRatePreset) {
+    ProgramConfig p;
+    p.preset = "stability-variable-flow-rate";
+    expand_program(p, true);
+    int tests = 0, conditioning = 0, splits = 0;
+    std::vector<double> speeds;
+    for (const auto& s : p.steps) {
+        if (s.kind == ProgramStepKind::test) {
+            ++tests;
+            EXPECT_EQ(s.test_number, tests);
+            EXPECT_DOUBLE_EQ(s.helix_angle_deg, -5.0);
+            speeds.push_back(s.tip_speed);
+        }
+        if (s.kind == ProgramStepKind::condition) {
+            ++conditioning;
+            EXPECT_DOUBLE_EQ(s.helix_angle_deg, 5.0);
+            EXPECT_DOUBLE_EQ(s.tip_speed, 0.06);
+        }
+        if (s.kind == ProgramStepKind::split) {
+            ++splits;
+            EXPECT_EQ(tests, 0);  // the split comes after the first conditioning, before any test
+            EXPECT_EQ(conditioning, 1);
+        }
+    }
+    EXPECT_EQ(tests, 11);
+    EXPECT_EQ(conditioning, 12);
+    EXPECT_EQ(splits, 1);
+    const std::vector<double> expect{0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.07, 0.04, 0.01};
+    EXPECT_EQ(speeds, expect);
+    EXPECT_EQ(p.steps.front().kind, ProgramStepKind::fill);
+    ProgramConfig paper_p;
+    paper_p.preset = "paper";
+    expand_program(paper_p, false);  // from a saved bed: no fill/settle
+    ASSERT_EQ(paper_p.steps.size(), 1u);
+    EXPECT_EQ(paper_p.steps[0].kind, ProgramStepKind::test);
+}
+
+TEST(Ft4Program, IndexFormulas) {
+    std::vector<TraverseResult> t;
+    for (int n = 1; n <= 11; ++n) {
+        TraverseResult down;
+        down.kind = "test";
+        down.test_number = n;
+        down.energy = 1e-3 * (100 + n);  // J
+        t.push_back(down);
+        TraverseResult up = down;
+        up.kind = "test-up";
+        up.down = false;
+        up.energy = 1e-3 * (10 + n);
+        t.push_back(up);
+    }
+    const Ft4Indices idx = compute_indices(t, 0.030, 25e-6, true);
+    EXPECT_DOUBLE_EQ(*idx.bfe_mJ, 107.0);
+    EXPECT_DOUBLE_EQ(*idx.si, 107.0 / 101.0);
+    EXPECT_DOUBLE_EQ(*idx.fri, 111.0 / 108.0);
+    EXPECT_DOUBLE_EQ(*idx.flow_energy_mJ, 111.0);
+    EXPECT_DOUBLE_EQ(*idx.cbd_g_per_mL, 30.0 / 25.0);
+    EXPECT_DOUBLE_EQ(*idx.se_mJ_per_g, 0.5 * (21.0 + 20.0) / 30.0);
+    const Ft4Indices none = compute_indices({}, 0, 0, false);
+    EXPECT_FALSE(none.bfe_mJ || none.si || none.fri || none.cbd_g_per_mL || none.se_mJ_per_g);
+}
+
+TEST(Ft4Program, BadProgramInput) {
+    auto msg = [](const std::string& text) {
+        try {
+            load_config_string(text, "case.toml");
+        } catch (const std::exception& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(msg(small_case("[program]\npreset = \"bfe\"\n")).find("program.preset"), std::string::npos);
+    EXPECT_NE(msg(small_case("[program]\npreset = \"paper\"\ntest_helix_angle_deg = 0.0\n")).find("must not be 0"),
+              std::string::npos);
+    EXPECT_NE(msg("[program]\npreset = \"paper\"\n").find("needs a [vessel]"), std::string::npos);
+    EXPECT_NE(msg(small_case("[program]\npreset = \"paper\"\n[[program.step]]\nkind = \"test\"\n"))
+                  .find("custom"), std::string::npos);
+}
