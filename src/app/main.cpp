@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 4096));
     cmd_run->add_flag("-q,--quiet", run.quiet, "No progress or summary lines");
     cmd_run->add_option("--from-bed", run.from_bed,
-                        "Start from a saved bed (bed_settled.csv, bed_split.csv of an earlier run)");
+                        "Start from a saved bed (bed_settled.csv of an earlier run: the program's fill and "
+                        "settle steps are skipped)");
 
     std::string validate_path;
     std::vector<std::string> validate_overrides;
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
     cmd_validate->add_option("case", validate_path, "Case file (TOML)")->required();
     cmd_validate->add_option("--set", validate_overrides, "Override a case key (repeatable)")
         ->take_all();
+    std::string validate_bed;
+    cmd_validate->add_option("--from-bed", validate_bed, "Check with this bed instead of the fill");
 
     double blade_diameter_mm = 48.0;
     int blade_count = 2;
@@ -64,7 +67,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, on_signal);
     try {
         if (*cmd_run) return rheo::run_case(run);
-        if (*cmd_validate) return rheo::validate_case(validate_path, validate_overrides);
+        if (*cmd_validate) return rheo::validate_case(validate_path, validate_overrides, validate_bed);
         if (*cmd_blade) {
             rheo::BladeParams p = rheo::scale_blade(rheo::ft4_blade_48mm(), blade_diameter_mm / 48.0);
             p.blades = blade_count;

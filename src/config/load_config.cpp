@@ -399,6 +399,9 @@ void read_fill(const Section& root, Config& c) {
     double density = 0;
     for (const auto& m : c.materials)
         if (m.name == c.particles.material) density = m.density;
+    if (!(density > 0))
+        s.fail("diameter", fmt::format("particles.material = \"{}\" is not a defined material",
+                                       c.particles.material));
     if (f.mass > 0) f.count = static_cast<int>(std::llround(f.mass / (density * vp)));
     if (f.bed_height > 0)
         f.count = static_cast<int>(std::llround(f.packing_fraction * M_PI * rv * rv * f.bed_height / vp));
@@ -496,6 +499,7 @@ void read_blade(const Section& root, Config& c) {
     mc.preset = preset == "stl" ? "none" : preset;
     mc.stl = s.string("stl", "");
     if (preset == "stl" && mc.stl.empty()) s.fail("stl", "preset = \"stl\" needs stl = \"FILE.stl\"");
+    if (preset != "stl" && !mc.stl.empty()) s.fail("stl", "an STL file needs preset = \"stl\"");
     mc.scale = s.number("scale", 1e-3, Range::positive(), "STL length unit in m (default mm)");
     mc.blade_diameter = s.number("diameter", 0.0, Range::non_negative(), "tip diameter in m; 0 = preset");
     mc.blade_count = static_cast<int>(s.integer("blades", 2, Range::closed(1, 12)));
@@ -555,6 +559,10 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
     read_checks(root.section("checks"), c.checks);
     reader.check_unknown();
     out.resolved = reader.resolved();
+    // Values derived from other keys, echoed so that the manifest shows what was used.
+    for (const auto& w : c.walls)
+        if (w.name == "vessel_wall") out.resolved["vessel"]["height"] = w.z_max - w.z_min;
+    if (c.fill.enabled) out.resolved["particles"]["fill"]["resolved_count"] = c.fill.count;
     return out;
 }
 

@@ -81,6 +81,9 @@ public:
             }
             status_ = "complete";
         } catch (const Stop&) {
+        } catch (const InputError&) {
+            series_.commit();  // what ran so far stays readable; the caller reports the error
+            throw;
         }
         series_.commit();
         out["status"] = status_;
@@ -144,6 +147,7 @@ private:
     void advance(const Model& m) {
         step(m, s_);
         ++steps_done_;
+        particle_steps_ += s_.n;
         if (s_.diag.failed) {
             status_ = "failed";
             failure_ = s_.diag.failure;
@@ -205,6 +209,8 @@ private:
         phase_ = full_;
         set_blade_still(park_z_, 0.0);
         const Profile kept = s_.profile;  // stage timings continue across the reload
+        time_base_ += s_.time;
+        series_.set_time_offset(time_base_);
         s_ = make_state(phase_, ps);
         s_.profile = kept;
         s_.time = 0.0;
@@ -372,6 +378,7 @@ private:
     double split_mass_ = 0, split_volume_ = 0;
     int split_removed_ = 0, particles_lost_ = 0;
     double prepared_bed_height_ = -1;
+    double time_base_ = 0;
 
 public:
     void set_row_every(std::int64_t n) { row_every_ = std::max<std::int64_t>(1, n); }
@@ -418,7 +425,7 @@ void ProgramRunner::write_summary_entries(json& out) {
     out["wall_time_s"] = wall;
     out["steps"] = steps_done_;
     out["dt_s"] = full_.dt;
-    out["particle_steps_per_s"] = wall > 0 ? static_cast<double>(s_.n) * steps_done_ / wall : 0.0;
+    out["particle_steps_per_s"] = wall > 0 ? static_cast<double>(particle_steps_) / wall : 0.0;
     const Profile& p = s_.profile;
     out["profile_s"] = {{"neighbor", p.neighbor}, {"pair_forces", p.pair_forces},
                         {"wall_forces", p.wall_forces}, {"mesh_forces", p.mesh_forces},

@@ -64,8 +64,8 @@ void TraverseRecorder::finish(const MeshBodyState& blade, TraverseResult& out) {
     out = meta_;
     out.energy = blade.ft4_energy - e0_;
     out.work = blade.work - w0_;
-    out.max_force = max_f_;
-    out.max_torque = max_t_;
+    out.max_force = std::isfinite(max_f_) ? max_f_ : 0.0;
+    out.max_torque = std::isfinite(max_t_) ? max_t_ : 0.0;
 }
 
 }  // namespace rheo

@@ -8,6 +8,7 @@
 // averages over `row_spacing` of blade travel.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ private:
     bool started_ = false;
     double sum_f_ = 0, sum_t_ = 0, sum_p_ = 0;
     long count_ = 0;
-    double max_f_ = 0, max_t_ = 0;
+    double max_f_ = -INFINITY, max_t_ = -INFINITY;
 };
 
 }  // namespace rheo

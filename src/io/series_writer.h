@@ -49,7 +49,7 @@ public:
     void row(const State& s) {
         const EnergySample e = kinetic_energy(s);
         auto& os = out_.stream();
-        os << fmt::format("{:.9g},{:.9g},{:.9g},{},{},{:.6g},{:.9g}", s.time, e.translational,
+        os << fmt::format("{:.9g},{:.9g},{:.9g},{},{},{:.6g},{:.9g}", s.time + time_offset_, e.translational,
                           e.rotational, pair_contacts(s), wall_contacts(s),
                           s.diag.max_overlap_ratio, bed_top(s));
         const double inv = count_ ? 1.0 / count_ : 0.0;
@@ -71,6 +71,9 @@ public:
         count_ = 0;
     }
     void commit() { out_.commit(); }
+    // Added to the state's time in the time_s column (a program restarts the state's clock at
+    // every bed reload; the series stays continuous).
+    void set_time_offset(double t) { time_offset_ = t; }
 
 private:
     struct BodySum {
@@ -82,6 +85,7 @@ private:
     std::vector<Vec3> sum_, tmp_;
     std::vector<BodySum> body_sum_;
     std::int64_t count_ = 0;
+    double time_offset_ = 0;
 };
 
 

@@ -103,6 +103,7 @@ int run_program_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json
     }
     write_file_atomic((dir / "summary.json").string(), result.dump(2) + "\n");
     manifest["wall_time_s"] = result["wall_time_s"];
+    manifest["steps"] = result["steps"];
     write_manifest(dir, manifest);
     if (!opt.quiet) {
         std::cout << fmt::format("done: FT4 program '{}', {} particles, bed {:.2f} mm, {:.1f} s wall\n",
