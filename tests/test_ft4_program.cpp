@@ -137,11 +137,21 @@ TEST(Ft4Program, FromSavedBedIsBitIdentical) {
     EXPECT_EQ(paper()["traverses"], b["traverses"]);
 }
 
-// A downward traverse at -5 deg (compacting) takes more energy than at +5 deg (slicing).
+// A downward traverse at -5 deg (compacting) takes more energy than at +5 deg (slicing). The bed
+// must be clearly deeper than the blade is tall (4.75 mm): in a bed of 3 particle layers the
+// order reverses (measured: 0.125 mJ at -5 deg, 0.232 mJ at +5 deg for 300 spheres, 6.6 mm),
+// so this test prepares a 600-sphere bed (about 10 mm).
 TEST(Ft4Program, CompactingHelixTakesMoreEnergyThanSlicing) {
-    paper();
-    ASSERT_EQ(run("minus5", small_case(one_traverse(-5)), bed()), 0);
-    ASSERT_EQ(run("plus5", small_case(one_traverse(5)), bed()), 0);
+    std::string log;
+    std::string text = small_case("[program]\npreset = \"custom\"\n[[program.step]]\nkind = \"settle\"\n");
+    text.replace(text.find("count = 300"), 11, "count = 600");
+    ASSERT_EQ(run("bed600", text, "", &log), 0) << log;
+    const std::string bed600 = "--from-bed " + (root() / "bed600" / "bed_settled.csv").string();
+    std::string m5 = small_case(one_traverse(-5)), p5 = small_case(one_traverse(5));
+    m5.replace(m5.find("count = 300"), 11, "count = 600");
+    p5.replace(p5.find("count = 300"), 11, "count = 600");
+    ASSERT_EQ(run("minus5", m5, bed600), 0);
+    ASSERT_EQ(run("plus5", p5, bed600), 0);
     const double em = summary("minus5")["flow_energy_mJ"].get<double>();
     const double ep = summary("plus5")["flow_energy_mJ"].get<double>();
     std::printf("flow energy: -5 deg %.4f mJ, +5 deg %.4f mJ\n", em, ep);
