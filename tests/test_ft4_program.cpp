@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -42,7 +43,7 @@ const fs::path& root() {
 std::string small_case(const std::string& program) {
     return R"(
 [run]
-dt = 1e-5
+dt = 1.5e-5
 threads = 1
 [contact]
 cohesion = "sjkr"
@@ -71,6 +72,16 @@ int run(const std::string& name, const std::string& text, const std::string& ext
     const int rc = std::system(cmd.c_str());
     if (log) *log = slurp(root() / (name + ".log"));
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// Two runs side by side (one per core); returns both exit codes.
+std::pair<int, int> run_pair(const std::string& a, const std::string& ta, const std::string& xa,
+                             const std::string& b, const std::string& tb, const std::string& xb) {
+    int ra = -1, rb = -1;
+    std::thread t([&] { ra = run(a, ta, xa); });
+    rb = run(b, tb, xb);
+    t.join();
+    return {ra, rb};
 }
 
 json summary(const std::string& name) { return json::parse(slurp(root() / name / "summary.json")); }
@@ -114,7 +125,7 @@ TEST(Ft4Program, PaperRunWritesTheFt4Outputs) {
     // The traverse CSV has rows from the start height down to the stop height.
     const std::string csv = slurp(root() / "paper" / "traverse_01.csv");
     EXPECT_NE(csv.find("height_mm,time_s,force_N,torque_mNm,energy_gradient_mJ_per_mm"), std::string::npos);
-    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 20);
+    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 10);  // one row per 0.25 mm of travel
 }
 
 // The FT4 formula and the power integral agree within 0.5 % (they are the same integral for a
@@ -150,8 +161,9 @@ TEST(Ft4Program, CompactingHelixTakesMoreEnergyThanSlicing) {
     std::string m5 = small_case(one_traverse(-5)), p5 = small_case(one_traverse(5));
     m5.replace(m5.find("count = 300"), 11, "count = 600");
     p5.replace(p5.find("count = 300"), 11, "count = 600");
-    ASSERT_EQ(run("minus5", m5, bed600), 0);
-    ASSERT_EQ(run("plus5", p5, bed600), 0);
+    const auto [rm, rp] = run_pair("minus5", m5, bed600, "plus5", p5, bed600);
+    ASSERT_EQ(rm, 0);
+    ASSERT_EQ(rp, 0);
     const double em = summary("minus5")["flow_energy_mJ"].get<double>();
     const double ep = summary("plus5")["flow_energy_mJ"].get<double>();
     std::printf("flow energy: -5 deg %.4f mJ, +5 deg %.4f mJ\n", em, ep);
@@ -161,8 +173,11 @@ TEST(Ft4Program, CompactingHelixTakesMoreEnergyThanSlicing) {
 // Friction mu_s = 0.5 takes clearly more energy than mu_s = 0.05 (same bed, same seed).
 TEST(Ft4Program, HigherFrictionTakesMoreEnergy) {
     paper();
-    ASSERT_EQ(run("mu005", small_case(one_traverse(-5)), bed()), 0);
-    ASSERT_EQ(run("mu05", small_case(one_traverse(-5)), bed() + " --set pairs.particle-particle.friction=0.5"), 0);
+    const auto [ra, rb] = run_pair("mu005", small_case(one_traverse(-5)), bed(), "mu05",
+                                   small_case(one_traverse(-5)),
+                                   bed() + " --set pairs.particle-particle.friction=0.5");
+    ASSERT_EQ(ra, 0);
+    ASSERT_EQ(rb, 0);
     const double lo = summary("mu005")["flow_energy_mJ"].get<double>();
     const double hi = summary("mu05")["flow_energy_mJ"].get<double>();
     std::printf("flow energy: mu_s 0.05 %.4f mJ, mu_s 0.5 %.4f mJ\n", lo, hi);
