@@ -52,7 +52,7 @@ struct BladeParams {
     double root_radius = 1.0e-3;    // plates start here, inside the hub [m]
     double hub_offset = 0.0;        // hub centre height above the plates' centre line [m]
     int radial_segments = 80;       // target segments along an arm (table radii are added)
-    int chord_segments = 16;        // segments across the chord on each large face
+    int chord_segments = 8;         // segments across the chord on each large face
     int circumferential_segments = 48;  // sides of the hub and shaft polygons
 };
 
