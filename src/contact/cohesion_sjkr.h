@@ -24,21 +24,11 @@
 
 #include <numbers>
 
-#include "contact/contact_types.h"
-#include "contact/hertz.h"
+#include "contact/cohesion_area.h"
 
 namespace rheo {
 
-struct CohesionSjkr {
-    static constexpr int kHistorySlots = 0;
-    static constexpr bool kLongRange = false;
-
-    static double interaction_range(const PairParams&, double) noexcept { return 0.0; }
-
-    static bool in_contact(const PairParams&, const ContactGeometry& g, const double*) noexcept {
-        return g.overlap > 0.0;
-    }
-
+struct CohesionSjkr : CohesionByArea<CohesionSjkr> {
     // [m^2] intersection disc area for the geometry g; 0 when not overlapping.
     static double contact_area(const ContactGeometry& g) noexcept {
         const double d = g.overlap;
@@ -51,11 +41,6 @@ struct CohesionSjkr {
         return area > 0.0 ? area : 0.0;
     }
 
-    static void normal(const PairParams& p, const ContactGeometry& g, double v_n, double*,
-                       NormalState& ns) noexcept {
-        HertzNormal::evaluate(p, g, v_n, ns);
-        ns.f_cohesion = -p.cohesion_energy_density * contact_area(g);
-    }
 };
 
 }  // namespace rheo

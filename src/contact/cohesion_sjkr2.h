@@ -14,21 +14,11 @@
 
 #include <numbers>
 
-#include "contact/contact_types.h"
-#include "contact/hertz.h"
+#include "contact/cohesion_area.h"
 
 namespace rheo {
 
-struct CohesionSjkr2 {
-    static constexpr int kHistorySlots = 0;
-    static constexpr bool kLongRange = false;
-
-    static double interaction_range(const PairParams&, double) noexcept { return 0.0; }
-
-    static bool in_contact(const PairParams&, const ContactGeometry& g, const double*) noexcept {
-        return g.overlap > 0.0;
-    }
-
+struct CohesionSjkr2 : CohesionByArea<CohesionSjkr2> {
     // [m^2] the sjkr2 area for the geometry g; 0 when not overlapping.
     static double contact_area(const ContactGeometry& g) noexcept {
         const double d = g.overlap;
@@ -37,11 +27,6 @@ struct CohesionSjkr2 {
         return g.wall ? two_pi * g.r_i * d : two_pi * d * (2.0 * g.r_eff);
     }
 
-    static void normal(const PairParams& p, const ContactGeometry& g, double v_n, double*,
-                       NormalState& ns) noexcept {
-        HertzNormal::evaluate(p, g, v_n, ns);
-        ns.f_cohesion = -p.cohesion_energy_density * contact_area(g);
-    }
 };
 
 }  // namespace rheo
