@@ -9,23 +9,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/files.h"
+
 namespace fs = std::filesystem;
+
+using rheo::test::slurp;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("rheodem_cli_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path temp_dir(const std::string& name) { return rheo::test::temp_dir("cli_" + name); }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 // Runs the CLI; returns its exit code, stderr+stdout into `out`.
 int run_cli(const std::string& args, std::string* out = nullptr) {

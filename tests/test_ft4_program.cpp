@@ -15,19 +15,15 @@
 #include "config/load_config.h"
 #include "config/program_presets.h"
 #include "ft4/indices.h"
+#include "support/files.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 using namespace rheo;
 
-namespace {
+using rheo::test::slurp;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+namespace {
 
 const fs::path& root() {
     static const fs::path d = [] {

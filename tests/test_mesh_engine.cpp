@@ -13,6 +13,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "support/files.h"
+
 #include "mesh/stl.h"
 #include "run/simulation.h"
 #include "step/step.h"
@@ -20,14 +22,12 @@
 using namespace rheo;
 namespace fs = std::filesystem;
 
+using rheo::test::slurp;
+
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("rheodem_mesh_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path temp_dir(const std::string& name) { return rheo::test::temp_dir("mesh_" + name); }
+
 
 // A flat square [-L, L]^2 at z = 0, every grid cell split into a fan of 4 triangles around its
 // centre: vertices with 4 and with 8 incident triangles, edges in 4 directions.
