@@ -137,3 +137,22 @@ TEST(Cli, ParticleFileInput) {
     EXPECT_NE(out.find("bad.csv:2"), std::string::npos) << out;
     EXPECT_NE(out.find("'z'"), std::string::npos) << out;
 }
+
+// SIGTERM (as a cluster scheduler sends): the run stops after the current step, writes the
+// partial series, marks the manifest "interrupted" and exits 130; no summary.json.
+TEST(Cli, SigtermGivesExit130AndInterruptedManifest) {
+    const fs::path d = temp_dir("term");
+    std::ofstream(d / "case.toml") << std::string(kCase);
+    const fs::path log = d / "log";
+    const std::string cmd = std::string(RHEODEM_EXE) + " run " + (d / "case.toml").string() + " -o " +
+                            (d / "run").string() + " --set run.duration=1000 > " + log.string() +
+                            " 2>&1 & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo rc=$? >> " +
+                            log.string();
+    ASSERT_EQ(std::system(("bash -c '" + cmd + "'").c_str()), 0);
+    const std::string out = slurp(log);
+    EXPECT_NE(out.find("rc=130"), std::string::npos) << out;
+    const auto manifest = nlohmann::json::parse(slurp(d / "run" / "manifest.json"));
+    EXPECT_EQ(manifest["status"], "interrupted");
+    EXPECT_TRUE(fs::exists(d / "run" / "series.csv"));
+    EXPECT_FALSE(fs::exists(d / "run" / "summary.json"));
+}

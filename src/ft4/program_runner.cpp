@@ -117,16 +117,24 @@ private:
         const double since = std::chrono::duration<double>(now - last_progress_).count();
         if (since < (tty_ ? 0.5 : 10.0)) return;
         last_progress_ = now;
+        if (what != phase_name_ || frac < phase_frac_) {  // a new phase: restart its clock
+            phase_name_ = what;
+            phase_t0_ = now;
+        }
+        phase_frac_ = frac;
         const double el = std::chrono::duration<double>(now - t0_).count();
+        const double el_phase = std::chrono::duration<double>(now - phase_t0_).count();
+        // ETA of the current phase from its own rate (the phases have known lengths).
+        const std::string eta = frac > 0.01 ? fmt::format("{:.0f} s", el_phase / frac - el_phase) : "?";
         if (tty_) {
             const int w = 30, fill = static_cast<int>(frac * w);
             std::cerr << fmt::format("\r\033[K  {} [{}{}] {:5.1f}%  t = {:.4f} s  blade {:.2f} mm  "
-                                     "elapsed {:.0f} s", what, std::string(fill, '#'),
+                                     "elapsed {:.0f} s  ETA {}", what, std::string(fill, '#'),
                                      std::string(w - fill, '.'), 100 * frac, s_.time,
-                                     blade_height() * 1e3, el);
+                                     blade_height() * 1e3, el, eta);
         } else {
-            std::cerr << fmt::format("  {} {:5.1f}%  t = {:.4f} s  blade {:.2f} mm  elapsed {:.0f} s\n",
-                                     what, 100 * frac, s_.time, blade_height() * 1e3, el);
+            std::cerr << fmt::format("  {} {:5.1f}%  t = {:.4f} s  blade {:.2f} mm  elapsed {:.0f} s  "
+                                     "ETA {}\n", what, 100 * frac, s_.time, blade_height() * 1e3, el, eta);
         }
     }
 
@@ -367,7 +375,9 @@ private:
     int blade_ = -1;
     double floor_z_ = 0, vessel_r_ = 0, park_z_ = 0;
     bool tty_ = false;
-    std::chrono::steady_clock::time_point t0_, last_progress_{};
+    std::chrono::steady_clock::time_point t0_, last_progress_{}, phase_t0_{};
+    std::string phase_name_;
+    double phase_frac_ = 0;
     std::string status_ = "running", failure_;
     std::int64_t steps_done_ = 0, since_row_ = 0, row_every_ = 100;
     std::int64_t particle_steps_ = 0;
