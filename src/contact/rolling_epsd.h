@@ -75,7 +75,13 @@ struct RollingEpsd {
 
     static Vec3 torque(const PairParams& p, const ContactGeometry& g, const NormalState& ns,
                        double dt, double* hist) noexcept {
-        const double k_r = stiffness(p, g, ns);
+        return damped_torque(p, g, ns, dt, hist, stiffness(p, g, ns));
+    }
+
+    // The EPSD step for a given rolling stiffness k_r, with the viscous part
+    // C_r = eta_r 2 sqrt(I_r k_r) (shared with epsd3, which differs only in k_r).
+    static Vec3 damped_torque(const PairParams& p, const ContactGeometry& g, const NormalState& ns,
+                              double dt, double* hist, double k_r) noexcept {
         const double c_r =
             p.rolling_damping * 2.0 * std::sqrt(rolling_detail::rolling_inertia(g) * k_r);
         return rolling_detail::spring_limit_dashpot(p, g, ns, dt, hist, k_r, c_r);

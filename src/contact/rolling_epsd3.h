@@ -31,10 +31,7 @@ struct RollingEpsd3 {
 
     static Vec3 torque(const PairParams& p, const ContactGeometry& g, const NormalState& ns,
                        double dt, double* hist) noexcept {
-        const double k_r = stiffness(p, g, ns);
-        const double c_r =
-            p.rolling_damping * 2.0 * std::sqrt(rolling_detail::rolling_inertia(g) * k_r);
-        return rolling_detail::spring_limit_dashpot(p, g, ns, dt, hist, k_r, c_r);
+        return RollingEpsd::damped_torque(p, g, ns, dt, hist, stiffness(p, g, ns));
     }
 };
 
