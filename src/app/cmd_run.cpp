@@ -1,0 +1,25 @@
+// cmd_run.cpp: `rheodem run CASE -o DIR`.
+#include <memory>
+
+#include "app/command.h"
+#include "run/run_case.h"
+
+namespace rheo::app {
+
+Command add_run_command(CLI::App& app) {
+    auto run = std::make_shared<RunOptions>();
+    auto* cmd = app.add_subcommand("run", "Run a case and write its run directory");
+    cmd->add_option("case", run->case_path, "Case file (TOML)")->required();
+    cmd->add_option("-o,--out", run->out_dir, "Output directory")->required();
+    cmd->add_option("--set", run->overrides, "Override a case key: --set key=value (repeatable)")
+        ->take_all();
+    cmd->add_option("--threads", run->threads, "Threads (overrides run.threads; 0 = all cores)")
+        ->check(CLI::Range(0, 4096));
+    cmd->add_flag("-q,--quiet", run->quiet, "No progress or summary lines");
+    cmd->add_option("--from-bed", run->from_bed,
+                    "Start from a saved bed (bed_settled.csv of an earlier run: the program's fill and "
+                    "settle steps are skipped)");
+    return {cmd, [run] { return run_case(*run); }};
+}
+
+}  // namespace rheo::app
