@@ -76,6 +76,7 @@ void for_each_near(const State& s, int i, double reach, F&& f) {
                 for (std::int64_t k = g.cell_start[cc]; k < g.cell_start[cc + 1]; ++k) {
                     const int j = g.cell_particles[k];
                     if (j <= i) continue;
+                    if (s.body[i] >= 0 && s.body[i] == s.body[j]) continue;  // same clump
                     const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
                     const double cut = s.radius[i] + s.radius[j] + reach;
                     if (dx * dx + dy * dy + dz * dz < cut * cut) f(j);

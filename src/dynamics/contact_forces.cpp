@@ -171,7 +171,7 @@ void gather_forces(const Model& m, State& s) {
     const int nw = s.n_walls;
 #pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
-        const double mi = s.mass[i];
+        const double mi = s.body[i] < 0 ? s.mass[i] : 0.0;  // a clump gets M g (rigid_body.cpp)
         double fx = mi * m.gravity.x, fy = mi * m.gravity.y, fz = mi * m.gravity.z;
         double tx = 0, ty = 0, tz = 0;
         for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {

@@ -1,12 +1,15 @@
 // integrate.cpp: see integrate.h. Each particle is independent: parallel, deterministic.
 #include "dynamics/integrate.h"
 
+#include "dynamics/rigid_body.h"
+
 namespace rheo {
 
 void integrate_first_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt, dt = m.dt;
 #pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
+        if (s.body[i] >= 0) continue;  // clump members: dynamics/rigid_body.cpp
         const double im = s.inv_mass[i], ii = s.inv_inertia[i];
         s.vx[i] += h * s.fx[i] * im;
         s.vy[i] += h * s.fy[i] * im;
@@ -18,12 +21,14 @@ void integrate_first_half(const Model& m, State& s) {
         s.wy[i] += h * s.ty[i] * ii;
         s.wz[i] += h * s.tz[i] * ii;
     }
+    if (s.clumps.nb > 0) integrate_clumps_first_half(m, s);
 }
 
 void integrate_second_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt;
 #pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int i = 0; i < s.n; ++i) {
+        if (s.body[i] >= 0) continue;  // clump members: dynamics/rigid_body.cpp
         const double im = s.inv_mass[i], ii = s.inv_inertia[i];
         s.vx[i] += h * s.fx[i] * im;
         s.vy[i] += h * s.fy[i] * im;
@@ -32,6 +37,7 @@ void integrate_second_half(const Model& m, State& s) {
         s.wy[i] += h * s.ty[i] * ii;
         s.wz[i] += h * s.tz[i] * ii;
     }
+    if (s.clumps.nb > 0) integrate_clumps_second_half(m, s);
 }
 
 }  // namespace rheo

@@ -407,10 +407,9 @@ void ProgramRunner::write_summary_entries(json& out) {
     json ij;
     to_json(ij, idx);
     for (auto it = ij.begin(); it != ij.end(); ++it) out[it.key()] = it.value();
-    double mass = 0;
-    for (int i = 0; i < s_.n; ++i) mass += s_.mass[i];
     out["particles"] = s_.n;
-    out["bed_mass_g"] = mass * 1e3;
+    out["clumps"] = s_.clumps.nb;
+    out["bed_mass_g"] = total_mass(s_) * 1e3;
     // The prepared bed (after settling or the split; the bed as loaded with --from-bed).
     out["bed_height_mm"] = (prepared_bed_height_ >= 0 ? prepared_bed_height_ : bed_top()) * 1e3;
     out["particles_lost"] = particles_lost_;

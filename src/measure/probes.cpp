@@ -8,10 +8,24 @@ namespace rheo {
 EnergySample kinetic_energy(const State& s) {
     EnergySample e;
     for (int i = 0; i < s.n; ++i) {
+        if (s.body[i] >= 0) continue;  // clump members: their clump counts below
         e.translational += 0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
         e.rotational += 0.5 / s.inv_inertia[i] * (s.wx[i] * s.wx[i] + s.wy[i] * s.wy[i] + s.wz[i] * s.wz[i]);
     }
+    const Clumps& c = s.clumps;
+    for (int b = 0; b < c.nb; ++b) {
+        e.translational += 0.5 * c.mass[b] * (c.vx[b] * c.vx[b] + c.vy[b] * c.vy[b] + c.vz[b] * c.vz[b]);
+        e.rotational += 0.5 * (c.wx[b] * c.lx[b] + c.wy[b] * c.ly[b] + c.wz[b] * c.lz[b]);
+    }
     return e;
+}
+
+double total_mass(const State& s) {
+    double mass = 0;
+    for (int i = 0; i < s.n; ++i)
+        if (s.body[i] < 0) mass += s.mass[i];
+    for (int b = 0; b < s.clumps.nb; ++b) mass += s.clumps.mass[b];
+    return mass;
 }
 
 std::int64_t pair_contacts(const State& s) {
@@ -38,7 +52,10 @@ void wall_loads(const State& s, std::vector<Vec3>& out) {
 
 Vec3 linear_momentum(const State& s) {
     Vec3 p;
-    for (int i = 0; i < s.n; ++i) p += s.mass[i] * Vec3{s.vx[i], s.vy[i], s.vz[i]};
+    for (int i = 0; i < s.n; ++i)
+        if (s.body[i] < 0) p += s.mass[i] * Vec3{s.vx[i], s.vy[i], s.vz[i]};
+    const Clumps& c = s.clumps;
+    for (int b = 0; b < c.nb; ++b) p += c.mass[b] * Vec3{c.vx[b], c.vy[b], c.vz[b]};
     return p;
 }
 

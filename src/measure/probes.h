@@ -16,7 +16,11 @@ struct EnergySample {
     double rotational = 0;     // [J] sum 1/2 I w^2
 };
 
+// Free spheres and clumps (a clump counts once, 1/2 M V^2 and 1/2 w.L; its members not at all).
 EnergySample kinetic_energy(const State& s);
+
+// Mass of the particles [kg]: free spheres and clumps.
+double total_mass(const State& s);
 
 // Contacts interacting this step: particle pairs, particle-wall.
 std::int64_t pair_contacts(const State& s);
@@ -25,7 +29,7 @@ std::int64_t wall_contacts(const State& s);
 // Force of the particles on each wall this step [N] (minus the walls' force on the particles).
 void wall_loads(const State& s, std::vector<Vec3>& out);
 
-// Linear momentum sum m v [kg m/s].
+// Linear momentum sum m v [kg m/s] (free spheres and clumps).
 Vec3 linear_momentum(const State& s);
 
 // Highest particle top (z + R) [m]; -inf for no particles.

@@ -13,7 +13,9 @@
 #include "config/config.h"
 #include "contact/contact_types.h"
 #include "contact/models.h"
+#include "core/quat.h"
 #include "core/vec3.h"
+#include "model/clump_shape.h"
 #include "model/mesh_body.h"
 
 namespace rheo {
@@ -61,6 +63,10 @@ struct Model {
     std::vector<MeshBody> meshes;
     int mesh_slots = 8;            // mesh contacts one particle may hold at once
 
+    // ---- multisphere clump templates (particles/clump_template.h, compiled)
+    std::vector<ClumpShape> clump_shapes;
+    ClumpDampingMass clump_damping_mass = ClumpDampingMass::body;
+
     // ---- neighbour search
     double skin = 0;               // [m] Verlet skin; rebuild when a particle moved > skin/2
     double interaction_range = 0;  // [m] largest separation at which a contact may still act
@@ -72,13 +78,28 @@ struct Model {
 
 };
 
-// Initial particles, as compile() resolved them from the case (lists, files, generators).
+// One clump to create: a shape (Model::clump_shapes) at a pose.
+struct ClumpInit {
+    int shape = 0;
+    Vec3 position, velocity, angular_velocity;  // centre of mass [m], [m/s], [rad/s] (world)
+    Quat orientation;                           // body (principal) frame -> world
+    // Angular momentum about the centre of mass [kg m^2/s] (world): when set (a saved bed), it is
+    // used as is and angular_velocity is ignored, so a reloaded clump continues bit-identically.
+    bool has_angular_momentum = false;
+    Vec3 angular_momentum;
+    int material = 0;
+    std::int64_t id = 0;
+};
+
+// Initial particles, as compile() resolved them from the case (lists, files, generators):
+// free spheres, and clumps whose member spheres make_state() appends after them.
 struct ParticleSet {
     std::vector<Vec3> position, velocity, angular_velocity;
     std::vector<double> radius;
     std::vector<int> material;
     std::vector<std::int64_t> id;
-    std::size_t size() const { return radius.size(); }
+    std::vector<ClumpInit> clumps;
+    std::size_t size() const { return radius.size(); }  // free spheres
     void add(const Vec3& x, const Vec3& v, const Vec3& w, double r, int mat, std::int64_t ident) {
         position.push_back(x);
         velocity.push_back(v);

@@ -284,9 +284,8 @@ int run_case(const RunOptions& opt) {
     summary["pair_contacts"] = pair_contacts(s);
     summary["wall_contacts"] = wall_contacts(s);
     summary["bed_top_m"] = s.n ? bed_top(s) : 0.0;
-    double mass = 0;
-    for (int i = 0; i < s.n; ++i) mass += s.mass[i];
-    summary["particle_mass_kg"] = mass;
+    summary["particle_mass_kg"] = total_mass(s);
+    summary["clumps"] = s.clumps.nb;
     summary["neighbor_builds"] = s.nbr.builds;
     summary["wall_time_s"] = wall_s;
     summary["particle_steps_per_s"] = wall_s > 0 ? s.n * static_cast<double>(s.step) / wall_s : 0.0;

@@ -6,25 +6,115 @@
 #include <omp.h>
 
 #include "dynamics/mesh_forces.h"
+#include "dynamics/rigid_body.h"
 #include "mesh/sphere_mesh_contact.h"
 #include "state/state.h"
 #include "step/step.h"
 
 namespace rheo {
 
+namespace {
+
+// Clump c's arrays, and its members appended to the particle arrays after the free spheres.
+void add_clumps(const Model& m, const ParticleSet& ps, State& s) {
+    Clumps& c = s.clumps;
+    const int nb = static_cast<int>(ps.clumps.size());
+    c.nb = nb;
+    for (auto* v : {&c.mass, &c.inv_mass, &c.i1, &c.i2, &c.i3, &c.x, &c.y, &c.z, &c.vx, &c.vy,
+                    &c.vz, &c.qw, &c.qx, &c.qy, &c.qz, &c.lx, &c.ly, &c.lz, &c.wx, &c.wy, &c.wz,
+                    &c.fx, &c.fy, &c.fz, &c.tx, &c.ty, &c.tz})
+        v->assign(nb, 0.0);
+    c.id.assign(nb, 0);
+    c.shape.assign(nb, 0);
+    c.material.assign(nb, 0);
+    c.member_start.assign(nb + 1, 0);
+    c.member.clear();
+    c.ox.clear();
+    c.oy.clear();
+    c.oz.clear();
+    std::int64_t next_id = 0;
+    for (std::int64_t ident : ps.id) next_id = std::max(next_id, ident + 1);
+    int i = static_cast<int>(ps.size());
+    for (int b = 0; b < nb; ++b) {
+        const ClumpInit& ci = ps.clumps[b];
+        const ClumpShape& sh = m.clump_shapes[ci.shape];
+        const double rho = m.material_density[ci.material];
+        c.id[b] = ci.id;
+        c.shape[b] = ci.shape;
+        c.material[b] = ci.material;
+        c.mass[b] = rho * sh.volume;
+        c.inv_mass[b] = 1.0 / c.mass[b];
+        c.i1[b] = rho * sh.inertia_per_density.x;
+        c.i2[b] = rho * sh.inertia_per_density.y;
+        c.i3[b] = rho * sh.inertia_per_density.z;
+        c.x[b] = ci.position.x;
+        c.y[b] = ci.position.y;
+        c.z[b] = ci.position.z;
+        c.vx[b] = ci.velocity.x;
+        c.vy[b] = ci.velocity.y;
+        c.vz[b] = ci.velocity.z;
+        const Quat q = normalized(ci.orientation);
+        c.qw[b] = q.w;
+        c.qx[b] = q.x;
+        c.qy[b] = q.y;
+        c.qz[b] = q.z;
+        // L = R I R^T w unless given; w is always derived from L (as in the step).
+        const Vec3 wb = rotate_inverse(q, ci.angular_velocity);
+        const Vec3 L = ci.has_angular_momentum
+                           ? ci.angular_momentum
+                           : rotate(q, {c.i1[b] * wb.x, c.i2[b] * wb.y, c.i3[b] * wb.z});
+        c.lx[b] = L.x;
+        c.ly[b] = L.y;
+        c.lz[b] = L.z;
+        const Vec3 w = clump_angular_velocity(s, b);
+        c.wx[b] = w.x;
+        c.wy[b] = w.y;
+        c.wz[b] = w.z;
+        double member_volume = 0;
+        for (double r : sh.radii) member_volume += r * r * r;
+        for (std::size_t k = 0; k < sh.radii.size(); ++k, ++i) {
+            const double r = sh.radii[k];
+            c.member.push_back(i);
+            c.ox.push_back(sh.offsets[k].x);
+            c.oy.push_back(sh.offsets[k].y);
+            c.oz.push_back(sh.offsets[k].z);
+            s.id[i] = next_id++;
+            s.material[i] = ci.material;
+            s.radius[i] = r;
+            s.body[i] = b;
+            s.mass[i] = m.clump_damping_mass == ClumpDampingMass::body
+                            ? c.mass[b]
+                            : c.mass[b] * r * r * r / member_volume;
+            s.inv_mass[i] = 0.0;  // members are moved by their clump
+            s.inv_inertia[i] = 0.0;
+        }
+        c.member_start[b + 1] = static_cast<int>(c.member.size());
+        place_clump_members(s, b);
+    }
+}
+
+}  // namespace
+
 State make_state(const Model& m, const ParticleSet& ps) {
     State s;
-    const int n = static_cast<int>(ps.size());
+    const int n_free = static_cast<int>(ps.size());
+    int n = n_free;
+    for (const ClumpInit& ci : ps.clumps)
+        n += static_cast<int>(m.clump_shapes[ci.shape].radii.size());
     s.n = n;
     s.id = ps.id;
     s.material = ps.material;
     s.radius = ps.radius;
+    s.id.resize(n, 0);
+    s.material.resize(n, 0);
+    s.radius.resize(n, 0.0);
+    s.body.assign(n, -1);
     auto arr = [n](std::vector<double>& v) { v.assign(n, 0.0); };
     for (auto* v : {&s.mass, &s.inv_mass, &s.inv_inertia, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz,
                     &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz,
                     &s.row_max_overlap})
         arr(*v);
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n_free; ++i) {
         const double r = ps.radius[i];
         const double mass = m.material_density[ps.material[i]] * (4.0 / 3.0) * M_PI * r * r * r;
         s.mass[i] = mass;
@@ -40,6 +130,7 @@ State make_state(const Model& m, const ParticleSet& ps) {
         s.wy[i] = ps.angular_velocity[i].y;
         s.wz[i] = ps.angular_velocity[i].z;
     }
+    add_clumps(m, ps, s);
 
     // Neighbour list with explicit capacity (neighbor.capacity_per_particle).
     NeighborList& nl = s.nbr;

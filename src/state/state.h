@@ -11,6 +11,7 @@
 
 #include "mesh/sphere_mesh_contact.h"
 #include "model/model.h"
+#include "state/clumps.h"
 
 namespace rheo {
 
@@ -113,7 +114,8 @@ struct State {
     std::vector<double> radius;     // [m]
     std::vector<double> mass;       // [kg]
     std::vector<double> inv_mass;   // [1/kg]
-    std::vector<double> inv_inertia;// [1/(kg m^2)] sphere: 1 / (0.4 m R^2)
+    std::vector<double> inv_inertia;// [1/(kg m^2)] sphere: 1 / (0.4 m R^2); 0 for clump members
+    std::vector<int> body;          // clump index of a member sphere, -1 for a free sphere
     //---- position dependent (hot)
     std::vector<double> x, y, z;    // [m] centre
     //---- velocity dependent (hot)
@@ -134,6 +136,9 @@ struct State {
     std::vector<double> row_max_overlap;            // (n) deepest overlap / smaller radius, this step
     MeshContacts mesh;
     std::vector<MeshBodyState> bodies;              // (meshes)
+
+    //---- rigid clumps (their members are particles with body >= 0)
+    Clumps clumps;
 
     //---- time
     double time = 0;                 // [s]

@@ -7,6 +7,7 @@
 #include "dynamics/contact_forces.h"
 #include "dynamics/integrate.h"
 #include "dynamics/mesh_forces.h"
+#include "dynamics/rigid_body.h"
 
 namespace rheo {
 
@@ -54,6 +55,7 @@ void compute_forces_impl(const Model& m, State& s, bool accumulate) {
     {
         StageTimer t(s.profile.gather);
         gather_forces(m, s);
+        if (s.clumps.nb > 0) reduce_clump_loads(m, s);
     }
 }
 }  // namespace
