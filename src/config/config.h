@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "contact/models.h"
+#include "core/quat.h"
 #include "core/vec3.h"
+#include "particles/size_distribution.h"
 
 namespace rheo {
 
@@ -108,6 +110,35 @@ struct LatticeConfig {
     double jitter = 0;               // [-] random offset, as a fraction of (spacing - 2 radius)
 };
 
+// A user clump template: member spheres (any frame; compile() moves them to the principal frame).
+struct TemplateConfig {
+    std::string name;
+    std::vector<Vec3> offsets;    // [m]
+    std::vector<double> radii;    // [m]
+    std::string file;             // CSV with columns x,y,z,r (instead of spheres)
+    double scale = 1.0;           // length unit of the file / the spheres, in m
+    double sphericity = -1;       // ideal-shape sphericity to report (< 0: none)
+    std::string where;            // key path for messages
+};
+
+// One explicitly placed clump.
+struct ClumpConfig {
+    std::string shape;            // built-in (cylinder, cube, tetrahedron, sphere) or a template name
+    double diameter = 0;          // [m] volume-equivalent diameter; 0 = the template's own size
+    Vec3 position, velocity, angular_velocity;  // centre of mass (world)
+    Quat orientation;             // principal frame -> world
+    std::string material;
+    std::string where;
+};
+
+// What a generator (random placement, FT4 fill) makes: spheres of a size distribution, or
+// clumps of one shape (monosized: one volume-equivalent diameter).
+struct PopulationConfig {
+    std::string shape = "sphere";   // "sphere" = plain spheres; else a clump shape/template
+    SizeDistribution size;          // diameters (volume-equivalent for clumps) [m]
+    std::string where;              // key path of the size table (messages)
+};
+
 enum class RegionKind { box, cylinder };
 
 struct RandomFillConfig {
@@ -117,14 +148,24 @@ struct RandomFillConfig {
     double center_x = 0, center_y = 0;     // [m] cylinder region
     double cylinder_radius = 0;            // [m]
     double z_min = 0, z_max = 0;           // [m]
-    int count = 0;                         // number of spheres
-    double radius = 0;                     // [m]
-    int max_attempts = 1000;               // placement tries per sphere before giving up
+    int count = 0;                         // number of particles (spheres or clumps)
+    double radius = 0;                     // [m] monosized spheres (size.kind = mono)
+    PopulationConfig population;           // shape and size distribution
+    int max_attempts = 1000;               // placement tries per particle before giving up
+};
+
+struct CoarseGrainConfig {
+    double scale = 1.0;                    // s >= 1; 1 = off
+    std::string cohesion = "bond_number";  // bond_number (k x s) | stress (k unchanged)
 };
 
 struct ParticlesConfig {
     std::string material = "particle";     // default material of generated particles
     std::vector<SphereConfig> spheres;
+    std::vector<TemplateConfig> templates;
+    std::vector<ClumpConfig> clumps;
+    std::string clump_damping_mass = "body";  // body | member
+    CoarseGrainConfig coarse_grain;
     std::vector<ParticleFileConfig> files;
     LatticeConfig lattice;
     RandomFillConfig random;
@@ -176,7 +217,8 @@ struct FillConfig {
     double bed_height = 0;          // [m] target settled bed height
     double packing_fraction = 0.58; // [-] assumed settled solid fraction for mass/bed_height -> count
     double insertion_fraction = 0.25;// [-] solid fraction of the random insertion region
-    double diameter = 0;            // [m] sphere diameter
+    double diameter = 0;            // [m] sphere diameter (mean of the size distribution)
+    PopulationConfig population;    // shape and size distribution
     bool cohesion = false;          // cohesion on while filling (false: switched on after settling)
     double settle_speed = 2e-3;     // [m/s] settled when the RMS particle speed falls below this
     double settle_min_time = 0.05;  // [s]

@@ -2,6 +2,7 @@
 // through TomlReader, with its default, unit and allowed range. docs/config.md mirrors this file.
 #include "config/load_config.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "config/program_presets.h"
+#include "config/read_population.h"
 #include "config/toml_reader.h"
 #include "core/error.h"
 
@@ -350,9 +352,10 @@ void read_particles(const Section& root, ParticlesConfig& pc) {
         RandomFillConfig& r = pc.random;
         r.enabled = true;
         const std::string region = rnd.choice("region", "box", {"box", "cylinder"});
-        r.count = static_cast<int>(rnd.integer("count", 0, Range::closed(1, 1e8), "spheres"));
-        if (!rnd.has("count")) rnd.fail("count", "is required (number of spheres)");
-        r.radius = radius_of(rnd, true);
+        r.count = static_cast<int>(rnd.integer("count", 0, Range::closed(1, 1e8), "particles"));
+        if (!rnd.has("count")) rnd.fail("count", "is required (number of particles)");
+        r.radius = rnd.section("size").present() ? 0.0 : radius_of(rnd, true);
+        r.population = read_population(rnd, 2.0 * r.radius, true);
         r.max_attempts = static_cast<int>(rnd.integer("max_attempts", 1000, Range::closed(1, 1e7)));
         if (region == "box") {
             r.region = RegionKind::box;
@@ -368,6 +371,7 @@ void read_particles(const Section& root, ParticlesConfig& pc) {
             r.z_max = rnd.required_number("z_max", Range::any(), "m");
         }
     }
+    read_clump_keys(s, pc);
 }
 
 void read_fill(const Section& root, Config& c) {
@@ -384,7 +388,11 @@ void read_fill(const Section& root, Config& c) {
                                   "settled solid fraction used to turn bed_height into a count");
     f.insertion_fraction = s.number("insertion_fraction", 0.25, Range::open(0.0, 0.35),
                                     "solid fraction of the random insertion region");
-    f.diameter = s.required_number("diameter", Range::positive(), "sphere diameter in m");
+    f.diameter = s.section("size").present()
+                     ? 0.0
+                     : s.required_number("diameter", Range::positive(),
+                                         "particle diameter in m (volume-equivalent for clumps)");
+    f.population = read_population(s, f.diameter, true);
     f.cohesion = s.boolean("cohesion", false);
     f.settle_speed = s.number("settle_speed", 2e-3, Range::positive(), "RMS speed in m/s");
     f.settle_min_time = s.number("settle_min_time", 0.05, Range::non_negative(), "s");
@@ -393,8 +401,11 @@ void read_fill(const Section& root, Config& c) {
         s.fail("count", "filling needs a [vessel] (preset = \"ft4-25mm\" or \"ft4-50mm\")");
     if (c.particles.random.enabled)
         s.fail("count", "give [particles.fill] or [particles.random], not both");
-    const double r = 0.5 * f.diameter;
-    const double vp = 4.0 / 3.0 * M_PI * r * r * r;
+    // Scale the population first so that counts from mass or bed height use the coarse grains.
+    apply_coarse_grain(c);
+    const double vp = population_mean_volume(f.population, c.particles);
+    const double r = population_bounding_radius(f.population, c.particles);
+    const double vb = 4.0 / 3.0 * M_PI * r * r * r;  // placement volume: the bounding sphere
     const double rv = 0.5 * c.vessel_diameter;
     double density = 0;
     for (const auto& m : c.materials)
@@ -405,17 +416,20 @@ void read_fill(const Section& root, Config& c) {
     if (f.mass > 0) f.count = static_cast<int>(std::llround(f.mass / (density * vp)));
     if (f.bed_height > 0)
         f.count = static_cast<int>(std::llround(f.packing_fraction * M_PI * rv * rv * f.bed_height / vp));
-    if (f.count < 1) s.fail("count", "the bed would hold no sphere");
-    // Insertion region: the vessel bore, tall enough to hold the spheres at insertion_fraction.
+    if (f.count < 1) s.fail("count", "the bed would hold no particle");
+    if (!(r < rv)) s.fail("diameter", fmt::format("a particle ({:.4g} m across) does not fit in the vessel", 2 * r));
+    // Insertion region: the vessel bore, tall enough to hold the particles' bounding spheres at
+    // insertion_fraction.
     RandomFillConfig& rf = c.particles.random;
     rf.enabled = true;
     rf.region = RegionKind::cylinder;
     rf.center_x = rf.center_y = 0;
     rf.cylinder_radius = rv;
     rf.z_min = c.vessel_floor_z;
-    rf.z_max = c.vessel_floor_z + 2 * r + f.count * vp / (f.insertion_fraction * M_PI * (rv - r) * (rv - r));
+    rf.z_max = c.vessel_floor_z + 2 * r + f.count * vb / (f.insertion_fraction * M_PI * (rv - r) * (rv - r));
     rf.count = f.count;
-    rf.radius = r;
+    rf.radius = 0.5 * f.diameter;
+    rf.population = f.population;
     rf.max_attempts = 10000;
     // The analytic vessel is as tall as the insertion region needs (nothing can leave it).
     if (!c.vessel_height_given) {
@@ -551,7 +565,14 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
     read_walls(root, c.walls);
     read_meshes(root, c.meshes);
     read_particles(root, c.particles);
+    for (TemplateConfig& t : c.particles.templates) {
+        const std::filesystem::path base = std::filesystem::path(name).parent_path();
+        if (!t.file.empty() && std::filesystem::path(t.file).is_relative() && !base.empty() &&
+            !std::filesystem::exists(t.file))
+            t.file = (base / t.file).string();
+    }
     read_fill(root, c);
+    if (!c.fill.enabled) apply_coarse_grain(c);
     read_program(root, c, !from_bed);
     read_blade(root, c);
     read_neighbor(root.section("neighbor"), c.neighbor);

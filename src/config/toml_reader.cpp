@@ -223,6 +223,34 @@ std::vector<double> Section::number_list(std::string_view key, const std::vector
     return v;
 }
 
+std::vector<std::vector<double>> Section::number_rows(std::string_view key,
+                                                     std::size_t columns) const {
+    const toml::node* n = node(key);
+    std::vector<std::vector<double>> rows;
+    if (!n) return rows;
+    const auto* arr = n->as_array();
+    const std::string shape = fmt::format("expected a non-empty array of [{}] rows of numbers",
+                                          columns);
+    if (!arr || arr->empty()) fail(key, shape);
+    for (std::size_t r = 0; r < arr->size(); ++r) {
+        const auto* row = (*arr)[r].as_array();
+        if (!row || row->size() != columns)
+            fail(key, fmt::format("row {}: {}", r + 1, shape));
+        std::vector<double> v;
+        for (const auto& e : *row) {
+            double x;
+            if (auto d = e.value_exact<double>()) x = *d;
+            else if (auto k = e.value_exact<std::int64_t>()) x = static_cast<double>(*k);
+            else fail(key, fmt::format("row {}: {}", r + 1, shape));
+            if (!std::isfinite(x)) fail(key, fmt::format("row {}: {} is not finite", r + 1, x));
+            v.push_back(x);
+        }
+        rows.push_back(v);
+    }
+    record(key, rows);
+    return rows;
+}
+
 Vec3 Section::required_vec3(std::string_view key) const {
     if (!has(key)) {
         node(key);

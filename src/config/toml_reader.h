@@ -63,6 +63,8 @@ public:
     // An array of numbers, each in `range`.
     std::vector<double> number_list(std::string_view key, const std::vector<double>& def,
                                     const Range& range) const;
+    // An array of rows, each an array of exactly `columns` numbers ([[x, y, z, r], ...]).
+    std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t columns) const;
     // Required variants: error if absent.
     double required_number(std::string_view key, const Range& range,
                            std::string_view what = {}) const;

@@ -209,11 +209,13 @@ private:
                 if (full_.material_name[k] == n) return k;
             throw InputError(fmt::format("{}: unknown material '{}'", where, n));
         };
-        read_particle_file(path, 1.0, lookup, 0, ps);
-        prepared_bed_height_ = 0;
-        for (std::size_t i = 0; i < ps.size(); ++i)
-            if (std::hypot(ps.position[i].x, ps.position[i].y) <= vessel_r_)
-                prepared_bed_height_ = std::max(prepared_bed_height_, ps.position[i].z + ps.radius[i] - floor_z_);
+        ShapeLookup shapes = [&](const std::string& n, double d, const std::string& where) {
+            for (std::size_t k = 0; k < full_.clump_shapes.size(); ++k)
+                if (full_.clump_shapes[k].name == n && full_.clump_shapes[k].nominal_diameter == d)
+                    return static_cast<int>(k);
+            throw InputError(fmt::format("{}: unknown clump shape '{}' ({} m)", where, n, d));
+        };
+        read_particle_file(path, 1.0, lookup, 0, ps, shapes);
         phase_ = full_;
         set_blade_still(park_z_, 0.0);
         const Profile kept = s_.profile;  // stage timings continue across the reload
@@ -222,6 +224,7 @@ private:
         s_ = make_state(phase_, ps);
         s_.profile = kept;
         s_.time = 0.0;
+        prepared_bed_height_ = std::max(0.0, bed_top());
         beds_.push_back(name);
     }
 
@@ -343,20 +346,25 @@ private:
             warnings_.push_back(fmt::format("the bed top {:.4g} m is below the split height {:.4g} m: "
                                             "nothing was removed and CBD uses the split volume",
                                             bed_top(), h));
-        // Remove every particle whose centre is above the split plane.
+        // Remove every sphere whose centre, and every clump whose centre of mass, is above the
+        // split plane.
+        const ParticleSet all = particles_of(s_);
         ParticleSet keep;
-        double mass = 0;
         int removed = 0;
-        for (int i = 0; i < s_.n; ++i) {
-            if (s_.z[i] - floor_z_ > h) {
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            if (all.position[i].z - floor_z_ > h) {
                 ++removed;
                 continue;
             }
-            mass += s_.mass[i];
-            keep.add({s_.x[i], s_.y[i], s_.z[i]}, {s_.vx[i], s_.vy[i], s_.vz[i]},
-                     {s_.wx[i], s_.wy[i], s_.wz[i]}, s_.radius[i], s_.material[i], s_.id[i]);
+            keep.add(all.position[i], all.velocity[i], all.angular_velocity[i], all.radius[i],
+                     all.material[i], all.id[i]);
+        }
+        for (const ClumpInit& c : all.clumps) {
+            if (c.position.z - floor_z_ > h) ++removed;
+            else keep.clumps.push_back(c);
         }
         s_ = make_state(phase_, keep);
+        const double mass = total_mass(s_);
         split_mass_ = mass;
         split_volume_ = M_PI * vessel_r_ * vessel_r_ * h;
         split_removed_ = removed;

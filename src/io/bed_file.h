@@ -11,10 +11,15 @@
 
 namespace rheo {
 
-// Columns: id,x,y,z,radius,material,vx,vy,vz,wx,wy,wz (SI; material by name).
+// Columns: id,x,y,z,radius,material,vx,vy,vz,wx,wy,wz (SI; material by name). A bed with clumps
+// adds shape,shape_diameter,qw,qx,qy,qz,lx,ly,lz: free spheres have shape "-"; a clump row gives
+// its centre of mass, radius = half its volume-equivalent diameter, velocity, angular velocity,
+// shape name and the diameter the case gave it (together they find the compiled shape), its
+// orientation quaternion and angular momentum (which the reload uses, for bit-identity).
 void write_bed_file(const std::string& path, const Model& m, const State& s);
 
-// The particles of the state as a ParticleSet (same order).
+// The particles of the state as a ParticleSet: free spheres (same order) and clumps (with their
+// angular momentum, so make_state continues them bit-identically).
 ParticleSet particles_of(const State& s);
 
 }  // namespace rheo

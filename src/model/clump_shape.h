@@ -18,7 +18,9 @@ namespace rheo {
 enum class ClumpDampingMass { body, member };
 
 struct ClumpShape {
-    std::string name;
+    std::string name;                 // built-in shape or template name
+    double nominal_diameter = 0;      // [m] the diameter the case gave (0 = default size): with the
+                                      //     name, the key that finds this shape again (bed files)
     std::vector<Vec3> offsets;        // [m] member centres, principal frame, about the centre of mass
     std::vector<double> radii;        // [m] member radii
     double volume = 0;                // [m^3] volume of the union of the members

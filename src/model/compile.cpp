@@ -10,6 +10,7 @@
 #include "contact/registry.h"
 #include "core/error.h"
 #include "model/model.h"
+#include "model/clump_library.h"
 #include "model/particle_sources.h"
 
 namespace rheo {
@@ -44,9 +45,41 @@ PairParams make_pair_params(const MaterialConfig& a, const MaterialConfig& b, co
     return p;
 }
 
-// Deepest initial overlap between particles and with walls; throws if beyond the allowed
-// fraction of the smaller radius.
-void check_initial_overlaps(const Config& config, const Model& m, const ParticleSet& ps) {
+// Every sphere of the initial particles: the free spheres, then the clumps' members at their
+// initial poses (the order make_state uses). body = clump index or -1.
+struct SphereView {
+    std::vector<Vec3> position;
+    std::vector<double> radius;
+    std::vector<int> material, body;
+    std::vector<std::int64_t> id;  // particle id; for a member, its clump's id
+    std::size_t size() const { return radius.size(); }
+};
+
+SphereView all_spheres(const Model& m, const ParticleSet& ps) {
+    SphereView v;
+    v.position = ps.position;
+    v.radius = ps.radius;
+    v.material = ps.material;
+    v.id = ps.id;
+    v.body.assign(ps.size(), -1);
+    for (std::size_t b = 0; b < ps.clumps.size(); ++b) {
+        const ClumpInit& c = ps.clumps[b];
+        const ClumpShape& sh = m.clump_shapes[c.shape];
+        const Quat q = normalized(c.orientation);
+        for (std::size_t k = 0; k < sh.radii.size(); ++k) {
+            v.position.push_back(c.position + rotate(q, sh.offsets[k]));
+            v.radius.push_back(sh.radii[k]);
+            v.material.push_back(c.material);
+            v.body.push_back(static_cast<int>(b));
+            v.id.push_back(c.id);
+        }
+    }
+    return v;
+}
+
+// Deepest initial overlap between particles (not within one clump) and with walls; throws if
+// beyond the allowed fraction of the smaller radius.
+void check_initial_overlaps(const Config& config, const Model& m, const SphereView& ps) {
     const std::size_t n = ps.size();
     if (n == 0) return;
     const double frac = config.checks.max_initial_overlap;
@@ -69,6 +102,7 @@ void check_initial_overlaps(const Config& config, const Model& m, const Particle
                     if (it == grid.end()) continue;
                     for (std::size_t j : it->second) {
                         if (j <= i) continue;
+                        if (ps.body[i] >= 0 && ps.body[i] == ps.body[j]) continue;
                         const double d = norm(ps.position[i] - ps.position[j]);
                         const double ov = ps.radius[i] + ps.radius[j] - d;
                         const double rmin = std::min(ps.radius[i], ps.radius[j]);
@@ -178,8 +212,11 @@ CompiledCase compile(const Config& config) {
     m.mesh_slots = config.neighbor.mesh_contacts_per_particle;
 
     // ---- particles
-    build_particles(config, lookup, out.particles);
-    const ParticleSet& ps = out.particles;
+    m.clump_damping_mass = config.particles.clump_damping_mass == "member" ? ClumpDampingMass::member
+                                                                           : ClumpDampingMass::body;
+    ClumpLibrary library(config.particles, m.clump_shapes);
+    build_particles(config, lookup, library, out.particles);
+    const SphereView ps = all_spheres(m, out.particles);
     std::vector<char> used(m.n_materials, 0);
     double r_min = INFINITY, r_max = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {

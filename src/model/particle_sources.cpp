@@ -74,50 +74,91 @@ private:
     std::map<std::array<long, 3>, std::vector<std::size_t>> cells_;
 };
 
-void add_random(const Config& config, int material, ParticleSet& out) {
+// Uniformly distributed random orientation (Shoemake 1992), from three uniform draws.
+Quat random_orientation(Rng& rng) {
+    const double u1 = rng.uniform(), u2 = 2 * M_PI * rng.uniform(), u3 = 2 * M_PI * rng.uniform();
+    const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+    return {b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3)};
+}
+
+std::int64_t next_free_id(const ParticleSet& out) {
+    std::int64_t next = 0;
+    for (std::int64_t i : out.id) next = std::max(next, i + 1);
+    for (const ClumpInit& c : out.clumps) next = std::max(next, c.id + 1);
+    return next;
+}
+
+void add_random(const Config& config, int material, ClumpLibrary& lib, ParticleSet& out) {
     const RandomFillConfig& r = config.particles.random;
-    double rmax = r.radius;
-    for (double rad : out.radius) rmax = std::max(rmax, rad);
+    const PopulationConfig& pop = r.population;
+    const bool clumps = pop.shape != "sphere";
+    const int shape = clumps ? lib.index(pop.shape, pop.size.diameter, pop.where) : -1;
+    // Sizes first, from their own stream (a monosized fill draws none, so positions are those of
+    // a plain fill with the same seed).
+    std::vector<double> rad(r.count);
+    Rng size_rng(config.run.seed ^ 0x9d15712eULL);
+    for (int n = 0; n < r.count; ++n) {
+        if (clumps) rad[n] = lib.shape(shape).bounding_radius;
+        else if (pop.size.kind == SizeDistribution::Kind::mono) rad[n] = 0.5 * pop.size.diameter;
+        else rad[n] = 0.5 * pop.size.sample(size_rng);
+    }
+    double rmax = 0;
+    for (double x : rad) rmax = std::max(rmax, x);
+    for (double x : out.radius) rmax = std::max(rmax, x);
+    for (const ClumpInit& c : out.clumps) rmax = std::max(rmax, lib.shape(c.shape).bounding_radius);
     PlacementGrid grid(2.0 * rmax);
     for (std::size_t i = 0; i < out.size(); ++i) grid.insert(out.position[i], out.radius[i]);
+    for (const ClumpInit& c : out.clumps) grid.insert(c.position, lib.shape(c.shape).bounding_radius);
     Rng rng(config.run.seed ^ 0x5eed0f11ULL);
-    const double rad = r.radius;
-    std::int64_t next_id = out.id.empty() ? 0 : *std::max_element(out.id.begin(), out.id.end()) + 1;
+    std::int64_t next_id = next_free_id(out);
+    const char* what = clumps ? "clumps" : "spheres";
     for (int n = 0; n < r.count; ++n) {
+        const double rad_n = rad[n];
         bool placed = false;
         for (int attempt = 0; attempt < r.max_attempts && !placed; ++attempt) {
             Vec3 x;
             if (r.region == RegionKind::box) {
-                const Vec3 lo = r.box_min + Vec3{rad, rad, rad};
-                const Vec3 hi = r.box_max - Vec3{rad, rad, rad};
+                const Vec3 lo = r.box_min + Vec3{rad_n, rad_n, rad_n};
+                const Vec3 hi = r.box_max - Vec3{rad_n, rad_n, rad_n};
                 if (hi.x < lo.x || hi.y < lo.y || hi.z < lo.z)
                     throw InputError(fmt::format("{}: particles.random: the box is smaller than "
-                                                 "one sphere of radius {} m", config.source, rad));
+                                                 "one particle of radius {} m", config.source, rad_n));
                 x = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z)};
             } else {
-                const double rr = r.cylinder_radius - rad;
-                if (rr <= 0 || r.z_max - r.z_min < 2 * rad)
+                const double rr = r.cylinder_radius - rad_n;
+                if (rr <= 0 || r.z_max - r.z_min < 2 * rad_n)
                     throw InputError(fmt::format("{}: particles.random: the cylinder region is "
-                                                 "smaller than one sphere of radius {} m",
-                                                 config.source, rad));
+                                                 "smaller than one particle of radius {} m",
+                                                 config.source, rad_n));
                 // Uniform in the disc: rejection sampling in the square.
                 double px, py;
                 do {
                     px = rng.uniform(-rr, rr);
                     py = rng.uniform(-rr, rr);
                 } while (px * px + py * py > rr * rr);
-                x = {r.center_x + px, r.center_y + py, rng.uniform(r.z_min + rad, r.z_max - rad)};
+                x = {r.center_x + px, r.center_y + py, rng.uniform(r.z_min + rad_n, r.z_max - rad_n)};
             }
-            if (grid.overlaps(x, rad)) continue;
-            grid.insert(x, rad);
-            out.add(x, config.particles.initial_velocity, {}, rad, material, next_id++);
+            if (grid.overlaps(x, rad_n)) continue;
+            grid.insert(x, rad_n);
+            if (clumps) {
+                ClumpInit c;
+                c.shape = shape;
+                c.position = x;
+                c.velocity = config.particles.initial_velocity;
+                c.orientation = random_orientation(rng);
+                c.material = material;
+                c.id = next_id++;
+                out.clumps.push_back(c);
+            } else {
+                out.add(x, config.particles.initial_velocity, {}, rad_n, material, next_id++);
+            }
             placed = true;
         }
         if (!placed)
             throw InputError(fmt::format(
-                "{}: particles.random: placed only {} of {} spheres without overlap after {} "
+                "{}: particles.random: placed only {} of {} {} without overlap after {} "
                 "attempts each; enlarge the region or lower particles.random.count",
-                config.source, n, r.count, r.max_attempts));
+                config.source, n, r.count, what, r.max_attempts));
     }
 }
 
@@ -141,7 +182,7 @@ void add_lattice(const Config& config, int material, ParticleSet& out) {
 }  // namespace
 
 void read_particle_file(const std::string& path, double scale, const MaterialLookup& lookup,
-                        int default_material, ParticleSet& out) {
+                        int default_material, ParticleSet& out, const ShapeLookup& shapes) {
     std::ifstream in(path);
     if (!in) throw InputError(fmt::format("{}: cannot open the particle file", path));
     std::string line;
@@ -204,13 +245,40 @@ void read_particle_file(const std::string& path, double scale, const MaterialLoo
         }
         std::int64_t ident = next_id++;
         if (col.count("id")) ident = static_cast<std::int64_t>(num("id", 0));
-        out.add(x, v, w, r, mat, ident);
+        const auto shape_col = col.find("shape");
+        if (shape_col != col.end() && fields[shape_col->second] != "-") {
+            const std::string where = fmt::format("{}:{}", path, line_no);
+            if (!shapes)
+                throw InputError(fmt::format("{}: a clump row (shape '{}') where clumps cannot be "
+                                             "read", where, fields[shape_col->second]));
+            ClumpInit c;
+            c.shape = shapes(fields[shape_col->second], num("shape_diameter", 0) * scale, where);
+            c.position = x;
+            c.velocity = v;
+            c.angular_velocity = w;
+            Quat q{num("qw", 1), num("qx", 0), num("qy", 0), num("qz", 0)};
+            const double len = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+            if (!(len > 0.5 && len < 1.5))
+                throw InputError(fmt::format("{}: orientation ({}, {}, {}, {}) is not a unit "
+                                             "quaternion", where, q.w, q.x, q.y, q.z));
+            c.orientation = q;
+            if (col.count("lx") && col.count("ly") && col.count("lz")) {
+                c.has_angular_momentum = true;
+                c.angular_momentum = {num("lx", 0), num("ly", 0), num("lz", 0)};  // not scaled
+            }
+            c.material = mat;
+            c.id = ident;
+            out.clumps.push_back(c);
+        } else {
+            out.add(x, v, w, r, mat, ident);
+        }
         ++rows;
     }
     if (rows == 0) throw InputError(fmt::format("{}: no particles in the file", path));
 }
 
-void build_particles(const Config& config, const MaterialLookup& lookup, ParticleSet& out) {
+void build_particles(const Config& config, const MaterialLookup& lookup, ClumpLibrary& lib,
+                     ParticleSet& out) {
     const int def_mat = lookup(config.particles.material, "particles.material");
     std::int64_t next_id = 0;
     for (std::size_t i = 0; i < config.particles.spheres.size(); ++i) {
@@ -222,10 +290,24 @@ void build_particles(const Config& config, const MaterialLookup& lookup, Particl
     for (const auto& f : config.particles.files) {
         std::filesystem::path p(f.path);
         if (p.is_relative() && !base.empty() && !std::filesystem::exists(p)) p = base / p;
-        read_particle_file(p.string(), f.scale, lookup, def_mat, out);
+        read_particle_file(p.string(), f.scale, lookup, def_mat, out,
+                           [&](const std::string& name, double d, const std::string& where) {
+                               return lib.index(name, d, where);
+                           });
+    }
+    for (const ClumpConfig& cc : config.particles.clumps) {
+        ClumpInit c;
+        c.shape = lib.index(cc.shape, cc.diameter, cc.where + ".shape");
+        c.position = cc.position;
+        c.velocity = cc.velocity;
+        c.angular_velocity = cc.angular_velocity;
+        c.orientation = cc.orientation;
+        c.material = lookup(cc.material, cc.where + ".material");
+        c.id = next_free_id(out);
+        out.clumps.push_back(c);
     }
     if (config.particles.lattice.enabled) add_lattice(config, def_mat, out);
-    if (config.particles.random.enabled) add_random(config, def_mat, out);
+    if (config.particles.random.enabled) add_random(config, def_mat, lib, out);
 }
 
 }  // namespace rheo

@@ -56,6 +56,7 @@ Loaded load_and_compile(const std::string& path, const std::vector<std::string>&
         // the vessel, so the geometry is the one the bed was prepared in).
         ParticlesConfig& pc = l.config.config.particles;
         pc.spheres.clear();
+        pc.clumps.clear();
         pc.lattice.enabled = false;
         pc.random.enabled = false;
         pc.files = {ParticleFileConfig{fs::absolute(from_bed).string(), 1.0}};

@@ -32,8 +32,9 @@ void add_clumps(const Model& m, const ParticleSet& ps, State& s) {
     c.ox.clear();
     c.oy.clear();
     c.oz.clear();
-    std::int64_t next_id = 0;
+    std::int64_t next_id = 0;  // member ids follow every free-sphere and clump id
     for (std::int64_t ident : ps.id) next_id = std::max(next_id, ident + 1);
+    for (const ClumpInit& ci : ps.clumps) next_id = std::max(next_id, ci.id + 1);
     int i = static_cast<int>(ps.size());
     for (int b = 0; b < nb; ++b) {
         const ClumpInit& ci = ps.clumps[b];

@@ -1,0 +1,49 @@
+// clump_templates.cpp: see clump_templates.h.
+#include "config/clump_templates.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "particles/clump_shapes.h"
+#include "particles/template_csv.h"
+
+namespace rheo {
+
+bool is_builtin_shape(const std::string& name) {
+    return name == "sphere" || name == "cylinder" || name == "cube" || name == "tetrahedron";
+}
+
+ClumpTemplate resolve_template(const std::string& shape, double d_v, const ParticlesConfig& pc,
+                               const std::string& where) {
+    if (is_builtin_shape(shape))
+        return template_by_name(shape, d_v > 0 ? d_v : kTable2EquivalentDiameter, where);
+    for (const TemplateConfig& t : pc.templates) {
+        if (t.name != shape) continue;
+        ClumpTemplate tpl;
+        if (!t.file.empty()) {
+            const RawTemplate raw = read_template_csv(t.file);
+            std::vector<Vec3> off;
+            std::vector<double> rad;
+            for (const Vec3& o : raw.offsets) off.push_back(o * t.scale);
+            for (double r : raw.radii) rad.push_back(r * t.scale);
+            tpl = make_template(t.name, off, rad, t.sphericity > 0 ? t.sphericity : NAN);
+        } else {
+            tpl = make_template(t.name, t.offsets, t.radii, t.sphericity > 0 ? t.sphericity : NAN);
+        }
+        return d_v > 0 ? scale_to_equivalent_diameter(tpl, d_v) : tpl;
+    }
+    std::string names = "sphere, cylinder, cube, tetrahedron";
+    for (const TemplateConfig& t : pc.templates) names += ", " + t.name;
+    throw InputError(fmt::format("{}: shape \"{}\" is neither a built-in shape nor a template "
+                                 "(known: {})", where, shape, names));
+}
+
+double bounding_radius(const ClumpTemplate& t) {
+    double b = 0;
+    for (std::size_t k = 0; k < t.radii.size(); ++k) b = std::max(b, norm(t.offsets[k]) + t.radii[k]);
+    return b;
+}
+
+}  // namespace rheo
