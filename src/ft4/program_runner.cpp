@@ -19,6 +19,8 @@
 #include "io/series_writer.h"
 #include "io/vtk_writer.h"
 #include "measure/probes.h"
+#include "io/clump_shapes_json.h"
+#include "particles/psd_stats.h"
 #include "model/particle_sources.h"
 #include "run/run_case.h"
 #include "state/state.h"
@@ -50,6 +52,8 @@ public:
         vessel_r_ = 0.5 * c.vessel_diameter;
         park_z_ = floor_z_ + 0.01;
         for (double z = 0; const auto& p : cc.particles.position) park_z_ = std::max(park_z_, (z = p.z) + 0.01);
+        for (const ClumpInit& cl : cc.particles.clumps)
+            park_z_ = std::max(park_z_, cl.position.z + full_.clump_shapes[cl.shape].bounding_radius + 0.01);
         phase_ = full_;
         set_blade_still(park_z_, 0.0);
         s_ = make_state(phase_, cc.particles);
@@ -417,6 +421,8 @@ void ProgramRunner::write_summary_entries(json& out) {
     for (auto it = ij.begin(); it != ij.end(); ++it) out[it.key()] = it.value();
     out["particles"] = s_.n;
     out["clumps"] = s_.clumps.nb;
+    out["psd"] = to_json(psd_stats(particle_diameters(full_, s_)));
+    out["clump_shapes"] = clump_shapes_json(full_);
     out["bed_mass_g"] = total_mass(s_) * 1e3;
     // The prepared bed (after settling or the split; the bed as loaded with --from-bed).
     out["bed_height_mm"] = (prepared_bed_height_ >= 0 ? prepared_bed_height_ : bed_top()) * 1e3;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/quat.h"
 #include "io/atomic_file.h"
 
 namespace rheo {
@@ -86,6 +87,48 @@ void write_particles_vtp(const std::string& path, const State& s, bool binary) {
     data_array(os, "Float64", "force", 3, interleave(s.fx, s.fy, s.fz, n), binary);
     data_array(os, "Int32", "material", 1, s.material, binary);
     data_array(os, "Int64", "id", 1, s.id, binary);
+    data_array(os, "Int32", "body", 1, s.body, binary);
+    os << "      </PointData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+    write_file_atomic(path, os.str());
+}
+
+void write_clumps_vtp(const std::string& path, const State& s, bool binary) {
+    std::ostringstream os;
+    const Clumps& c = s.clumps;
+    const int n = c.nb;
+    os << "<?xml version=\"1.0\"?>\n"
+          "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt32\">\n  <PolyData>\n";
+    os << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
+                      "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", n);
+    os << "      <Points>\n";
+    data_array(os, "Float64", "position", 3, interleave(c.x, c.y, c.z, n), binary);
+    os << "      </Points>\n      <PointData Vectors=\"velocity\">\n";
+    data_array(os, "Float64", "velocity", 3, interleave(c.vx, c.vy, c.vz, n), binary);
+    data_array(os, "Float64", "angular_velocity", 3, interleave(c.wx, c.wy, c.wz, n), binary);
+    std::vector<double> q(4 * static_cast<std::size_t>(n));
+    std::vector<double> axes[3];
+    for (auto& a : axes) a.resize(3 * static_cast<std::size_t>(n));
+    for (int b = 0; b < n; ++b) {
+        const Quat qb{c.qw[b], c.qx[b], c.qy[b], c.qz[b]};
+        q[4 * b] = qb.w;
+        q[4 * b + 1] = qb.x;
+        q[4 * b + 2] = qb.y;
+        q[4 * b + 3] = qb.z;
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 e = rotate(qb, Vec3{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0});
+            axes[k][3 * b] = e.x;
+            axes[k][3 * b + 1] = e.y;
+            axes[k][3 * b + 2] = e.z;
+        }
+    }
+    data_array(os, "Float64", "orientation", 4, q, binary);
+    data_array(os, "Float64", "axis_1", 3, axes[0], binary);
+    data_array(os, "Float64", "axis_2", 3, axes[1], binary);
+    data_array(os, "Float64", "axis_3", 3, axes[2], binary);
+    data_array(os, "Int32", "shape", 1, c.shape, binary);
+    data_array(os, "Int32", "material", 1, c.material, binary);
+    data_array(os, "Int64", "id", 1, c.id, binary);
     os << "      </PointData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
     write_file_atomic(path, os.str());
 }

@@ -16,6 +16,11 @@ namespace rheo {
 void write_particles_vtp(const std::string& path, const State& s, bool binary);
 
 // A mesh body at its current pose (world coordinates), triangles as polygons.
+// Clump poses: one point per clump at its centre of mass, with velocity, angular velocity,
+// orientation quaternion (w, x, y, z), its principal axes in the world (axis_1..3, for glyphs),
+// shape index, material and id. Members are in the particle files (array "body").
+void write_clumps_vtp(const std::string& path, const State& s, bool binary);
+
 void write_mesh_vtp(const std::string& path, const MeshBody& body, const MeshBodyState& pose,
                     bool binary);
 

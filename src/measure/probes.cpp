@@ -59,6 +59,14 @@ Vec3 linear_momentum(const State& s) {
     return p;
 }
 
+std::vector<double> particle_diameters(const Model& m, const State& s) {
+    std::vector<double> d;
+    for (int i = 0; i < s.n; ++i)
+        if (s.body[i] < 0) d.push_back(2.0 * s.radius[i]);
+    for (int b = 0; b < s.clumps.nb; ++b) d.push_back(m.clump_shapes[s.clumps.shape[b]].d_equivalent);
+    return d;
+}
+
 double bed_top(const State& s) {
     double top = -INFINITY;
     for (int i = 0; i < s.n; ++i) top = std::max(top, s.z[i] + s.radius[i]);

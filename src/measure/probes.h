@@ -32,6 +32,10 @@ void wall_loads(const State& s, std::vector<Vec3>& out);
 // Linear momentum sum m v [kg m/s] (free spheres and clumps).
 Vec3 linear_momentum(const State& s);
 
+// Diameter of every particle: free spheres 2 R, clumps their volume-equivalent diameter (of the
+// union of the members) [m]. For the sampled size distribution in summary.json (particles/psd_stats.h).
+std::vector<double> particle_diameters(const Model& m, const State& s);
+
 // Highest particle top (z + R) [m]; -inf for no particles.
 double bed_top(const State& s);
 

@@ -19,6 +19,8 @@
 #include "ft4/program_runner.h"
 #include "io/vtk_writer.h"
 #include "measure/probes.h"
+#include "io/clump_shapes_json.h"
+#include "particles/psd_stats.h"
 #include "model/model.h"
 #include "rheo_version.h"
 #include "state/state.h"
@@ -136,11 +138,17 @@ int validate_case(const std::string& case_path, const std::vector<std::string>& 
         const Model& m = l.compiled.model;
         for (const auto& w : l.compiled.warnings) std::cerr << "warning: " << w << "\n";
         std::cout << fmt::format(
-            "{}: valid. {} particles, {} walls, {} materials; dt = {:.4g} s ({:.3f} T_R), {} steps; "
-            "contact: hertz + {} + cohesion {} + rolling {}\n",
-            case_path, l.compiled.particles.size(), m.walls.size(), m.n_materials, m.dt,
+            "{}: valid. {} particles, {} clumps, {} walls, {} materials; dt = {:.4g} s ({:.3f} T_R), "
+            "{} steps; contact: hertz + {} + cohesion {} + rolling {}\n",
+            case_path, l.compiled.particles.size(), l.compiled.particles.clumps.size(), m.walls.size(), m.n_materials, m.dt,
             m.dt / m.rayleigh_time, m.steps, model_name(kTangentialNames, m.models.tangential),
             model_name(kCohesionNames, m.models.cohesion), model_name(kRollingNames, m.models.rolling));
+        for (const ClumpShape& sh : m.clump_shapes)
+            std::cout << fmt::format(
+                "  clump shape {}: {} spheres (d0 = {:.4g} mm), d_v of the union {:.4g} mm, "
+                "sphericity {:.3f} (ideal shape) / {:.3f} (union)\n",
+                sh.name, sh.radii.size(), 2e3 * sh.radii[0], 1e3 * sh.d_equivalent,
+                sh.sphericity_ideal, sh.sphericity_union);
         return kExitOk;
     } catch (const InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
@@ -186,6 +194,7 @@ int run_case(const RunOptions& opt) {
     manifest["rayleigh_time_s"] = m.rayleigh_time;
     manifest["steps"] = m.steps;
     manifest["particles"] = l.compiled.particles.size();
+    manifest["clumps"] = l.compiled.particles.clumps.size();
     manifest["start_time"] = utc_now();
     manifest["end_time"] = nullptr;
     manifest["status"] = "running";
@@ -202,7 +211,7 @@ int run_case(const RunOptions& opt) {
     const std::int64_t row_every = std::max<std::int64_t>(1, std::llround(row_dt / m.dt));
     const std::int64_t vtk_every =
         m.output.vtk_interval > 0 ? std::max<std::int64_t>(1, std::llround(m.output.vtk_interval / m.dt)) : 0;
-    std::vector<std::pair<double, std::string>> frames;
+    std::vector<std::pair<double, std::string>> frames, clump_frames;
     std::vector<std::vector<std::pair<double, std::string>>> mesh_frames(m.meshes.size());
     if (vtk_every) fs::create_directories(dir / "vtk");
     auto write_frame = [&]() {
@@ -210,6 +219,12 @@ int run_case(const RunOptions& opt) {
         write_particles_vtp((dir / "vtk" / name).string(), s, m.output.vtk_binary);
         frames.emplace_back(s.time, "vtk/" + name);
         write_pvd((dir / "particles.pvd").string(), frames);
+        if (s.clumps.nb > 0) {
+            const std::string cname = fmt::format("clumps_{:06d}.vtp", frames.size() - 1);
+            write_clumps_vtp((dir / "vtk" / cname).string(), s, m.output.vtk_binary);
+            clump_frames.emplace_back(s.time, "vtk/" + cname);
+            write_pvd((dir / "clumps.pvd").string(), clump_frames);
+        }
         for (std::size_t b = 0; b < m.meshes.size(); ++b) {
             const std::string mesh_name =
                 fmt::format("{}_{:06d}.vtp", m.meshes[b].name, frames.size() - 1);
@@ -287,6 +302,8 @@ int run_case(const RunOptions& opt) {
     summary["bed_top_m"] = s.n ? bed_top(s) : 0.0;
     summary["particle_mass_kg"] = total_mass(s);
     summary["clumps"] = s.clumps.nb;
+    summary["psd"] = to_json(psd_stats(particle_diameters(m, s)));
+    summary["clump_shapes"] = clump_shapes_json(m);
     summary["neighbor_builds"] = s.nbr.builds;
     summary["wall_time_s"] = wall_s;
     summary["particle_steps_per_s"] = wall_s > 0 ? s.n * static_cast<double>(s.step) / wall_s : 0.0;
