@@ -46,6 +46,17 @@ SphereUnionProperties disjoint_sum(std::span<const Vec3> c, std::span<const doub
     return out;
 }
 
+// Sphere i lies inside another member j (then none of its surface is outer surface). Of two
+// identical members the first one counts.
+bool buried(std::span<const Vec3> c, std::span<const double> r, std::size_t i) {
+    const auto inside = [&](std::size_t a, std::size_t b) {  // a within b, to round-off
+        return norm(c[a] - c[b]) + r[a] <= r[b] * (1.0 + 1e-12);
+    };
+    for (std::size_t j = 0; j < c.size(); ++j)
+        if (j != i && inside(i, j) && (j < i || !inside(j, i))) return true;
+    return false;
+}
+
 }  // namespace
 
 SphereUnionProperties sphere_union_properties(std::span<const Vec3> centres, std::span<const double> radii) {
@@ -145,12 +156,15 @@ double sphere_union_surface_area(std::span<const Vec3> centres, std::span<const 
         const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
         unit[k] = {rho * std::cos(golden_angle * k), rho * std::sin(golden_angle * k), z};
     }
+    std::vector<char> hidden(centres.size());
+    for (std::size_t i = 0; i < centres.size(); ++i) hidden[i] = buried(centres, radii, i);
     double area = 0.0;
     std::vector<std::size_t> near;
     for (std::size_t i = 0; i < centres.size(); ++i) {
+        if (hidden[i]) continue;
         near.clear();
         for (std::size_t j = 0; j < centres.size(); ++j)
-            if (j != i && norm2(centres[i] - centres[j]) < (radii[i] + radii[j]) * (radii[i] + radii[j]))
+            if (j != i && !hidden[j] && norm2(centres[i] - centres[j]) < (radii[i] + radii[j]) * (radii[i] + radii[j]))
                 near.push_back(j);
         long exposed = 0;
         for (const Vec3& n : unit) {
