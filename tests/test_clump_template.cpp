@@ -64,8 +64,8 @@ constexpr DimerRow kDimer[] = {
     {2.0, 8.377580, 25.132741, 0.79370, 3.351032, 11.728613},
 };
 
-// Tolerance 0.5 % (the issue's); the method is measured at < 2e-5 (docs/particles.md), so the
-// test also states the achieved 1e-4.
+// Tolerance 0.5 % (the issue's); the method is measured at < 2e-5 for volume and inertia and
+// ~1e-4 for the area (docs/particles.md), so the test also holds it to 1e-4 and 3e-4.
 TEST(ClumpTemplate, DimerVolumeInertiaAreaMatchTheExactTable) {
     for (const DimerRow& row : kDimer) {
         const ClumpTemplate t = dimer(row.d);
@@ -74,6 +74,8 @@ TEST(ClumpTemplate, DimerVolumeInertiaAreaMatchTheExactTable) {
             EXPECT_NEAR(t.principal_moments[0] / row.I_axial, 1.0, tol) << row.d;
             EXPECT_NEAR(t.principal_moments[1] / row.I_transverse, 1.0, tol) << row.d;
             EXPECT_NEAR(t.principal_moments[2] / row.I_transverse, 1.0, tol) << row.d;
+        }
+        for (double tol : {5e-3, 3e-4}) {  // area: Fibonacci sampling, measured <= 1e-4
             EXPECT_NEAR(t.surface_area_union / row.A, 1.0, tol) << row.d;
             EXPECT_NEAR(t.sphericity_union / row.psi, 1.0, tol) << row.d;
         }

@@ -46,6 +46,8 @@ SphereUnionProperties disjoint_sum(std::span<const Vec3> c, std::span<const doub
     return out;
 }
 
+double frac(double x) { return x - std::floor(x); }
+
 // Sphere i lies inside another member j (then none of its surface is outer surface). Of two
 // identical members the first one counts.
 bool buried(std::span<const Vec3> c, std::span<const double> r, std::size_t i) {
@@ -147,14 +149,16 @@ SphereUnionProperties sphere_union_properties(std::span<const Vec3> centres, std
 
 double sphere_union_surface_area(std::span<const Vec3> centres, std::span<const double> radii,
                                  int points_per_sphere) {
-    const double golden_angle = kPi * (3.0 - std::sqrt(5.0));
+    // Golden-angle turns: phi_k = 2 pi frac(k g), g = (3 - sqrt 5) / 2 (reduced before the
+    // trigonometry, which is slow for large arguments).
+    const double g = 0.5 * (3.0 - std::sqrt(5.0));
     const int M = std::max(points_per_sphere, 1);
     // The unit Fibonacci lattice, shared by all members.
     std::vector<Vec3> unit(static_cast<std::size_t>(M));
     for (int k = 0; k < M; ++k) {
         const double z = 1.0 - (2.0 * k + 1.0) / M;
         const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
-        unit[k] = {rho * std::cos(golden_angle * k), rho * std::sin(golden_angle * k), z};
+        unit[k] = {rho * std::cos(2.0 * kPi * frac(g * k)), rho * std::sin(2.0 * kPi * frac(g * k)), z};
     }
     std::vector<char> hidden(centres.size());
     for (std::size_t i = 0; i < centres.size(); ++i) hidden[i] = buried(centres, radii, i);
@@ -166,8 +170,16 @@ double sphere_union_surface_area(std::span<const Vec3> centres, std::span<const 
         for (std::size_t j = 0; j < centres.size(); ++j)
             if (j != i && !hidden[j] && norm2(centres[i] - centres[j]) < (radii[i] + radii[j]) * (radii[i] + radii[j]))
                 near.push_back(j);
+        // Each member's lattice is turned by its own fixed rotation (Euler angles from a
+        // Weyl sequence), so the lattice errors of congruent members do not add up coherently.
+        const Eigen::Matrix3d R = (Eigen::AngleAxisd(2.0 * kPi * frac(0.7548776662 * i), Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(std::acos(1.0 - 2.0 * frac(0.5698402910 * i + 0.5)), Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(2.0 * kPi * frac(0.6180339887 * i), Eigen::Vector3d::UnitZ()))
+                                      .toRotationMatrix();
         long exposed = 0;
-        for (const Vec3& n : unit) {
+        for (const Vec3& u : unit) {
+            const Vec3 n{R(0, 0) * u.x + R(0, 1) * u.y + R(0, 2) * u.z, R(1, 0) * u.x + R(1, 1) * u.y + R(1, 2) * u.z,
+                         R(2, 0) * u.x + R(2, 1) * u.y + R(2, 2) * u.z};
             const Vec3 p = centres[i] + radii[i] * n;
             bool inside = false;
             for (std::size_t j : near)

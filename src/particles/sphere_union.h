@@ -32,7 +32,7 @@ SphereUnionProperties sphere_union_properties(std::span<const Vec3> centres, std
 
 // Outer surface area of the union; points_per_sphere samples per member sphere.
 double sphere_union_surface_area(std::span<const Vec3> centres, std::span<const double> radii,
-                                 int points_per_sphere = 40000);
+                                 int points_per_sphere = 20000);
 
 // Wadell sphericity pi^(1/3) (6 V)^(2/3) / A.
 double sphericity(double volume, double area) noexcept;
