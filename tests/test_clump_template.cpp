@@ -14,6 +14,7 @@
 #include "particles/sphere_union.h"
 #include "particles/template_csv.h"
 #include "support/files.h"
+#include "support/input_error.h"
 
 namespace rheo {
 namespace {
@@ -25,16 +26,7 @@ ClumpTemplate dimer(double d, double r = 1.0) {
     return make_template("dimer", {Vec3{0.3, -0.2, 0.1 - 0.5 * d}, Vec3{0.3, -0.2, 0.1 + 0.5 * d}}, {r, r}, kNaN);
 }
 
-template <class F>
-void expect_input_error(F f, std::initializer_list<const char*> fragments) {
-    try {
-        f();
-        FAIL() << "no InputError";
-    } catch (const InputError& e) {
-        for (const char* frag : fragments) EXPECT_NE(std::string(e.what()).find(frag), std::string::npos)
-            << "'" << frag << "' not in: " << e.what();
-    }
-}
+using test::expect_input_error;
 
 // The stored (principal-frame) members are integrated again from scratch: COM at the origin,
 // products of inertia ~0, diagonal = the principal moments. The second integration runs on a

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "particles/coarse_grain.h"
+#include "support/input_error.h"
 
 namespace rheo {
 namespace {
@@ -90,15 +91,10 @@ TEST(CoarseGrain, StressScalingKeepsCohesiveForceOverArea) {
 }
 
 TEST(CoarseGrain, BadScaleNamesTheKey) {
-    for (double s : {0.5, 0.0, -2.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
-        try {
-            coarse_grain(paper_grain(), s, CohesionScaling::bond_number, "particles.coarse_grain.scale");
-            FAIL() << s;
-        } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("particles.coarse_grain.scale"), std::string::npos);
-            EXPECT_NE(std::string(e.what()).find(">= 1"), std::string::npos);
-        }
-    }
+    for (double s : {0.5, 0.0, -2.0, std::nan(""), std::numeric_limits<double>::infinity()})
+        test::expect_input_error(
+            [&] { coarse_grain(paper_grain(), s, CohesionScaling::bond_number, "particles.coarse_grain.scale"); },
+            {"particles.coarse_grain.scale", ">= 1"});
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "particles/psd_stats.h"
 #include "particles/size_distribution.h"
 #include "particles/truncated_normal.h"
+#include "support/input_error.h"
 
 namespace rheo {
 namespace {
@@ -27,17 +28,7 @@ std::vector<double> draw(const SizeDistribution& s, int n, std::uint64_t seed = 
     return d;
 }
 
-// Throws InputError whose message contains every fragment.
-template <class F>
-void expect_input_error(F f, std::initializer_list<const char*> fragments) {
-    try {
-        f();
-        FAIL() << "no InputError";
-    } catch (const InputError& e) {
-        for (const char* frag : fragments) EXPECT_NE(std::string(e.what()).find(frag), std::string::npos)
-            << "'" << frag << "' not in: " << e.what();
-    }
-}
+using test::expect_input_error;
 
 TEST(TruncatedNormal, ClosedFormsAgainstKnownValues) {
     // Untruncated: the normal itself.

@@ -7,9 +7,11 @@
 // centres of a square (x, y) grid (midpoint rule) with spacing
 //   h = max(min(extent / 600, r_min / 60), extent / 1500),
 // extent = the larger side of the (x, y) bounding box. Measured against the exact dimer values
-// (docs/particles.md): better than 1e-4 relative in volume and inertia.
+// (docs/particles.md): within 2e-5 relative in volume and inertia.
 // Surface area: each sphere's surface is sampled at a Fibonacci lattice of points (deterministic,
-// near-uniform); the points not inside any other sphere give the exposed fraction.
+// near-uniform, turned by a fixed per-member rotation); the points not inside any other sphere
+// give the exposed fraction (measured within 1e-4 of the exact dimer areas). Members inside
+// another member (duplicates included) contribute no surface.
 #pragma once
 
 #include <span>
