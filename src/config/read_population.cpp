@@ -56,7 +56,7 @@ PopulationConfig read_population(const Section& s, double mono_diameter, bool si
     p.shape = s.string("shape", "sphere");
     const Section t = s.section("size");
     p.where = t.present() ? t.path() : s.path();
-    if (t.present() && mono_diameter > 0)
+    if (t.present() && (mono_diameter > 0 || s.has("diameter") || s.has("radius")))
         t.fail("distribution", fmt::format("give the size once: a [{}] table or {}.diameter, not both",
                                            t.path(), s.path()));
     if (t.present()) {
