@@ -258,3 +258,33 @@ TEST(Clumps, BadTemplatesAndClumpsAreInputErrors) {
 
 }  // namespace
 }  // namespace rheo
+
+namespace rheo {
+namespace {
+
+TEST(Clumps, OneAndTwoThreadsGiveTheSameBits) {
+    // 60 tetrahedra (3360 member spheres: above the parallel threshold) falling into a box.
+    const std::string text = case_text(1e-5, {0, 0, -9.81}, "initial_velocity = [0, 0, -0.5]\n" +
+        std::string(kPlane) +
+        "[particles.random]\nregion = \"box\"\nmin = [0, 0, 0]\nmax = [0.02, 0.02, 0.03]\ncount = 60\n"
+        "shape = \"tetrahedron\"\ndiameter = 3e-3\n");
+    auto run = [&](int threads) {
+        Simulation sim = make_sim(text);
+#ifdef _OPENMP
+        omp_set_num_threads(threads);
+#endif
+        EXPECT_TRUE(sim.advance(150));
+        return sim;
+    };
+    const Simulation a = run(1), b = run(2);
+    ASSERT_GT(pair_contacts(a.state) + wall_contacts(a.state), 0);
+    for (int i = 0; i < a.state.n; ++i) {
+        ASSERT_EQ(a.state.x[i], b.state.x[i]) << i;
+        ASSERT_EQ(a.state.z[i], b.state.z[i]) << i;
+        ASSERT_EQ(a.state.wx[i], b.state.wx[i]) << i;
+    }
+    for (int c = 0; c < a.state.clumps.nb; ++c) ASSERT_EQ(a.state.clumps.lz[c], b.state.clumps.lz[c]);
+}
+
+}  // namespace
+}  // namespace rheo
