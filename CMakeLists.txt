@@ -47,6 +47,22 @@ target_link_libraries(rheo PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_j
                                   Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(rheo PUBLIC RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# Optional MPI: `mpirun -np N rheodem study ...` hands cases out across ranks (src/study/
+# mpi_dispatch.cpp). Without MPI the study runner still has --jobs and --shard I/N.
+option(RHEO_WITH_MPI "Build the MPI study dispatcher when MPI is found" ON)
+if(RHEO_WITH_MPI)
+  enable_language(C)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(MPI_C_FOUND)
+  target_link_libraries(rheo PUBLIC MPI::MPI_C)
+  target_compile_definitions(rheo PUBLIC RHEO_HAVE_MPI=1)
+  find_program(RHEO_MPIEXEC NAMES mpirun mpiexec)
+  message(STATUS "rheodem: MPI study dispatcher enabled (${RHEO_MPIEXEC})")
+else()
+  message(STATUS "rheodem: MPI not found; studies use --jobs and --shard only")
+endif()
+
 file(GLOB RHEO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(rheodem ${RHEO_APP_SOURCES})
 target_link_libraries(rheodem PRIVATE rheo CLI11::CLI11)
@@ -65,7 +81,8 @@ if(RHEO_BUILD_TESTS)
     get_filename_component(test_name ${test_src} NAME_WE)
     add_executable(${test_name} ${test_src})
     target_link_libraries(${test_name} PRIVATE rheo_test_support GTest::gtest_main)
-    target_compile_definitions(${test_name} PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>")
+    target_compile_definitions(${test_name} PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>"
+                                                    RHEO_MPIEXEC="${RHEO_MPIEXEC}")
     add_dependencies(${test_name} rheodem)
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")

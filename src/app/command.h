@@ -16,5 +16,8 @@ struct Command {
 Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_blade_command(CLI::App& app);
+Command add_study_command(CLI::App& app);
+Command add_analyze_command(CLI::App& app);
+Command add_report_command(CLI::App& app);
 
 }  // namespace rheo::app

@@ -223,6 +223,23 @@ std::vector<double> Section::number_list(std::string_view key, const std::vector
     return v;
 }
 
+std::vector<std::string> Section::string_list(std::string_view key,
+                                             const std::vector<std::string>& def) const {
+    const toml::node* n = node(key);
+    std::vector<std::string> v = def;
+    if (n) {
+        const auto* arr = n->as_array();
+        if (!arr) fail(key, fmt::format("expected an array of strings, got a {}", type_name(*n)));
+        v.clear();
+        for (const auto& e : *arr) {
+            if (auto str = e.value_exact<std::string>()) v.push_back(*str);
+            else fail(key, "expected an array of strings");
+        }
+    }
+    record(key, v);
+    return v;
+}
+
 Vec3 Section::required_vec3(std::string_view key) const {
     if (!has(key)) {
         node(key);

@@ -63,6 +63,9 @@ public:
     // An array of numbers, each in `range`.
     std::vector<double> number_list(std::string_view key, const std::vector<double>& def,
                                     const Range& range) const;
+    // An array of strings (may be empty).
+    std::vector<std::string> string_list(std::string_view key,
+                                         const std::vector<std::string>& def) const;
     // Required variants: error if absent.
     double required_number(std::string_view key, const Range& range,
                            std::string_view what = {}) const;

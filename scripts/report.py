@@ -1,0 +1,223 @@
+#!/usr/bin/python3
+"""report.py: figures of a rheodem run or study directory (PNG and SVG).
+
+Called by `rheodem report DIR`; needs only Debian's python3-matplotlib and python3-numpy.
+
+    report.py DIR --kind run|study -o OUT
+
+run:   F, T and dE/dH against blade height for each test traverse (FT4 style), and the
+       flow energy per test number.
+study: the test traverse of every case overlaid (coloured by design point), the response
+       against each factor with replicate SD error bars, main-effect and interaction plots,
+       a Pareto chart of the effects and a PCA biplot (tables from DIR/analysis/).
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as e:  # pragma: no cover
+    sys.stderr.write("report.py: needs python3-matplotlib and python3-numpy (%s)\n" % e)
+    sys.exit(2)
+
+
+def save(fig, out, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, "%s.%s" % (name, ext)), dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    print("  %s.png, %s.svg" % (name, name))
+
+
+def read_csv(path):
+    """Rows of a CSV file as dicts ('#' comment lines skipped); [] if the file is missing."""
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def traverse(run_dir, entry):
+    rows = read_csv(os.path.join(run_dir, entry["file"]))
+    cols = {k: np.array([float(r[k]) for r in rows]) for k in
+            ("height_mm", "force_N", "torque_mNm", "energy_gradient_mJ_per_mm", "energy_mJ")}
+    return cols
+
+
+def test_traverses(summary):
+    return [t for t in summary.get("traverses", []) if t.get("kind") == "test"]
+
+
+def fnum(s):
+    try:
+        return float(s)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def report_run(d, out):
+    with open(os.path.join(d, "summary.json")) as f:
+        s = json.load(f)
+    tests = test_traverses(s)
+    if not tests:
+        sys.stderr.write("report.py: %s has no test traverse to plot\n" % d)
+        return 2
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4.2), sharey=True)
+    for t in tests:
+        c = traverse(d, t)
+        lab = "test %d" % t["test_number"]
+        ax[0].plot(c["force_N"], c["height_mm"], label=lab)
+        ax[1].plot(c["torque_mNm"], c["height_mm"], label=lab)
+        ax[2].plot(c["energy_gradient_mJ_per_mm"], c["height_mm"], label=lab)
+    for a, xl in zip(ax, ("axial force F (N)", "torque T (mN m)", "energy gradient dE/dH (mJ/mm)")):
+        a.set_xlabel(xl)
+        a.grid(alpha=0.3)
+    ax[0].set_ylabel("blade tip height (mm)")
+    if len(tests) <= 12:
+        ax[2].legend(fontsize=7)
+    fig.suptitle("%s: %s" % (os.path.basename(os.path.normpath(d)), s.get("program", "")))
+    save(fig, out, "run_curves")
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    n = [t["test_number"] for t in tests]
+    e = [t["energy_mJ"] for t in tests]
+    ax.plot(n, e, "o-")
+    ax.set_xlabel("test number")
+    ax.set_ylabel("flow energy (mJ)")
+    ax.grid(alpha=0.3)
+    save(fig, out, "energy_per_test")
+    return 0
+
+
+def report_study(d, out):
+    with open(os.path.join(d, "results.json")) as f:
+        res = json.load(f)
+    factors, responses = res["factors"], res["responses"]
+    rows = [r for r in res["rows"] if r["status"] == "complete"]
+    if not rows or not responses:
+        sys.stderr.write("report.py: %s has no complete case with responses yet\n" % d)
+        return 2
+    resp = "flow_energy_mJ" if "flow_energy_mJ" in responses else responses[0]
+    an = os.path.join(d, "analysis")
+    points = sorted({r["point"] for r in rows})
+    cmap = plt.get_cmap("viridis")
+    colour = {p: cmap(i / max(1, len(points) - 1)) for i, p in enumerate(points)}
+
+    # 1. The last test traverse of every case, overlaid.
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    for r in rows:
+        cdir = os.path.join(d, "cases", r["case"])
+        with open(os.path.join(cdir, "summary.json")) as f:
+            tests = test_traverses(json.load(f))
+        if not tests:
+            continue
+        c = traverse(cdir, tests[-1])
+        lab = ", ".join("%s=%.3g" % (k, v) for k, v in r["factors"].items()) if r["replicate"] == 0 else None
+        ax[0].plot(c["force_N"], c["height_mm"], color=colour[r["point"]], alpha=0.8, label=lab)
+        ax[1].plot(c["energy_mJ"], c["height_mm"], color=colour[r["point"]], alpha=0.8)
+    ax[0].set_xlabel("axial force F (N)")
+    ax[1].set_xlabel("cumulative flow energy (mJ)")
+    ax[0].set_ylabel("blade tip height (mm)")
+    for a in ax:
+        a.grid(alpha=0.3)
+    if len(points) <= 12:
+        ax[0].legend(fontsize=7)
+    fig.suptitle("%s: test traverse of every case" % res.get("study", ""))
+    save(fig, out, "study_curves")
+
+    # 2. The response against each factor, mean +- SD over the replicates.
+    ps = [r for r in read_csv(os.path.join(an, "point_stats.csv")) if r["response"] == resp]
+    fig, ax = plt.subplots(1, len(factors), figsize=(4.2 * len(factors), 3.8), squeeze=False)
+    for j, fa in enumerate(factors):
+        x = [fnum(r[fa]) for r in ps]
+        ax[0][j].errorbar(x, [fnum(r["mean"]) for r in ps], yerr=[fnum(r["sd"]) for r in ps], fmt="o", capsize=3)
+        ax[0][j].set_xlabel(fa)
+        ax[0][j].grid(alpha=0.3)
+    ax[0][0].set_ylabel("%s (mean ± SD)" % resp)
+    save(fig, out, "response_vs_factors")
+
+    # 3. Main effects and two-factor interactions (factorial designs: level_means.csv).
+    lm = [r for r in read_csv(os.path.join(an, "level_means.csv")) if r["response"] == resp]
+    main = [r for r in lm if not r["factor_b"]]
+    if main:
+        fig, ax = plt.subplots(1, len(factors), figsize=(4 * len(factors), 3.6), squeeze=False, sharey=True)
+        for j, fa in enumerate(factors):
+            m = sorted(((fnum(r["level_a"]), fnum(r["mean"])) for r in main if r["factor_a"] == fa))
+            if m:
+                ax[0][j].plot([a for a, _ in m], [b for _, b in m], "o-")
+            ax[0][j].set_xlabel(fa)
+            ax[0][j].grid(alpha=0.3)
+        ax[0][0].set_ylabel("mean %s" % resp)
+        fig.suptitle("main effects")
+        save(fig, out, "main_effects")
+    pairs = sorted({(r["factor_a"], r["factor_b"]) for r in lm if r["factor_b"]})
+    if pairs:
+        fig, ax = plt.subplots(1, len(pairs), figsize=(4.2 * len(pairs), 3.6), squeeze=False)
+        for j, (fa, fb) in enumerate(pairs):
+            cell = [r for r in lm if r["factor_a"] == fa and r["factor_b"] == fb]
+            for lb in sorted({fnum(r["level_b"]) for r in cell}):
+                m = sorted((fnum(r["level_a"]), fnum(r["mean"])) for r in cell if fnum(r["level_b"]) == lb)
+                ax[0][j].plot([a for a, _ in m], [b for _, b in m], "o-", label="%s = %.3g" % (fb, lb))
+            ax[0][j].set_xlabel(fa)
+            ax[0][j].legend(fontsize=7)
+            ax[0][j].grid(alpha=0.3)
+        ax[0][0].set_ylabel("mean %s" % resp)
+        fig.suptitle("two-factor interactions")
+        save(fig, out, "interactions")
+
+    # 4. Pareto chart of the effects.
+    eff = [r for r in read_csv(os.path.join(an, "effects.csv")) if r["response"] == resp]
+    if eff:
+        eff.sort(key=lambda r: -abs(fnum(r["effect"])))
+        v = [fnum(r["effect"]) for r in eff]
+        fig, ax = plt.subplots(figsize=(6, 0.5 * len(eff) + 1.5))
+        ax.barh(range(len(eff)), [abs(x) for x in v], color=["C0" if x >= 0 else "C3" for x in v])
+        ax.set_yticks(range(len(eff)))
+        ax.set_yticklabels([r["term"] for r in eff])
+        ax.invert_yaxis()
+        ax.set_xlabel("|effect| on %s (low → high; blue +, red −)" % resp)
+        ax.grid(alpha=0.3, axis="x")
+        save(fig, out, "pareto_effects")
+
+    # 5. PCA biplot: scores of the cases and loadings of the variables on PC1-PC2.
+    sc = read_csv(os.path.join(an, "pca_scores.csv"))
+    ld = read_csv(os.path.join(an, "pca_loadings.csv"))
+    var = read_csv(os.path.join(an, "pca_variance.csv"))
+    if sc and ld and "PC2" in sc[0]:
+        fig, ax = plt.subplots(figsize=(6, 5.5))
+        x = np.array([fnum(r["PC1"]) for r in sc])
+        y = np.array([fnum(r["PC2"]) for r in sc])
+        ax.scatter(x, y, s=18, color="0.5")
+        scale = 0.9 * max(np.abs(x).max(), np.abs(y).max(), 1e-12)
+        for r in ld:
+            lx, ly = fnum(r["PC1"]) * scale, fnum(r["PC2"]) * scale
+            ax.annotate("", xy=(lx, ly), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="C3"))
+            ax.text(lx * 1.08, ly * 1.08, r["variable"], color="C3", fontsize=8)
+        ex = [100 * fnum(r["explained"]) for r in var]
+        ax.set_xlabel("PC1 (%.1f%%)" % ex[0])
+        ax.set_ylabel("PC2 (%.1f%%)" % ex[1])
+        ax.axhline(0, color="0.8", lw=0.8)
+        ax.axvline(0, color="0.8", lw=0.8)
+        ax.set_title("PCA biplot (standardised factors and responses)")
+        save(fig, out, "pca_biplot")
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dir")
+    ap.add_argument("--kind", choices=("run", "study"), required=True)
+    ap.add_argument("-o", "--out", required=True)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    print("report: figures in %s" % a.out)
+    return report_run(a.dir, a.out) if a.kind == "run" else report_study(a.dir, a.out)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,40 @@
+// cmd_study.cpp: `rheodem study STUDY.toml -o DIR [--jobs N] [--threads-per-job T] [--resume]
+// [--shard I/N]`, also under `mpirun -np N` (docs/studies.md).
+#include <memory>
+
+#include "app/command.h"
+#include "study/run_study.h"
+#include "study/study_file.h"
+
+namespace rheo::app {
+
+namespace {
+
+struct StudyArgs {
+    std::string file;
+    std::string shard;
+    study::StudyRunOptions run;
+};
+
+}  // namespace
+
+Command add_study_command(CLI::App& app) {
+    auto a = std::make_shared<StudyArgs>();
+    auto* cmd = app.add_subcommand("study", "Run a parametric study (design of simulations) into DIR");
+    cmd->add_option("study", a->file, "Study file (TOML)")->required();
+    cmd->add_option("-o,--out", a->run.out_dir, "Study directory")->required();
+    cmd->add_option("--jobs", a->run.jobs, "Cases run at once (per MPI rank)")->check(CLI::Range(1, 4096));
+    cmd->add_option("--threads-per-job", a->run.threads_per_job, "OpenMP threads of each case")
+        ->check(CLI::Range(1, 4096));
+    cmd->add_flag("--resume", a->run.resume, "Continue a stopped study: run only its unfinished cases");
+    cmd->add_option("--shard", a->shard,
+                    "Run only the cases with index % N == I (I/N, 0 <= I < N; e.g. a Slurm job array)");
+    cmd->add_flag("-q,--quiet", a->run.quiet, "No progress lines");
+    return {cmd, [a] {
+                if (!a->shard.empty()) study::parse_shard(a->shard, a->run.shard_index, a->run.shard_count);
+                const study::Study st = study::load_study(a->file);
+                return study::run_study(st, a->run);
+            }};
+}
+
+}  // namespace rheo::app

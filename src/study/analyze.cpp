@@ -1,0 +1,220 @@
+// analyze.cpp: see analyze.h.
+#include "study/analyze.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "io/atomic_file.h"
+#include "study/pca.h"
+#include "study/point_stats.h"
+#include "study/regression.h"
+
+namespace rheo::study {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+std::string g(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string(); }
+
+// Complete rows with a finite value of response k: factor matrix and response vector.
+void observations(const Results& r, std::size_t k, Eigen::MatrixXd& x, Eigen::VectorXd& y) {
+    std::vector<const ResultRow*> rows;
+    for (const auto& row : r.rows)
+        if (row.status == "complete" && std::isfinite(row.responses[k])) rows.push_back(&row);
+    const auto nf = static_cast<Eigen::Index>(r.factor_labels.size());
+    x.resize(static_cast<Eigen::Index>(rows.size()), nf);
+    y.resize(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        for (Eigen::Index j = 0; j < nf; ++j) x(static_cast<Eigen::Index>(i), j) = rows[i]->factors[j];
+        y(static_cast<Eigen::Index>(i)) = rows[i]->responses[k];
+    }
+}
+
+std::string auto_model(const Results& r) {
+    for (std::size_t j = 0; j < r.factor_labels.size(); ++j) {
+        std::set<double> lv;
+        for (const auto& row : r.rows) lv.insert(row.factors[j]);
+        if (lv.size() >= 3) return "quadratic";
+    }
+    return "interaction";
+}
+
+std::string md_row(const std::vector<std::string>& cells) {
+    std::string s = "|";
+    for (const auto& c : cells) s += fmt::format(" {} |", c);
+    return s + "\n";
+}
+
+std::string md_header(const std::vector<std::string>& cells) {
+    std::string s = md_row(cells) + "|";
+    for (std::size_t i = 0; i < cells.size(); ++i) s += "---|";
+    return s + "\n";
+}
+
+void write(const std::string& dir, const std::string& name, const std::string& text) {
+    write_file_atomic((fs::path(dir) / name).string(), text);
+}
+
+}  // namespace
+
+ojson analyze_results(const Results& r, const std::string& out_dir, const AnalyzeOptions& opt) {
+    fs::create_directories(out_dir);
+    ojson j;
+    std::string md = "# Study analysis\n\n";
+    const auto& F = r.factor_labels;
+    const auto& R = r.response_names;
+    int complete = 0;
+    for (const auto& row : r.rows) complete += row.status == "complete";
+    md += fmt::format("{} cases, {} complete; factors: {}; responses: {}.\n\n", r.rows.size(), complete,
+                      fmt::join(F, ", "), fmt::join(R, ", "));
+    j["cases"] = r.rows.size();
+    j["complete"] = complete;
+
+    // Replicate statistics per design point.
+    const auto ps = point_stats(r);
+    std::string csv = "point";
+    for (const auto& f : F) csv += fmt::format(",{}", f);
+    csv += ",response,n,mean,sd,rsd_pct\n";
+    md += "## Replicates per design point (mean, SD, %RSD)\n\n";
+    std::vector<std::string> head = {"point"};
+    head.insert(head.end(), F.begin(), F.end());
+    for (const auto& n : R) head.push_back(n);
+    md += md_header(head);
+    for (const auto& p : ps) {
+        std::vector<std::string> cells = {std::to_string(p.point)};
+        for (double v : p.factors) cells.push_back(g(v));
+        for (std::size_t k = 0; k < R.size(); ++k) {
+            const Summary& s = p.responses[k];
+            csv += fmt::format("{}", p.point);
+            for (double v : p.factors) csv += fmt::format(",{}", g(v));
+            csv += fmt::format(",{},{},{},{},{}\n", R[k], s.n, g(s.mean), g(s.sd), g(s.rsd_pct));
+            cells.push_back(s.n ? fmt::format("{:.4g} ± {:.2g} ({:.1f}%, n={})", s.mean, s.sd, s.rsd_pct, s.n) : "–");
+            j["point_stats"].push_back({{"point", p.point}, {"response", R[k]}, {"n", s.n}, {"mean", s.mean},
+                                        {"sd", s.sd}, {"rsd_pct", s.rsd_pct}});
+        }
+        md += md_row(cells);
+    }
+    write(out_dir, "point_stats.csv", csv);
+
+    // Level means (main-effect and interaction plots).
+    csv = "response,factor_a,level_a,factor_b,level_b,n,mean,sd\n";
+    for (const auto& lm : level_means(r))
+        csv += fmt::format("{},{},{},{},{},{},{},{}\n", R[lm.response], F[lm.factor_a], g(lm.level_a),
+                           lm.factor_b < 0 ? "" : F[lm.factor_b], lm.factor_b < 0 ? "" : g(lm.level_b),
+                           lm.s.n, g(lm.s.mean), g(lm.s.sd));
+    write(out_dir, "level_means.csv", csv);
+
+    // Effects (interaction model) and the response surface.
+    const std::string model = opt.model == "auto" ? auto_model(r) : opt.model;
+    std::string eff = "response,term,kind,effect,coefficient,std_coefficient\n";
+    std::string surf = "response,model,term,coefficient,std_coefficient,r2,n\n";
+    md += fmt::format("\n## Effects (low → high, coded ±1; two-factor interactions)\n\n");
+    md += md_header({"response", "term", "effect", "standardised coefficient"});
+    std::string md_surf = fmt::format("\n## Response surface ({} model, coded factors)\n\n", model);
+    md_surf += md_header({"response", "term", "coefficient", "standardised", "R²", "n"});
+    const char* kinds[] = {"", "main", "interaction", "square"};
+    for (std::size_t k = 0; k < R.size(); ++k) {
+        Eigen::MatrixXd x;
+        Eigen::VectorXd y;
+        observations(r, k, x, y);
+        if (y.size() < 2) continue;
+        const SurfaceFit e = fit_surface(x, y, "interaction", F);
+        for (std::size_t t = 0; t < e.terms.size(); ++t) {
+            eff += fmt::format("{},{},{},{},{},{}\n", R[k], e.terms[t], kinds[e.kind[t]], g(2 * e.coefficient[t]),
+                               g(e.coefficient[t]), g(e.std_coefficient[t]));
+            md += md_row({R[k], e.terms[t], g(2 * e.coefficient[t]), g(e.std_coefficient[t])});
+            j["effects"].push_back({{"response", R[k]}, {"term", e.terms[t]}, {"kind", kinds[e.kind[t]]},
+                                    {"effect", 2 * e.coefficient[t]}, {"std_coefficient", e.std_coefficient[t]}});
+        }
+        const SurfaceFit s = fit_surface(x, y, model, F);
+        surf += fmt::format("{},{},intercept,{},,{},{}\n", R[k], model, g(s.intercept), g(s.r2), s.n);
+        md_surf += md_row({R[k], "intercept", g(s.intercept), "", g(s.r2), std::to_string(s.n)});
+        for (std::size_t t = 0; t < s.terms.size(); ++t) {
+            surf += fmt::format("{},{},{},{},{},{},{}\n", R[k], model, s.terms[t], g(s.coefficient[t]),
+                                g(s.std_coefficient[t]), g(s.r2), s.n);
+            md_surf += md_row({R[k], s.terms[t], g(s.coefficient[t]), g(s.std_coefficient[t]), "", ""});
+        }
+        j["surface"][R[k]] = {{"model", model}, {"r2", s.r2}, {"n", s.n}, {"intercept", s.intercept},
+                              {"terms", s.terms}, {"coefficients", s.coefficient},
+                              {"std_coefficients", s.std_coefficient}, {"aliased", s.aliased}};
+        if (!s.aliased.empty())
+            md_surf += fmt::format("\n{}: not estimable (aliased or too few runs): {}\n\n", R[k],
+                                   fmt::join(s.aliased, ", "));
+    }
+    write(out_dir, "effects.csv", eff);
+    write(out_dir, "surface.csv", surf);
+    md += md_surf;
+
+    // PCA of factors and responses over the complete rows with every response.
+    std::vector<const ResultRow*> rows;
+    std::vector<std::string> cases;
+    for (const auto& row : r.rows) {
+        bool ok = row.status == "complete";
+        for (double v : row.responses) ok = ok && std::isfinite(v);
+        if (ok) rows.push_back(&row);
+    }
+    std::vector<std::string> names = F;
+    names.insert(names.end(), R.begin(), R.end());
+    Eigen::MatrixXd d(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(names.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        std::size_t c = 0;
+        for (double v : rows[i]->factors) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = v;
+        for (double v : rows[i]->responses) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = v;
+    }
+    const Pca p = principal_components(d, names);
+    std::string var = "component,eigenvalue,explained,cumulative\n", load = "variable", sc = "case";
+    const auto nc = p.eigenvalues.size();
+    for (Eigen::Index c = 0; c < nc; ++c) {
+        load += fmt::format(",PC{}", c + 1);
+        sc += fmt::format(",PC{}", c + 1);
+    }
+    load += "\n";
+    sc += "\n";
+    md += "\n## PCA of factors and responses (standardised)\n\n";
+    md += md_header({"component", "eigenvalue", "explained", "cumulative"});
+    double cum = 0;
+    for (Eigen::Index c = 0; c < nc; ++c) {
+        cum += p.explained(c);
+        var += fmt::format("PC{},{},{},{}\n", c + 1, g(p.eigenvalues(c)), g(p.explained(c)), g(cum));
+        md += md_row({fmt::format("PC{}", c + 1), g(p.eigenvalues(c)), fmt::format("{:.1f}%", 100 * p.explained(c)),
+                      fmt::format("{:.1f}%", 100 * cum)});
+        j["pca"]["explained"].push_back(p.explained(c));
+    }
+    if (nc > 0) {
+        md += "\nLoadings:\n\n";
+        std::vector<std::string> lh = {"variable"};
+        for (Eigen::Index c = 0; c < std::min<Eigen::Index>(nc, 4); ++c) lh.push_back(fmt::format("PC{}", c + 1));
+        md += md_header(lh);
+    }
+    for (std::size_t v = 0; v < p.variables.size(); ++v) {
+        load += p.variables[v];
+        std::vector<std::string> cells = {p.variables[v]};
+        for (Eigen::Index c = 0; c < nc; ++c) {
+            load += fmt::format(",{}", g(p.loadings(static_cast<Eigen::Index>(v), c)));
+            if (c < 4) cells.push_back(fmt::format("{:+.3f}", p.loadings(static_cast<Eigen::Index>(v), c)));
+        }
+        load += "\n";
+        md += md_row(cells);
+        j["pca"]["variables"].push_back(p.variables[v]);
+    }
+    for (std::size_t i = 0; i < rows.size() && nc > 0; ++i) {
+        sc += rows[i]->id;
+        for (Eigen::Index c = 0; c < nc; ++c) sc += fmt::format(",{}", g(p.scores(static_cast<Eigen::Index>(i), c)));
+        sc += "\n";
+    }
+    write(out_dir, "pca_variance.csv", var);
+    write(out_dir, "pca_loadings.csv", load);
+    write(out_dir, "pca_scores.csv", sc);
+    write(out_dir, "analysis.md", md);
+    j["model"] = model;
+    write(out_dir, "analysis.json", j.dump(2) + "\n");
+    return j;
+}
+
+}  // namespace rheo::study

@@ -1,0 +1,102 @@
+// case_runner.cpp: see case_runner.h.
+#include "study/case_runner.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <vector>
+
+#include <fmt/format.h>
+
+extern char** environ;
+
+namespace rheo::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::mutex g_children_mu;
+std::set<pid_t> g_children;
+
+}  // namespace
+
+std::string self_exe() {
+    std::error_code ec;
+    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string("rheodem") : p.string();
+}
+
+void terminate_running_cases() {
+    std::lock_guard<std::mutex> lock(g_children_mu);
+    for (pid_t p : g_children) ::kill(p, SIGTERM);
+}
+
+CaseStatus run_one_case(const Study& st, const Case& c, const CaseRunOptions& opt,
+                        const std::string& bed_file) {
+    const std::string dir = case_dir(opt.study_dir, c);
+    fs::create_directories(dir);
+    fs::remove(fs::path(dir) / "case_status.json");
+    std::vector<std::string> args = {opt.exe.empty() ? self_exe() : opt.exe, "run", st.base_case, "-o", dir,
+                                     "-q", "--threads", std::to_string(opt.threads)};
+    for (const auto& o : c.overrides) {
+        args.push_back("--set");
+        args.push_back(o);
+    }
+    if (!bed_file.empty()) {
+        args.push_back("--from-bed");
+        args.push_back(bed_file);
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+
+    const std::string log = (fs::path(dir) / "log.txt").string();
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    pid_t pid = -1;
+    int rc = -1;
+    {
+        std::lock_guard<std::mutex> lock(g_children_mu);
+        rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+        if (rc == 0) g_children.insert(pid);
+    }
+    posix_spawn_file_actions_destroy(&fa);
+    CaseStatus s;
+    s.from_bed = bed_file;
+    if (rc != 0) {
+        s.status = "error";
+        s.exit_code = 127;
+        write_case_status(opt.study_dir, c, s);
+        return s;
+    }
+    int wstatus = 0;
+    while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+    }
+    {
+        std::lock_guard<std::mutex> lock(g_children_mu);
+        g_children.erase(pid);
+    }
+    s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+    if (s.exit_code == 0 && fs::exists(fs::path(dir) / "summary.json")) s.status = "complete";
+    else if (s.exit_code == 3) s.status = "failed";
+    else if (s.exit_code == 2 || s.exit_code == 1 || s.exit_code == 127) s.status = "error";
+    else return s;  // interrupted or killed: stays pending, rerun on --resume
+    write_case_status(opt.study_dir, c, s);
+    return s;
+}
+
+}  // namespace rheo::study

@@ -1,0 +1,126 @@
+// results.cpp: see results.h.
+#include "study/results.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "study/study_dir.h"
+
+namespace rheo::study {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) return nullptr;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    try {
+        return nlohmann::json::parse(ss.str());
+    } catch (const nlohmann::json::exception&) {
+        return nullptr;
+    }
+}
+
+std::string num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+
+}  // namespace
+
+Results gather_results(const Study& st, const std::string& dir) {
+    Results r;
+    for (const auto& f : st.factors) r.factor_labels.push_back(f.label);
+    std::vector<nlohmann::json> summaries;
+    std::vector<bool> present(kResponseKeys.size(), false);
+    for (const auto& c : st.cases) {
+        const CaseStatus cs = read_case_status(dir, c);
+        nlohmann::json s = cs.status == "complete" ? read_json(fs::path(case_dir(dir, c)) / "summary.json")
+                                                   : nlohmann::json();
+        for (std::size_t k = 0; k < kResponseKeys.size(); ++k)
+            if (s.is_object() && s.contains(kResponseKeys[k])) present[k] = true;
+        ResultRow row;
+        row.id = c.id;
+        row.point = c.point;
+        row.replicate = c.replicate;
+        row.seed = c.seed;
+        row.factors = c.values;
+        row.wall_time_s = cs.wall_time_s;
+        row.status = cs.status;
+        r.rows.push_back(row);
+        summaries.push_back(std::move(s));
+    }
+    for (std::size_t k = 0; k < kResponseKeys.size(); ++k)
+        if (present[k]) r.response_names.push_back(kResponseKeys[k]);
+    for (std::size_t i = 0; i < r.rows.size(); ++i)
+        for (const auto& name : r.response_names) {
+            const auto& s = summaries[i];
+            r.rows[i].responses.push_back(s.is_object() && s.contains(name) && s[name].is_number()
+                                              ? s[name].get<double>()
+                                              : std::numeric_limits<double>::quiet_NaN());
+        }
+    return r;
+}
+
+Results collect_results(const Study& st, const std::string& dir) {
+    const Results r = gather_results(st, dir);
+    std::string csv = "case,point,replicate,seed";
+    for (const auto& l : r.factor_labels) csv += fmt::format(",{}", l);
+    for (const auto& n : r.response_names) csv += fmt::format(",{}", n);
+    csv += ",wall_time_s,status\n";
+    ojson j;
+    j["study"] = st.name;
+    j["factors"] = r.factor_labels;
+    j["factor_keys"] = ojson::array();
+    for (const auto& f : st.factors) j["factor_keys"].push_back(f.key);
+    j["responses"] = r.response_names;
+    j["rows"] = ojson::array();
+    for (const auto& row : r.rows) {
+        csv += fmt::format("{},{},{},{}", row.id, row.point, row.replicate, row.seed);
+        ojson jr;
+        jr["case"] = row.id;
+        jr["point"] = row.point;
+        jr["replicate"] = row.replicate;
+        jr["seed"] = row.seed;
+        for (std::size_t j2 = 0; j2 < row.factors.size(); ++j2) {
+            csv += fmt::format(",{}", num(row.factors[j2]));
+            jr["factors"][r.factor_labels[j2]] = row.factors[j2];
+        }
+        jr["responses"] = ojson::object();
+        for (std::size_t k = 0; k < row.responses.size(); ++k) {
+            csv += fmt::format(",{}", num(row.responses[k]));
+            if (std::isfinite(row.responses[k])) jr["responses"][r.response_names[k]] = row.responses[k];
+        }
+        csv += fmt::format(",{:.3f},{}\n", row.wall_time_s, row.status);
+        jr["wall_time_s"] = row.wall_time_s;
+        jr["status"] = row.status;
+        j["rows"].push_back(jr);
+    }
+    write_file_atomic((fs::path(dir) / "results.csv").string(), csv);
+    write_file_atomic((fs::path(dir) / "results.json").string(), j.dump(2) + "\n");
+    return r;
+}
+
+Study study_of_dir(const std::string& dir) {
+    const fs::path plan = fs::path(dir) / "study.json";
+    const nlohmann::json j = read_json(plan);
+    if (!j.is_object())
+        throw InputError(fmt::format("{}: not a study directory (no readable study.json)", dir));
+    const std::string file = j.value("study_file", "");
+    if (!fs::exists(file))
+        throw InputError(fmt::format("{}: its study file {} no longer exists", plan.string(), file));
+    Study st = load_study(file);
+    prepare_study_dir(st, dir, true);  // the same plan, or InputError
+    return st;
+}
+
+}  // namespace rheo::study

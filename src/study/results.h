@@ -1,0 +1,45 @@
+// results.h: DIR/results.csv and DIR/results.json, one row per case (design point x replicate):
+// case id, point, replicate, seed, the factor values (by label), the responses its summary.json
+// gives (kResponseKeys, the columns present in at least one case), wall time (s) and status.
+// Rebuilt from the case directories, so it is the same whoever (a job slot, a rank, a shard,
+// `rheodem analyze`) writes it last.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "study/study_file.h"
+
+namespace rheo::study {
+
+// summary.json keys taken as responses, in column order.
+inline const std::vector<std::string> kResponseKeys = {
+    "flow_energy_mJ", "bfe_mJ", "si", "fri", "se_mJ_per_g", "cbd_g_per_mL", "bed_height_mm", "bed_mass_g"};
+
+struct ResultRow {
+    std::string id;
+    int point = 0, replicate = 0;
+    std::uint64_t seed = 0;
+    std::vector<double> factors;
+    std::vector<double> responses;  // NaN where the case gave none
+    double wall_time_s = 0;
+    std::string status;
+};
+
+struct Results {
+    std::vector<std::string> factor_labels;
+    std::vector<std::string> response_names;  // the kResponseKeys present
+    std::vector<ResultRow> rows;
+};
+
+// Reads every case's status and summary.json.
+Results gather_results(const Study& st, const std::string& dir);
+
+// Writes DIR/results.csv and DIR/results.json (atomically); returns what it wrote.
+Results collect_results(const Study& st, const std::string& dir);
+
+// The study of an existing study directory (its study.json's study file, or, if that has
+// moved, InputError naming it).
+Study study_of_dir(const std::string& dir);
+
+}  // namespace rheo::study

@@ -1,0 +1,151 @@
+// run_study.cpp: see run_study.h.
+#include "study/run_study.h"
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "run/run_case.h"
+#include "study/case_runner.h"
+#include "study/mpi_dispatch.h"
+#include "study/results.h"
+#include "study/study_dir.h"
+
+namespace rheo::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class LocalSource : public CaseSource {
+public:
+    explicit LocalSource(CaseQueue& q) : q_(q) {}
+    Assignment next() override { return q_.next(); }
+    void done(int i, bool bed) override { q_.done(i, bed); }
+
+private:
+    CaseQueue& q_;
+};
+
+std::mutex g_print_mu;
+
+}  // namespace
+
+void watch_interrupts(const std::function<void()>& on_stop, const std::function<void()>& wait) {
+    std::atomic<bool> finished{false};
+    std::thread watcher([&] {
+        while (!finished.load()) {
+            if (g_stop_requested.load()) {
+                on_stop();
+                terminate_running_cases();  // they stop after their current step (exit 130)
+                return;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+    });
+    wait();
+    finished.store(true);
+    watcher.join();
+}
+
+void parse_shard(const std::string& text, int& index, int& count) {
+    const auto slash = text.find('/');
+    try {
+        if (slash == std::string::npos) throw std::invalid_argument("no slash");
+        std::size_t a = 0, b = 0;
+        index = std::stoi(text.substr(0, slash), &a);
+        count = std::stoi(text.substr(slash + 1), &b);
+        if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+        throw InputError(fmt::format("--shard '{}': expected I/N with 0 <= I < N (e.g. "
+                                     "--shard $SLURM_ARRAY_TASK_ID/8)", text));
+    }
+    if (count < 1 || index < 0 || index >= count)
+        throw InputError(fmt::format("--shard '{}': need 0 <= I < N and N >= 1", text));
+}
+
+std::vector<int> unfinished_cases(const Study& st, const StudyRunOptions& opt) {
+    std::vector<int> todo;
+    for (const auto& c : st.cases)
+        if (c.index % opt.shard_count == opt.shard_index && !read_case_status(opt.out_dir, c).finished())
+            todo.push_back(c.index);
+    return todo;
+}
+
+std::vector<int> finished_beds(const Study& st, const std::string& dir) {
+    std::vector<int> beds;
+    for (const auto& c : st.cases)
+        if (read_case_status(dir, c).status == "complete" &&
+            fs::exists(fs::path(case_dir(dir, c)) / "bed_settled.csv"))
+            beds.push_back(c.index);
+    return beds;
+}
+
+void work_loop(const Study& st, const StudyRunOptions& opt, CaseSource& source,
+               const std::string& rank_label) {
+    CaseRunOptions ro{opt.out_dir, opt.exe, opt.threads_per_job};
+    while (!g_stop_requested.load()) {
+        const Assignment a = source.next();
+        if (a.kind == Assignment::kDone) return;
+        if (a.kind == Assignment::kWait) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            continue;
+        }
+        const Case& c = st.cases[a.case_index];
+        const std::string bed =
+            a.bed_source >= 0 ? (fs::path(case_dir(opt.out_dir, st.cases[a.bed_source])) / "bed_settled.csv").string()
+                              : std::string();
+        const CaseStatus s = run_one_case(st, c, ro, bed);
+        const bool bed_written = s.status == "complete" && bed.empty() &&
+                                 fs::exists(fs::path(case_dir(opt.out_dir, c)) / "bed_settled.csv");
+        source.done(a.case_index, bed_written);
+        if (!opt.quiet) {
+            std::lock_guard<std::mutex> lock(g_print_mu);
+            std::cerr << fmt::format("{}{} {} ({:.1f} s{})\n", rank_label, c.id,
+                                     s.finished() ? s.status : "interrupted", s.wall_time_s,
+                                     bed.empty() ? "" : ", shared bed");
+        }
+    }
+}
+
+int finish_study(const Study& st, const StudyRunOptions& opt) {
+    const Results r = collect_results(st, opt.out_dir);
+    int complete = 0, failed = 0, pending = 0, in_shard = 0;
+    for (const auto& row : r.rows) {
+        if (st.cases[&row - r.rows.data()].index % opt.shard_count != opt.shard_index) continue;
+        ++in_shard;
+        if (row.status == "complete") ++complete;
+        else if (row.status == "pending") ++pending;
+        else ++failed;
+    }
+    if (!opt.quiet)
+        std::cout << fmt::format("study '{}': {} of {} cases complete, {} failed, {} unfinished; results in {}\n",
+                                 st.name, complete, in_shard, failed, pending,
+                                 (fs::path(opt.out_dir) / "results.csv").string());
+    if (pending > 0 || g_stop_requested.load()) {
+        std::cerr << "interrupted: rerun with --resume to run the unfinished cases\n";
+        return kExitInterrupted;
+    }
+    return failed > 0 ? kExitNumerical : kExitOk;
+}
+
+int run_study(const Study& st, const StudyRunOptions& opt) {
+    if (mpi_world_launched()) return run_study_mpi(st, opt);
+    prepare_study_dir(st, opt.out_dir, opt.resume || opt.shard_count > 1);
+    CaseQueue queue(st, unfinished_cases(st, opt), finished_beds(st, opt.out_dir));
+    LocalSource source(queue);
+    std::vector<std::thread> slots;
+    for (int j = 0; j < opt.jobs; ++j)
+        slots.emplace_back([&] { work_loop(st, opt, source, ""); });
+    watch_interrupts([&] { queue.stop(); }, [&] {
+        for (auto& t : slots) t.join();
+    });
+    return finish_study(st, opt);
+}
+
+}  // namespace rheo::study

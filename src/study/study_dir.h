@@ -1,0 +1,40 @@
+// study_dir.h: the layout of a study directory (docs/studies.md "Study directory").
+//
+//   DIR/study.json                 the plan: study file, base case text, design, every case
+//   DIR/cases/<id>/                the case's run directory (rheodem run -o), plus
+//   DIR/cases/<id>/case_status.json  written atomically when the case has ended
+//   DIR/results.csv, results.json  one row per case (collect_results)
+//
+// A case is finished when its case_status.json exists with status "complete", "failed" or
+// "error"; anything else (no file: never started, running or killed) is rerun on --resume.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "study/study_file.h"
+
+namespace rheo::study {
+
+struct CaseStatus {
+    std::string status = "pending";  // "complete", "failed" (exit 3), "error" (exit 2), "pending"
+    int exit_code = -1;
+    double wall_time_s = 0;
+    std::string from_bed;            // the bed file the case started from ("" = filled itself)
+    bool finished() const { return status != "pending"; }
+};
+
+std::string case_dir(const std::string& study_dir, const Case& c);
+CaseStatus read_case_status(const std::string& study_dir, const Case& c);
+void write_case_status(const std::string& study_dir, const Case& c, const CaseStatus& s);
+
+// The plan as JSON (what study.json holds).
+nlohmann::ordered_json plan_json(const Study& st);
+
+// Creates DIR and writes study.json, or checks an existing one. An existing study.json for a
+// different plan is InputError; for the same plan it is accepted only when `allow_existing`
+// (--resume, --shard), else InputError suggesting --resume.
+void prepare_study_dir(const Study& st, const std::string& dir, bool allow_existing);
+
+}  // namespace rheo::study

@@ -1,0 +1,202 @@
+// study_file.cpp: see study_file.h.
+#include "study/study_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "config/load_config.h"
+#include "config/toml_reader.h"
+#include "core/error.h"
+#include "study/seeds.h"
+
+namespace rheo::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string_view> kDesigns = {"one-at-a-time", "full-factorial",
+                                                "fractional-factorial", "latin-hypercube",
+                                                "sobol", "halton", "list"};
+
+// The value of a dotted key in the resolved configuration (nullptr if absent).
+const nlohmann::json* resolved_value(const nlohmann::json& resolved, const std::string& key) {
+    const nlohmann::json* cur = &resolved;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = key.find('.', start);
+        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+        if (!cur->is_object() || !cur->contains(part)) return nullptr;
+        cur = &(*cur)[part];
+        if (dot == std::string::npos) return cur;
+        start = dot + 1;
+    }
+}
+
+Factor read_factor(const Section& s, const nlohmann::json& resolved, const std::string& design) {
+    Factor f;
+    f.key = s.string("key", "");
+    if (f.key.empty()) s.fail("key", "required: the dotted case key to vary (docs/config.md)");
+    if (f.key == "run.seed")
+        s.fail("key", "= \"run.seed\": the fill seed is set by the study (master_seed, replicates)");
+    const nlohmann::json* v = resolved_value(resolved, f.key);
+    if (!v) s.fail("key", fmt::format("= \"{}\": not a key of the base case (see docs/config.md)", f.key));
+    if (!v->is_number())
+        s.fail("key", fmt::format("= \"{}\": the base case's value {} is not a number", f.key, v->dump()));
+    f.label = s.string("label", f.key);
+    f.integer = s.boolean("integer", v->is_number_integer());
+    f.log_scale = s.choice("scale", "linear", {"linear", "log"}) == "log";
+    f.levels = s.number_list("levels", {}, Range::any());
+    f.base = s.number("base", v->get<double>());
+    const bool filling = design == "latin-hypercube" || design == "sobol" || design == "halton";
+    const double lo = f.levels.empty() ? 0 : *std::min_element(f.levels.begin(), f.levels.end());
+    const double hi = f.levels.empty() ? 0 : *std::max_element(f.levels.begin(), f.levels.end());
+    f.min = s.number("min", lo);
+    f.max = s.number("max", hi);
+    if (filling && !(f.max > f.min))
+        s.fail("max", fmt::format("= {}: a {} design needs min < max (min = {})", f.max, design, f.min));
+    if (filling && f.log_scale && !(f.min > 0))
+        s.fail("min", fmt::format("= {}: scale = \"log\" needs min > 0", f.min));
+    if ((design == "one-at-a-time" || design == "full-factorial") && f.levels.empty())
+        s.fail("levels", fmt::format("required for a {} design", design));
+    if (design == "fractional-factorial" && f.levels.size() != 2)
+        s.fail("levels", fmt::format("a fractional-factorial design needs exactly 2 levels (low, high), got {}",
+                                     f.levels.size()));
+    return f;
+}
+
+Matrix make_points(Study& st, const Section& d) {
+    const int k = static_cast<int>(st.factors.size());
+    const std::string where = fmt::format("{}: [design]", st.file);
+    if (st.design == "one-at-a-time") return design_one_at_a_time(st.factors);
+    if (st.design == "full-factorial") return design_full_factorial(st.factors);
+    if (st.design == "fractional-factorial") {
+        const FractionalDesign fd = fractional_factorial(k, d.string_list("generators", {}), where);
+        st.defining_relation = fd.defining_relation;
+        st.resolution = fd.resolution;
+        Matrix m;
+        for (const auto& row : fd.signs) {
+            std::vector<double> v;
+            for (int j = 0; j < k; ++j) {
+                const auto& L = st.factors[j].levels;
+                v.push_back(row[j] < 0 ? std::min(L[0], L[1]) : std::max(L[0], L[1]));
+            }
+            m.push_back(v);
+        }
+        return m;
+    }
+    if (st.design == "list") {
+        Matrix m;
+        for (const auto& p : d.array_of_tables("point")) {
+            const auto v = p.number_list("values", {}, Range::any());
+            if (static_cast<int>(v.size()) != k)
+                p.fail("values", fmt::format("has {} values for {} factors", v.size(), k));
+            m.push_back(v);
+        }
+        if (m.empty()) d.fail("point", "a \"list\" design needs [[design.point]] tables with values = [...]");
+        return m;
+    }
+    const int n = static_cast<int>(d.integer("points", 0, Range::closed(1, 100000), "design points"));
+    if (n == 0) d.fail("points", fmt::format("required for a {} design (number of design points)", st.design));
+    Matrix unit;
+    if (st.design == "latin-hypercube")
+        unit = latin_hypercube(n, k, derive_seed(st.master_seed, 0x4c4853ULL /* "LHS" */, 0),
+                               d.boolean("centred", false));
+    else if (st.design == "sobol") unit = sobol_sequence(n, k, where);
+    else unit = halton_sequence(n, k, where);
+    for (auto& row : unit)
+        for (int j = 0; j < k; ++j) row[j] = to_factor_value(st.factors[j], row[j]);
+    return unit;
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the study file", path));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+}  // namespace
+
+bool bed_relevant_key(const std::string& key) {
+    for (const char* p : {"blade.", "pairs.particle-blade.", "pairs.blade-particle.", "materials.blade.",
+                          "output.", "program."})
+        if (key.rfind(p, 0) == 0) return key == "program.preset";
+    return key != "run.threads";
+}
+
+std::string override_text(const std::string& key, double value, bool integer) {
+    if (integer) return fmt::format("{}={}", key, static_cast<long long>(std::llround(value)));
+    return fmt::format("{}={}", key, value);
+}
+
+Study load_study(const std::string& path) {
+    Study st;
+    st.file = path;
+    toml::table table;
+    try {
+        table = toml::parse(read_text(path), path);
+    } catch (const toml::parse_error& e) {
+        throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+    }
+    TomlReader reader(table, path);
+    const Section root = reader.root();
+    const Section s = root.section("study");
+    st.name = s.string("name", fs::path(path).stem().string());
+    const std::string base = s.string("base_case", "");
+    if (base.empty()) s.fail("base_case", "required: the case file every run starts from");
+    fs::path bp = fs::path(base).is_absolute() ? fs::path(base) : fs::path(path).parent_path() / base;
+    if (!fs::exists(bp)) s.fail("base_case", fmt::format("= \"{}\": no such file ({})", base, bp.string()));
+    st.base_case = fs::absolute(bp).lexically_normal().string();
+    st.master_seed = static_cast<std::uint64_t>(s.integer("master_seed", 1, Range::non_negative()));
+    st.replicates = static_cast<int>(s.integer("replicates", 1, Range::closed(1, 10000)));
+    st.seeds = s.choice("seeds", "common", {"common", "per-point"});
+    st.reuse_beds = s.boolean("reuse_beds", true);
+    st.overrides = s.string_list("set", {});
+
+    const LoadedConfig base_cfg = load_config_file(st.base_case, st.overrides);
+    const Section d = root.section("design");
+    st.design = d.choice("kind", "full-factorial", kDesigns);
+    for (const auto& fs_ : root.array_of_tables("factors"))
+        st.factors.push_back(read_factor(fs_, base_cfg.resolved, st.design));
+    if (st.factors.empty()) root.fail("factors", "a study needs at least one [[factors]] table");
+    st.points = make_points(st, d);
+    reader.check_unknown();
+
+    // The cases: point-major, replicate-minor; each point's overrides checked by the case reader.
+    for (std::size_t p = 0; p < st.points.size(); ++p) {
+        std::vector<std::string> point_set = st.overrides;
+        for (std::size_t j = 0; j < st.factors.size(); ++j)
+            point_set.push_back(override_text(st.factors[j].key, st.points[p][j], st.factors[j].integer));
+        for (int r = 0; r < st.replicates; ++r) {
+            Case c;
+            c.index = static_cast<int>(st.cases.size());
+            c.point = static_cast<int>(p);
+            c.replicate = r;
+            c.id = fmt::format("p{:04d}_r{:02d}", p, r);
+            c.seed = derive_seed(st.master_seed, st.seeds == "common" ? 0 : p, static_cast<std::uint64_t>(r));
+            c.values = st.points[p];
+            c.overrides = point_set;
+            c.overrides.push_back(fmt::format("run.seed={}", c.seed));
+            for (const auto& o : c.overrides)
+                if (bed_relevant_key(o.substr(0, o.find('=')))) c.bed_key += o + "\n";
+            st.cases.push_back(std::move(c));
+        }
+        try {
+            load_config_file(st.base_case, st.cases.back().overrides);
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: design point {} is not a valid case: {}", path, p, e.what()));
+        }
+    }
+    return st;
+}
+
+}  // namespace rheo::study

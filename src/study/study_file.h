@@ -1,0 +1,55 @@
+// study_file.h: a parametric study file (TOML, docs/studies.md) -> the list of cases.
+//
+// The study file names a base case, the factors (any numeric case key by dotted name) and a
+// design; every design point is run `replicates` times with fill seeds from derive_seed().
+// load_study() reads and validates everything before anything runs: unknown keys, factor keys
+// that are not keys of the base case, and factor values the case would reject are all
+// InputError (exit 2) naming the file, key and value.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "study/design.h"
+
+namespace rheo::study {
+
+struct Case {
+    int index = 0;        // position in the study, 0-based (point-major, replicate-minor)
+    int point = 0;        // design point
+    int replicate = 0;    // 0-based replicate
+    std::string id;       // directory name "p0003_r01"
+    std::uint64_t seed = 0;
+    std::vector<double> values;          // factor values, in [[factors]] order
+    std::vector<std::string> overrides;  // every --set of the case (study, factors, run.seed)
+    std::string bed_key;                 // cases with the same bed_key fill the same bed
+};
+
+struct Study {
+    std::string file;         // the study file
+    std::string name;
+    std::string base_case;    // absolute path
+    std::uint64_t master_seed = 1;
+    int replicates = 1;
+    std::string seeds = "common";   // "common" or "per-point"
+    bool reuse_beds = true;
+    std::vector<std::string> overrides;  // [study] set: applied to every case first
+    std::string design;                  // design kind
+    std::vector<Factor> factors;
+    Matrix points;                        // [point][factor] values
+    std::vector<std::string> defining_relation;  // fractional factorial only
+    int resolution = 0;
+    std::vector<Case> cases;
+};
+
+Study load_study(const std::string& path);
+
+// True when a --set key can change the prepared bed (fill and settle); false only for the
+// blade, the program's test settings (not program.preset), outputs and run.threads.
+bool bed_relevant_key(const std::string& key);
+
+// "key=value" with the value as TOML (shortest round-trip decimal, integer when `integer`).
+std::string override_text(const std::string& key, double value, bool integer);
+
+}  // namespace rheo::study

@@ -1,0 +1,301 @@
+// test_study_runner.cpp: studies end to end through the command line on a tiny FT4 case
+// (100 spheres, one fast downward test): the study file's checks, bed reuse, --jobs,
+// resume after SIGKILL of the whole process group, --shard, a 2-rank MPI study, analyze and
+// report. "Identical" means results.csv equal byte for byte once the wall-time column is removed.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "study/study_file.h"
+#include "support/files.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using rheo::test::slurp;
+
+namespace {
+
+const fs::path& root() {
+    static const fs::path d = rheo::test::temp_dir("study");
+    return d;
+}
+
+const char* kBase = R"(
+[run]
+rayleigh_fraction = 0.25
+threads = 1
+[contact]
+cohesion = "sjkr"
+rolling = "epsd2"
+[vessel]
+preset = "ft4-25mm"
+[particles.fill]
+count = 100
+diameter = 0.0025
+settle_min_time = 0.02
+[program]
+preset = "custom"
+stop_height = 0.001
+start_clearance = 0.001
+test_tip_speed = 0.3
+[[program.step]]
+kind = "fill"
+[[program.step]]
+kind = "settle"
+[[program.step]]
+kind = "test"
+test_number = 1
+return_up = false
+)";
+
+// A study of the blade friction (2 levels) x 2 replicates: 4 cases, 2 beds (one per replicate).
+std::string study_text(const std::string& extra = "") {
+    return "[study]\nbase_case = \"base.toml\"\nmaster_seed = 5\nreplicates = 2\n" + extra +
+           "[design]\nkind = \"full-factorial\"\n"
+           "[[factors]]\nkey = \"pairs.particle-blade.friction\"\nlabel = \"mu_blade\"\nlevels = [0.1, 0.5]\n";
+}
+
+fs::path write_study(const std::string& name, const std::string& text) {
+    std::ofstream(root() / "base.toml") << kBase;
+    const fs::path p = root() / (name + ".toml");
+    std::ofstream(p) << text;
+    return p;
+}
+
+int sh(const std::string& cmd, std::string* log = nullptr) {
+    const fs::path lf = root() / "last.log";
+    const int rc = std::system((cmd + " > " + lf.string() + " 2>&1").c_str());
+    if (log) *log = slurp(lf);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string exe() { return RHEODEM_EXE; }
+
+// results.csv without its wall_time_s column (the one column that differs between runs).
+std::string results_without_wall(const fs::path& dir) {
+    std::istringstream in(slurp(dir / "results.csv"));
+    std::string line, out;
+    int wall = -1;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        std::string c;
+        while (std::getline(ss, c, ',')) cells.push_back(c);
+        if (wall < 0)
+            for (std::size_t i = 0; i < cells.size(); ++i)
+                if (cells[i] == "wall_time_s") wall = static_cast<int>(i);
+        for (std::size_t i = 0; i < cells.size(); ++i)
+            if (static_cast<int>(i) != wall) out += cells[i] + ",";
+        out += "\n";
+    }
+    return out;
+}
+
+// The reference: the study run once, uninterrupted, without bed reuse, one job.
+const std::string& reference() {
+    static const std::string r = [] {
+        const fs::path s = write_study("ref", study_text("reuse_beds = false\n"));
+        std::string log;
+        EXPECT_EQ(sh(exe() + " study " + s.string() + " -o " + (root() / "ref").string(), &log), 0) << log;
+        return results_without_wall(root() / "ref");
+    }();
+    return r;
+}
+
+}  // namespace
+
+TEST(StudyFile, BadInputNamesTheFileKeyAndValue) {
+    std::ofstream(root() / "base.toml") << kBase;
+    auto expect_error = [](const std::string& name, const std::string& text, const std::string& what) {
+        const fs::path p = write_study(name, text);
+        try {
+            rheo::study::load_study(p.string());
+            ADD_FAILURE() << name << ": no error";
+        } catch (const rheo::InputError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find(p.string()), std::string::npos) << m;
+            EXPECT_NE(m.find(what), std::string::npos) << m;
+        }
+    };
+    expect_error("unknown", study_text("replicate = 3\n"), "study.replicate");
+    expect_error("nokey", "[study]\nbase_case = \"base.toml\"\n[[factors]]\nkey = \"pairs.particle-particle.frictio\"\n"
+                          "levels = [0.1, 0.2]\n", "pairs.particle-particle.frictio");
+    expect_error("range", "[study]\nbase_case = \"base.toml\"\n[[factors]]\nkey = \"pairs.particle-particle.friction\"\n"
+                          "levels = [0.1, -0.2]\n", "friction");
+    expect_error("nobase", "[study]\nbase_case = \"missing.toml\"\n", "missing.toml");
+    expect_error("lhs", "[study]\nbase_case = \"base.toml\"\n[design]\nkind = \"latin-hypercube\"\npoints = 4\n"
+                        "[[factors]]\nkey = \"pairs.particle-particle.friction\"\nmin = 0.3\nmax = 0.1\n", "min < max");
+    expect_error("gen", "[study]\nbase_case = \"base.toml\"\n[design]\nkind = \"fractional-factorial\"\n"
+                        "generators = [\"C=AD\"]\n[[factors]]\nkey = \"run.gravity\"\nlevels = [1, 2]\n", "not a number");
+    // And through the command line: exit 2, nothing run.
+    const fs::path p = write_study("cli_bad", study_text("replicates = 0\n"));
+    std::string log;
+    EXPECT_EQ(sh(exe() + " study " + p.string() + " -o " + (root() / "cli_bad").string(), &log), 2) << log;
+    EXPECT_NE(log.find("study.replicates"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(root() / "cli_bad" / "study.json"));
+}
+
+TEST(StudyFile, CasesSeedsAndBedGroups) {
+    const fs::path p = write_study("plan", study_text());
+    const auto st = rheo::study::load_study(p.string());
+    ASSERT_EQ(st.cases.size(), 4u);
+    // Common seeds: replicate r has the same seed at every point; the blade friction does not
+    // change the bed, so the two points of a replicate share one.
+    EXPECT_EQ(st.cases[0].seed, st.cases[2].seed);
+    EXPECT_NE(st.cases[0].seed, st.cases[1].seed);
+    EXPECT_EQ(st.cases[0].bed_key, st.cases[2].bed_key);
+    EXPECT_NE(st.cases[0].bed_key, st.cases[1].bed_key);
+    EXPECT_EQ(st.cases[3].id, "p0001_r01");
+    EXPECT_TRUE(rheo::study::bed_relevant_key("pairs.particle-particle.friction"));
+    EXPECT_TRUE(rheo::study::bed_relevant_key("program.preset"));
+    EXPECT_FALSE(rheo::study::bed_relevant_key("program.test_tip_speed"));
+    EXPECT_FALSE(rheo::study::bed_relevant_key("pairs.particle-blade.friction"));
+    // Per-point seeds differ between points.
+    const auto pp = rheo::study::load_study(write_study("plan2", study_text("seeds = \"per-point\"\n")).string());
+    EXPECT_NE(pp.cases[0].seed, pp.cases[2].seed);
+    EXPECT_NE(pp.cases[0].bed_key, pp.cases[2].bed_key);
+}
+
+TEST(StudyRun, SharedBedsGiveTheResultsOfFullRuns) {
+    const fs::path s = write_study("shared", study_text());
+    const fs::path dir = root() / "shared";
+    std::string log;
+    ASSERT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --jobs 2", &log), 0) << log;
+    // Two cases filled their bed, two started from it.
+    int from_bed = 0;
+    for (const auto& e : fs::directory_iterator(dir / "cases")) {
+        const json st = json::parse(slurp(e.path() / "case_status.json"));
+        EXPECT_EQ(st["status"], "complete");
+        from_bed += !st["from_bed"].get<std::string>().empty();
+    }
+    EXPECT_EQ(from_bed, 2);
+    EXPECT_EQ(results_without_wall(dir), reference());
+    const json r = json::parse(slurp(dir / "results.json"));
+    ASSERT_EQ(r["rows"].size(), 4u);
+    EXPECT_GT(r["rows"][0]["responses"]["flow_energy_mJ"].get<double>(), 0.0);
+    // The same directory again without --resume is refused; with --resume nothing reruns.
+    EXPECT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string(), &log), 2) << log;
+    EXPECT_NE(log.find("--resume"), std::string::npos) << log;
+    const std::string before = slurp(dir / "cases" / "p0000_r00" / "manifest.json");
+    EXPECT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --resume", &log), 0) << log;
+    EXPECT_EQ(slurp(dir / "cases" / "p0000_r00" / "manifest.json"), before);
+}
+
+TEST(StudyRun, ResumeAfterKillLosesAndDuplicatesNothing) {
+    const fs::path s = write_study("killed", study_text("reuse_beds = false\n"));
+    const fs::path dir = root() / "killed";
+    const std::string cmd = exe() + " study " + s.string() + " -o " + dir.string() + " -q > " +
+                            (root() / "killed.log").string() + " 2>&1";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        setpgid(0, 0);
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    setpgid(pid, pid);
+    // Kill the whole process group (the study and its running case) once the first case ended.
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!fs::exists(dir / "cases" / "p0000_r00" / "case_status.json") &&
+           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(300))
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the next case is running
+    ::kill(-pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) || WIFEXITED(status));
+    // What finished before the kill.
+    std::map<std::string, std::string> finished;
+    for (const auto& e : fs::directory_iterator(dir / "cases"))
+        if (fs::exists(e.path() / "case_status.json"))
+            finished[e.path().filename().string()] = slurp(e.path() / "manifest.json");
+    ASSERT_GE(finished.size(), 1u);
+    ASSERT_LT(finished.size(), 4u) << "the study ended before it was killed; nothing to resume";
+    std::string log;
+    ASSERT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --resume", &log), 0) << log;
+    // Finished cases were not run again (their manifests, with start times, are unchanged) ...
+    for (const auto& [id, manifest] : finished)
+        EXPECT_EQ(slurp(dir / "cases" / id / "manifest.json"), manifest) << id;
+    // ... the others ran exactly once more, and the results are those of the uninterrupted study.
+    EXPECT_EQ(log.find("p0000_r00"), std::string::npos) << log;
+    EXPECT_EQ(results_without_wall(dir), reference());
+}
+
+TEST(StudyRun, ShardsTogetherGiveTheWholeStudy) {
+    const fs::path s = write_study("sharded", study_text("reuse_beds = false\n"));
+    const fs::path dir = root() / "sharded";
+    std::string log;
+    int rc[2] = {-1, -1};
+    std::thread t([&] { rc[1] = std::system((exe() + " study " + s.string() + " -o " + dir.string() +
+                                             " --shard 1/2 -q > /dev/null 2>&1").c_str()); });
+    rc[0] = sh(exe() + " study " + s.string() + " -o " + dir.string() + " --shard 0/2", &log);
+    t.join();
+    EXPECT_EQ(rc[0], 0) << log;
+    EXPECT_EQ(WEXITSTATUS(rc[1]), 0);
+    ASSERT_EQ(sh(exe() + " analyze " + dir.string(), &log), 0) << log;  // collects every shard
+    EXPECT_EQ(results_without_wall(dir), reference());
+    EXPECT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --shard 2/2", &log), 2);
+}
+
+TEST(StudyRun, TwoRankMpiStudyMatchesTheLocalRun) {
+    const std::string mpirun = RHEO_MPIEXEC;
+    if (mpirun.empty() || mpirun.find("NOTFOUND") != std::string::npos) GTEST_SKIP() << "built without MPI";
+    const fs::path s = write_study("mpi", study_text());
+    const fs::path dir = root() / "mpi";
+    std::string log;
+    ASSERT_EQ(sh("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_plm_rsh_agent= " + mpirun +
+                     " --allow-run-as-root --oversubscribe -np 2 " + exe() + " study " + s.string() + " -o " +
+                     dir.string(),
+                 &log),
+              0)
+        << log;
+    EXPECT_NE(log.find("2 MPI ranks"), std::string::npos) << log;
+    EXPECT_NE(log.find("[rank 1]"), std::string::npos) << log;  // rank 1 ran cases
+    EXPECT_EQ(results_without_wall(dir), reference());
+}
+
+TEST(StudyRun, AnalyzeAndReport) {
+    const fs::path dir = root() / "ref";
+    reference();
+    std::string log;
+    ASSERT_EQ(sh(exe() + " analyze " + dir.string(), &log), 0) << log;
+    for (const char* f : {"point_stats.csv", "level_means.csv", "effects.csv", "surface.csv", "pca_variance.csv",
+                          "pca_loadings.csv", "pca_scores.csv", "analysis.md", "analysis.json"})
+        EXPECT_TRUE(fs::exists(dir / "analysis" / f)) << f;
+    const json a = json::parse(slurp(dir / "analysis" / "analysis.json"));
+    ASSERT_TRUE(a.contains("effects"));
+    EXPECT_EQ(a["effects"][0]["term"], "mu_blade");
+    // The effect is the difference of the two level means (two levels, equal replicates).
+    const json r = json::parse(slurp(dir / "results.json"));
+    double lo = 0, hi = 0;
+    for (const auto& row : r["rows"])
+        (row["factors"]["mu_blade"].get<double>() < 0.3 ? lo : hi) += row["responses"]["flow_energy_mJ"].get<double>() / 2;
+    EXPECT_NEAR(a["effects"][0]["effect"].get<double>(), hi - lo, 1e-9 * std::abs(hi));
+    if (sh("/usr/bin/python3 -c 'import matplotlib, numpy'") != 0) GTEST_SKIP() << "no matplotlib";
+    ASSERT_EQ(sh(exe() + " report " + dir.string(), &log), 0) << log;
+    for (const char* f : {"study_curves", "response_vs_factors", "main_effects", "pareto_effects", "pca_biplot"}) {
+        EXPECT_TRUE(fs::exists(dir / "report" / (std::string(f) + ".png"))) << f;
+        EXPECT_TRUE(fs::exists(dir / "report" / (std::string(f) + ".svg"))) << f;
+    }
+    const fs::path run = dir / "cases" / "p0000_r00";
+    ASSERT_EQ(sh(exe() + " report " + run.string(), &log), 0) << log;
+    EXPECT_TRUE(fs::exists(run / "report" / "run_curves.png"));
+    EXPECT_TRUE(fs::exists(run / "report" / "energy_per_test.svg"));
+    // Missing matplotlib: exit 2 and a clear message.
+    EXPECT_EQ(sh("RHEO_PYTHON=/bin/false " + exe() + " report " + run.string(), &log), 2);
+    EXPECT_NE(log.find("python3-matplotlib"), std::string::npos) << log;
+}
