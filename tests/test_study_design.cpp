@@ -194,8 +194,9 @@ TEST(StudySeeds, DerivationIsAPureDocumentedFunction) {
                 s = mix(s) ^ r;
                 EXPECT_EQ(derive_seed(master, p, r), mix(s) >> 11);
             }
-    // Stable across builds and machines: fixed values.
-    EXPECT_EQ(derive_seed(1, 0, 0), derive_seed(1, 0, 0));
+    // Pinned values (docs/studies.md example): a change here changes every published study.
+    EXPECT_EQ(derive_seed(5, 0, 0), 5878213397686701ULL);
+    EXPECT_EQ(derive_seed(5, 0, 1), 8434049424184168ULL);
     std::set<std::uint64_t> seen;
     for (std::uint64_t p = 0; p < 100; ++p)
         for (std::uint64_t r = 0; r < 10; ++r) {

@@ -142,7 +142,9 @@ TEST(StudyFile, BadInputNamesTheFileKeyAndValue) {
     expect_error("gen", "[study]\nbase_case = \"base.toml\"\n[design]\nkind = \"fractional-factorial\"\n"
                         "generators = [\"C=AD\"]\n[[factors]]\nkey = \"run.gravity\"\nlevels = [1, 2]\n", "not a number");
     // And through the command line: exit 2, nothing run.
-    const fs::path p = write_study("cli_bad", study_text("replicates = 0\n"));
+    std::string bad = study_text();
+    bad.replace(bad.find("replicates = 2"), 14, "replicates = 0");
+    const fs::path p = write_study("cli_bad", bad);
     std::string log;
     EXPECT_EQ(sh(exe() + " study " + p.string() + " -o " + (root() / "cli_bad").string(), &log), 2) << log;
     EXPECT_NE(log.find("study.replicates"), std::string::npos) << log;
