@@ -166,6 +166,10 @@ TEST(StudyFile, CasesSeedsAndBedGroups) {
     EXPECT_TRUE(rheo::study::bed_relevant_key("program.preset"));
     EXPECT_FALSE(rheo::study::bed_relevant_key("program.test_tip_speed"));
     EXPECT_FALSE(rheo::study::bed_relevant_key("pairs.particle-blade.friction"));
+    // Cohesion is zero while a fill settles without cohesion (the default).
+    EXPECT_FALSE(rheo::study::bed_relevant_key("pairs.particle-particle.cohesion_energy_density", false));
+    EXPECT_TRUE(rheo::study::bed_relevant_key("pairs.particle-particle.cohesion_energy_density", true));
+    EXPECT_TRUE(rheo::study::bed_relevant_key("pairs.particle-particle.surface_energy", false));
     // Per-point seeds differ between points.
     const auto pp = rheo::study::load_study(write_study("plan2", study_text("seeds = \"per-point\"\n")).string());
     EXPECT_NE(pp.cases[0].seed, pp.cases[2].seed);
@@ -300,4 +304,35 @@ TEST(StudyRun, AnalyzeAndReport) {
     // Missing matplotlib: exit 2 and a clear message.
     EXPECT_EQ(sh("RHEO_PYTHON=/bin/false " + exe() + " report " + run.string(), &log), 2);
     EXPECT_NE(log.find("python3-matplotlib"), std::string::npos) << log;
+}
+
+TEST(StudyFile, EveryDesignKindBuildsItsPoints) {
+    auto load = [](const std::string& name, const std::string& design, const std::string& factors) {
+        return rheo::study::load_study(
+            write_study(name, "[study]\nbase_case = \"base.toml\"\n[design]\n" + design + factors).string());
+    };
+    const std::string two = "[[factors]]\nkey = \"pairs.particle-particle.friction\"\nlevels = [0.1, 0.5]\nmin = 0.1\n"
+                            "max = 0.5\n[[factors]]\nkey = \"pairs.particle-particle.restitution\"\nlevels = [0.5, 0.9]\n"
+                            "min = 0.5\nmax = 0.9\n";
+    const auto oat = load("oat", "kind = \"one-at-a-time\"\n", two);
+    ASSERT_EQ(oat.points.size(), 5u);  // the base (0.05, 0.85: the base case's values), 2 + 2 levels
+    EXPECT_EQ(oat.points[0], (std::vector<double>{0.05, 0.85}));
+    EXPECT_EQ(load("ff", "kind = \"full-factorial\"\n", two).cases.size(), 4u);
+    const auto lhs = load("lhs", "kind = \"latin-hypercube\"\npoints = 5\n", two);
+    ASSERT_EQ(lhs.points.size(), 5u);
+    for (const auto& p : lhs.points) {
+        EXPECT_GE(p[0], 0.1);
+        EXPECT_LT(p[0], 0.5);
+    }
+    const auto sob = load("sob", "kind = \"sobol\"\npoints = 8\n", two);
+    EXPECT_NEAR(sob.points[1][0], 0.3, 1e-15);  // the Sobol point (1/2, 1/2)
+    EXPECT_NEAR(sob.points[1][1], 0.7, 1e-15);
+    EXPECT_EQ(load("hal", "kind = \"halton\"\npoints = 2\n", two).points.size(), 2u);
+    const auto list = load("list", "kind = \"list\"\n[[design.point]]\nvalues = [0.2, 0.6]\n", two);
+    ASSERT_EQ(list.points.size(), 1u);
+    EXPECT_NE(list.cases[0].overrides[0].find("friction=0.2"), std::string::npos);
+    const auto frac = load("frac", "kind = \"fractional-factorial\"\ngenerators = [\"C=AB\"]\n",
+                           two + "[[factors]]\nkey = \"pairs.particle-vessel.friction\"\nlevels = [0.1, 0.4]\n");
+    EXPECT_EQ(frac.points.size(), 4u);
+    EXPECT_EQ(frac.resolution, 3);
 }

@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 
+#include "run/run_case.h"
+
 extern char** environ;
 
 namespace rheo::study {
@@ -72,6 +74,8 @@ CaseStatus run_one_case(const Study& st, const Case& c, const CaseRunOptions& op
         std::lock_guard<std::mutex> lock(g_children_mu);
         rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
         if (rc == 0) g_children.insert(pid);
+        // Interrupted while it was being started: it missed terminate_running_cases().
+        if (rc == 0 && g_stop_requested.load()) ::kill(pid, SIGTERM);
     }
     posix_spawn_file_actions_destroy(&fa);
     CaseStatus s;

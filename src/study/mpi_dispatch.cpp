@@ -22,6 +22,7 @@
 
 namespace rheo::study {
 
+#ifdef RHEO_HAVE_MPI
 namespace {
 
 int env_int(const char* name) {
@@ -30,6 +31,7 @@ int env_int(const char* name) {
 }
 
 }  // namespace
+#endif
 
 bool mpi_world_launched() {
 #ifdef RHEO_HAVE_MPI

@@ -126,7 +126,11 @@ std::string read_text(const std::string& path) {
 
 }  // namespace
 
-bool bed_relevant_key(const std::string& key) {
+bool bed_relevant_key(const std::string& key, bool fill_cohesion) {
+    const std::string coh = ".cohesion_energy_density";
+    if (!fill_cohesion && key.rfind("pairs.", 0) == 0 && key.size() > coh.size() &&
+        key.compare(key.size() - coh.size(), coh.size(), coh) == 0)
+        return false;
     for (const char* p : {"blade.", "pairs.particle-blade.", "pairs.blade-particle.", "materials.blade.",
                           "output.", "program."})
         if (key.rfind(p, 0) == 0) return key == "program.preset";
@@ -172,10 +176,14 @@ Study load_study(const std::string& path) {
     reader.check_unknown();
 
     // The cases: point-major, replicate-minor; each point's overrides checked by the case reader.
+    const nlohmann::json* base_fill_coh = resolved_value(base_cfg.resolved, "particles.fill.cohesion");
     for (std::size_t p = 0; p < st.points.size(); ++p) {
         std::vector<std::string> point_set = st.overrides;
         for (std::size_t j = 0; j < st.factors.size(); ++j)
             point_set.push_back(override_text(st.factors[j].key, st.points[p][j], st.factors[j].integer));
+        bool fill_cohesion = !base_fill_coh || !base_fill_coh->is_boolean() || base_fill_coh->get<bool>();
+        for (const auto& o : point_set)
+            if (o.rfind("particles.fill.cohesion=", 0) == 0) fill_cohesion = o.substr(o.find('=') + 1) != "false";
         for (int r = 0; r < st.replicates; ++r) {
             Case c;
             c.index = static_cast<int>(st.cases.size());
@@ -187,7 +195,7 @@ Study load_study(const std::string& path) {
             c.overrides = point_set;
             c.overrides.push_back(fmt::format("run.seed={}", c.seed));
             for (const auto& o : c.overrides)
-                if (bed_relevant_key(o.substr(0, o.find('=')))) c.bed_key += o + "\n";
+                if (bed_relevant_key(o.substr(0, o.find('=')), fill_cohesion)) c.bed_key += o + "\n";
             st.cases.push_back(std::move(c));
         }
         try {

@@ -46,8 +46,10 @@ struct Study {
 Study load_study(const std::string& path);
 
 // True when a --set key can change the prepared bed (fill and settle); false only for the
-// blade, the program's test settings (not program.preset), outputs and run.threads.
-bool bed_relevant_key(const std::string& key);
+// blade, the program's test settings (not program.preset), outputs and run.threads, and for
+// pairs.*.cohesion_energy_density when the fill settles without cohesion (`fill_cohesion`
+// false, the default of particles.fill.cohesion: the fill zeroes it until settling has ended).
+bool bed_relevant_key(const std::string& key, bool fill_cohesion = true);
 
 // "key=value" with the value as TOML (shortest round-trip decimal, integer when `integer`).
 std::string override_text(const std::string& key, double value, bool integer);
