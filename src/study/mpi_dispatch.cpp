@@ -93,16 +93,6 @@ private:
     int last_ = -1, last_bed_ = 0;
 };
 
-class LocalQueueSource : public CaseSource {
-public:
-    explicit LocalQueueSource(CaseQueue& q) : q_(q) {}
-    Assignment next() override { return q_.next(); }
-    void done(int i, bool bed) override { q_.done(i, bed); }
-
-private:
-    CaseQueue& q_;
-};
-
 // Rank 0: answers requests until every remote slot has been told "done" (or has left).
 void serve(CaseQueue& queue, int remote_slots) {
     int open = remote_slots;
@@ -161,7 +151,7 @@ int run_study_mpi(const Study& st, const StudyRunOptions& opt) {
             std::cerr << fmt::format("study '{}': {} cases over {} MPI ranks x {} job slots\n", st.name,
                                      st.cases.size(), size, o.jobs);
         CaseQueue queue(st, unfinished_cases(st, o), finished_beds(st, o.out_dir));
-        LocalQueueSource local(queue);
+        QueueSource local(queue);
         std::vector<std::thread> slots;
         for (int j = 0; j < o.jobs; ++j) slots.emplace_back([&] { work_loop(st, o, local, "[rank 0] "); });
         watch_interrupts([&] { queue.stop(); }, [&] {

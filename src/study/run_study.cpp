@@ -22,16 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class LocalSource : public CaseSource {
-public:
-    explicit LocalSource(CaseQueue& q) : q_(q) {}
-    Assignment next() override { return q_.next(); }
-    void done(int i, bool bed) override { q_.done(i, bed); }
-
-private:
-    CaseQueue& q_;
-};
-
 std::mutex g_print_mu;
 
 }  // namespace
@@ -138,7 +128,7 @@ int run_study(const Study& st, const StudyRunOptions& opt) {
     if (mpi_world_launched()) return run_study_mpi(st, opt);
     prepare_study_dir(st, opt.out_dir, opt.resume || opt.shard_count > 1);
     CaseQueue queue(st, unfinished_cases(st, opt), finished_beds(st, opt.out_dir));
-    LocalSource source(queue);
+    QueueSource source(queue);
     std::vector<std::thread> slots;
     for (int j = 0; j < opt.jobs; ++j)
         slots.emplace_back([&] { work_loop(st, opt, source, ""); });

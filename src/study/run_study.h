@@ -40,6 +40,17 @@ public:
     virtual void done(int case_index, bool bed_written) = 0;
 };
 
+// A CaseSource on a CaseQueue in this process (local job slots, rank 0's own slots).
+class QueueSource : public CaseSource {
+public:
+    explicit QueueSource(CaseQueue& q) : q_(q) {}
+    Assignment next() override { return q_.next(); }
+    void done(int case_index, bool bed_written) override { q_.done(case_index, bed_written); }
+
+private:
+    CaseQueue& q_;
+};
+
 // One job slot: takes cases until the source says done or the run is interrupted.
 void work_loop(const Study& st, const StudyRunOptions& opt, CaseSource& source,
                const std::string& rank_label);
