@@ -65,6 +65,9 @@ public:
                                     const Range& range) const;
     // An array of rows, each an array of exactly `columns` numbers ([[x, y, z, r], ...]).
     std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t columns) const;
+    // An array of strings (may be empty).
+    std::vector<std::string> string_list(std::string_view key,
+                                         const std::vector<std::string>& def) const;
     // Required variants: error if absent.
     double required_number(std::string_view key, const Range& range,
                            std::string_view what = {}) const;
