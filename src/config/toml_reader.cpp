@@ -249,6 +249,8 @@ std::vector<std::vector<double>> Section::number_rows(std::string_view key,
     }
     record(key, rows);
     return rows;
+}
+
 std::vector<std::string> Section::string_list(std::string_view key,
                                              const std::vector<std::string>& def) const {
     const toml::node* n = node(key);
