@@ -10,6 +10,7 @@ option(RHEO_BUILD_TESTS "Build the test suite" ON)
 option(RHEO_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(RHEO_WERROR "Treat warnings as errors" OFF)
 option(RHEO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RHEO_FUZZ "Build the libFuzzer targets fuzz/fuzz_*.cpp (clang only; preset fuzz)" OFF)
 
 # Deterministic floating point: no FMA contraction (it is the one value-changing transform
 # compilers enable by default), no fast-math.
@@ -19,6 +20,13 @@ if(RHEO_WERROR)
 endif()
 if(RHEO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RHEO_FUZZ)
+  # Everything instrumented for coverage and checked by ASan + UBSan; only the fuzzers link the
+  # libFuzzer driver (docs/reliability.md).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -69,6 +77,16 @@ if(RHEO_BUILD_TESTS)
     add_dependencies(${test_name} rheodem)
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  endforeach()
+endif()
+
+if(RHEO_FUZZ)
+  file(GLOB RHEO_FUZZERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+  foreach(fuzz_src ${RHEO_FUZZERS})
+    get_filename_component(fuzz_name ${fuzz_src} NAME_WE)
+    add_executable(${fuzz_name} ${fuzz_src})
+    target_link_libraries(${fuzz_name} PRIVATE rheo)
+    target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
 

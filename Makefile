@@ -1,13 +1,19 @@
 # rheodem top-level Makefile: the two Quick-start commands and a few conveniences.
 #   make demo   install missing Debian packages, build Release, run the bundled default case
 #   make test   install missing Debian packages, build Release, run the whole test suite
+#   make asan-fast  ASan + UBSan build of the tests; runs all but the long end-to-end ones
+#   make fuzz   build the libFuzzer targets (clang); scripts/run-fuzzers.sh runs them
 PRESET ?= release
 BUILD := build/$(PRESET)
 JOBS ?= $(shell nproc)
 DEMO_CASE ?= cases/ft4-25mm-paper-baseline.toml
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps build test demo bench asan clean
+# The end-to-end tests that run FT4 programs or long CLI runs: minutes each under ASan, and the
+# code they run is covered by the fast tests.
+ASAN_EXCLUDE ?= Ft4Program|Resume\.|MalformedInput|Validation
+
+.PHONY: all deps build test demo bench asan asan-fast fuzz clean
 
 all: build
 
@@ -31,6 +37,16 @@ bench: build
 
 asan:
 	$(MAKE) test PRESET=asan-ubsan
+
+asan-fast: deps
+	cmake --preset asan-ubsan
+	cmake --build build/asan-ubsan -j $(JOBS)
+	cd build/asan-ubsan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest -j $(JOBS) --output-on-failure -E '$(ASAN_EXCLUDE)'
+
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build build/fuzz -j $(JOBS)
 
 clean:
 	rm -rf build out

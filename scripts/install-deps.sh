@@ -3,7 +3,8 @@
 # only what is missing, so a second run costs a few dpkg queries.
 set -euo pipefail
 pkgs=(cmake ninja-build g++ make libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-      libeigen3-dev libgtest-dev libbenchmark-dev)
+      libeigen3-dev libgtest-dev libbenchmark-dev
+      clang libclang-rt-14-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

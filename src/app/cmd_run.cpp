@@ -1,4 +1,5 @@
 // cmd_run.cpp: `rheodem run CASE -o DIR`.
+#include <iostream>
 #include <memory>
 
 #include "app/command.h"
@@ -9,8 +10,11 @@ namespace rheo::app {
 Command add_run_command(CLI::App& app) {
     auto run = std::make_shared<RunOptions>();
     auto* cmd = app.add_subcommand("run", "Run a case and write its run directory");
-    cmd->add_option("case", run->case_path, "Case file (TOML)")->required();
-    cmd->add_option("-o,--out", run->out_dir, "Output directory")->required();
+    cmd->add_option("case", run->case_path, "Case file (TOML); not with --resume");
+    cmd->add_option("-o,--out", run->out_dir, "Output directory; not with --resume");
+    cmd->add_option("--resume", run->resume_dir,
+                    "Continue the interrupted run in DIR from its checkpoint (case, overrides and bed "
+                    "from DIR/manifest.json)");
     cmd->add_option("--set", run->overrides, "Override a case key: --set key=value (repeatable)")
         ->take_all();
     cmd->add_option("--threads", run->threads, "Threads (overrides run.threads; 0 = all cores)")
@@ -19,7 +23,20 @@ Command add_run_command(CLI::App& app) {
     cmd->add_option("--from-bed", run->from_bed,
                     "Start from a saved bed (bed_settled.csv of an earlier run: the program's fill and "
                     "settle steps are skipped)");
-    return {cmd, [run] { return run_case(*run); }};
+    return {cmd, [run] {
+                if (run->resume_dir.empty() && (run->case_path.empty() || run->out_dir.empty())) {
+                    std::cerr << "error: run: give a case file and -o DIR, or --resume DIR\n";
+                    return 2;
+                }
+                if (!run->resume_dir.empty() &&
+                    (!run->case_path.empty() || !run->out_dir.empty() || !run->overrides.empty() ||
+                     !run->from_bed.empty())) {
+                    std::cerr << "error: run --resume DIR takes the case, -o, --set and --from-bed from "
+                                 "DIR/manifest.json: give none of them\n";
+                    return 2;
+                }
+                return run_case(*run);
+            }};
 }
 
 }  // namespace rheo::app

@@ -159,12 +159,15 @@ struct OutputConfig {
     double series_interval = 0;     // [s] series.csv row interval; 0 = 200 rows over the run
     double vtk_interval = 0;        // [s] ParaView snapshots; 0 = off
     bool vtk_binary = true;         // base64 binary arrays (false: ASCII)
+    double checkpoint_interval = 0; // [s] simulated time between checkpoints; 0 = off
+    double checkpoint_wall_interval = 600;  // [s] wall time between checkpoints; 0 = off
 };
 
 struct ChecksConfig {
     double max_initial_overlap = 0.05;  // [-] of the smaller radius; deeper is bad input
     double max_overlap = 0.5;           // [-] of the smaller radius during the run: blow-up
     double max_speed = 100.0;           // [m/s] speed bound: blow-up
+    double domain_margin = 0.5;         // [m] the domain is the initial extent grown by this
 };
 
 // Filling the vessel for an FT4 test (issue 5): spheres placed at random without overlap in a tall

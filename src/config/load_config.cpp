@@ -525,6 +525,10 @@ void read_output(const Section& s, OutputConfig& o) {
     o.series_interval = s.number("series_interval", 0.0, Range::non_negative(), "s");
     o.vtk_interval = s.number("vtk_interval", 0.0, Range::non_negative(), "s; 0 = off");
     o.vtk_binary = s.boolean("vtk_binary", true);
+    o.checkpoint_interval = s.number("checkpoint_interval", 0.0, Range::non_negative(),
+                                     "s of simulated time; 0 = off");
+    o.checkpoint_wall_interval = s.number("checkpoint_wall_interval", 600.0, Range::non_negative(),
+                                          "s of wall time; 0 = off");
 }
 
 void read_checks(const Section& s, ChecksConfig& c) {
@@ -533,6 +537,7 @@ void read_checks(const Section& s, ChecksConfig& c) {
     c.max_overlap = s.number("max_overlap", 0.5, Range::open_closed(0.0, 2.0),
                              "fraction of the smaller radius");
     c.max_speed = s.number("max_speed", 100.0, Range::positive(), "m/s");
+    c.domain_margin = s.number("domain_margin", 0.5, Range::positive(), "m");
 }
 
 LoadedConfig read_all(toml::table& table, const std::string& name,

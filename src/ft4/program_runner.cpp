@@ -16,6 +16,7 @@
 #include "ft4/indices.h"
 #include "ft4/traverse.h"
 #include "io/bed_file.h"
+#include "io/checkpoint_clock.h"
 #include "io/series_writer.h"
 #include "io/vtk_writer.h"
 #include "measure/probes.h"
@@ -37,7 +38,9 @@ class ProgramRunner {
 public:
     ProgramRunner(const Config& c, const CompiledCase& cc, const ProgramRunOptions& o)
         : cfg_(c), full_(cc.model), opt_(o), dir_(o.out_dir),
-          series_((dir_ / "series.csv").string(), cc.model) {
+          series_((dir_ / "series.csv").string(), cc.model,
+                  o.resume ? SeriesWriter::saved_offset(driver_reader(*o.resume)) : -1),
+          clock_(cc.model.dt, cc.model.output) {
         for (std::size_t b = 0; b < full_.meshes.size(); ++b)
             if (full_.meshes[b].name == "blade") blade_ = static_cast<int>(b);
         fill_ = full_;
@@ -52,13 +55,17 @@ public:
         for (double z = 0; const auto& p : cc.particles.position) park_z_ = std::max(park_z_, (z = p.z) + 0.01);
         phase_ = full_;
         set_blade_still(park_z_, 0.0);
+        tty_ = isatty(2) && !o.quiet;
+        t0_ = std::chrono::steady_clock::now();
+        if (o.resume) {
+            load_checkpoint(*o.resume);
+            return;
+        }
         s_ = make_state(phase_, cc.particles);
         if (o.from_bed) {
             prepared_bed_height_ = bed_top();
             s_.time = 0.0;
         }
-        tty_ = isatty(2) && !o.quiet;
-        t0_ = std::chrono::steady_clock::now();
     }
 
     json run() {
@@ -68,6 +75,11 @@ public:
         try {
             for (const ProgramStepConfig& st : steps) {
                 ++step_no;
+                if (resuming_ && step_no < resume_step_) continue;  // finished before the checkpoint
+                program_step_ = step_no;
+                if (!resuming_) memo_.clear();
+                memo_pos_ = 0;
+                loop_no_ = 0;
                 announce(fmt::format("[{}/{}] {}", step_no, steps.size(), st.label));
                 switch (st.kind) {
                     case ProgramStepKind::fill: break;  // particles were placed at compile time
@@ -167,31 +179,79 @@ private:
             series_.row(s_);
             since_row_ = 0;
         }
-        if (g_stop_requested.load(std::memory_order_relaxed)) {
+    }
+
+    // After each iteration of a loop that advances time (`done` iterations of it so far): an
+    // interruption or a due checkpoint writes the checkpoint here, where the program position is
+    // well defined. `rec`: the traverse being recorded, if any.
+    void tick(std::int64_t done, TraverseRecorder* rec) {
+        const bool stop = g_stop_requested.load(std::memory_order_relaxed);
+        if (stop || clock_.due(steps_done_)) {
+            save_checkpoint(done, rec);
+            clock_.written();
+        }
+        if (stop) {
             status_ = "interrupted";
             throw Stop{};
         }
     }
 
+    // A value the program step computes from the state before its loops (a start height, the
+    // start time): recorded, and on a resumed run replayed from the checkpoint.
+    double memo(double v) {
+        if (memo_pos_ < memo_.size()) return memo_[memo_pos_++];
+        memo_.push_back(v);
+        ++memo_pos_;
+        return v;
+    }
+
+    // Start of the next loop of the program step: returns the first iteration to run (0, or the
+    // saved one when resuming into this loop), or -1 if the loop had finished before the
+    // checkpoint. `resumed` is set when the loop continues from the checkpoint.
+    std::int64_t enter_loop(bool& resumed) {
+        const int loop = loop_no_++;
+        resumed = false;
+        current_loop_ = loop;
+        if (!resuming_) return 0;
+        if (loop < resume_loop_) return -1;
+        resuming_ = false;
+        resumed = true;
+        return resume_done_;
+    }
+
+    void save_checkpoint(std::int64_t done, TraverseRecorder* rec);
+    void load_checkpoint(const Checkpoint& c);
+    static ByteReader driver_reader(const Checkpoint& c) {
+        return ByteReader(c.driver.data(), c.driver.size(), "checkpoint driver records");
+    }
+
     void write_particles_snapshot();
 
     void settle() {
-        phase_ = fill_;
-        set_blade_still(park_z_, 0.0);
-        const double t_start = s_.time;
+        const double t_start = memo(s_.time);
+        bool resumed = false;
+        const std::int64_t k0 = enter_loop(resumed);
+        if (!resumed) {
+            phase_ = fill_;
+            phase_fill_ = true;
+            set_blade_still(park_z_, 0.0);
+        }
         double rms = INFINITY;
-        while (true) {
-            for (int k = 0; k < 100; ++k) advance(phase_);
-            const double el = s_.time - t_start;
-            double sum = 0;
-            for (int i = 0; i < s_.n; ++i) sum += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i] + s_.vz[i] * s_.vz[i];
-            rms = s_.n ? std::sqrt(sum / s_.n) : 0.0;
-            progress("settle", std::min(1.0, el / cfg_.fill.settle_max_time));
-            if (el >= cfg_.fill.settle_min_time && rms < cfg_.fill.settle_speed) break;
-            if (el >= cfg_.fill.settle_max_time) {
-                settle_reached_ = false;
-                break;
+        for (std::int64_t k = k0;; ++k) {
+            advance(phase_);
+            if ((k + 1) % 100 == 0) {  // the settle test every 100 steps
+                const double el = s_.time - t_start;
+                double sum = 0;
+                for (int i = 0; i < s_.n; ++i) sum += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i] + s_.vz[i] * s_.vz[i];
+                rms = s_.n ? std::sqrt(sum / s_.n) : 0.0;
+                progress("settle", std::min(1.0, el / cfg_.fill.settle_max_time));
+                if (el >= cfg_.fill.settle_min_time && rms < cfg_.fill.settle_speed) break;
+                if (el >= cfg_.fill.settle_max_time) {
+                    settle_reached_ = false;
+                    break;
+                }
             }
+            tick(k + 1, nullptr);
         }
         settle_time_ = s_.time - t_start;
         settle_rms_ = rms;
@@ -215,6 +275,7 @@ private:
             if (std::hypot(ps.position[i].x, ps.position[i].y) <= vessel_r_)
                 prepared_bed_height_ = std::max(prepared_bed_height_, ps.position[i].z + ps.radius[i] - floor_z_);
         phase_ = full_;
+        phase_fill_ = false;
         set_blade_still(park_z_, 0.0);
         const Profile kept = s_.profile;  // stage timings continue across the reload
         time_base_ += s_.time;
@@ -240,8 +301,15 @@ private:
     }
 
     // A blade traverse between tip heights h0 -> h1 (above the floor).
-    TraverseResult traverse(const std::string& kind, int test_number, bool down, double tip_speed,
-                            double angle_deg, double h0, double h1) {
+    // The traverse and the program's pause after it.
+    void traverse(const std::string& kind, int test_number, bool down, double tip_speed,
+                  double angle_deg, double h0, double h1) {
+        traverse_only(kind, test_number, down, tip_speed, angle_deg, h0, h1);
+        if (cfg_.program.pause > 0) pause(cfg_.program.pause);
+    }
+
+    void traverse_only(const std::string& kind, int test_number, bool down, double tip_speed,
+                       double angle_deg, double h0, double h1) {
         if (blade_ < 0)
             throw InputError(fmt::format("{}: the program traverses the blade, but the case has no "
                                          "blade ([blade] preset)", cfg_.source));
@@ -249,21 +317,19 @@ private:
             throw InputError(fmt::format("{}: traverse {} ({}): start height {:.4g} m and stop height "
                                          "{:.4g} m do not go {}", cfg_.source, traverses_.size() + 1,
                                          kind, h0, h1, down ? "down" : "up"));
-        const MeshBodyState& bs = s_.bodies[blade_];
-        // Place the blade at the start height (it is clear of the bed between traverses).
-        phase_ = full_;
-        Motion& mo = phase_.meshes[blade_].motion;
-        mo.origin0 = {0, 0, floor_z_ + h0};
-        mo.theta0 = bs.theta;
-        mo.segments.clear();
+        const double t0 = memo(s_.time);
+        const double theta0 = memo(s_.bodies[blade_].theta);
+        bool resumed = false;
+        const std::int64_t k0 = enter_loop(resumed);
+        if (k0 < 0) return;  // recorded before the checkpoint
         const MeshBody& body = full_.meshes[blade_];
         const double alpha = angle_deg * M_PI / 180.0;
         const double v_ax = tip_speed * std::tan(std::fabs(alpha));
         const double dist = std::fabs(h1 - h0);
         const std::int64_t n = std::max<std::int64_t>(1, std::llround(dist / v_ax / full_.dt));
         MotionSegment seg;
-        seg.t0 = s_.time;
-        seg.t1 = s_.time + n * full_.dt + 0.5 * full_.dt;  // covers exactly n steps
+        seg.t0 = t0;
+        seg.t1 = t0 + n * full_.dt + 0.5 * full_.dt;  // covers exactly n steps
         seg.velocity = {0, 0, (down ? -1.0 : 1.0) * v_ax};
         seg.omega = (alpha > 0 ? 1.0 : -1.0) * (down ? -1.0 : 1.0) * tip_speed / body.tip_radius;
         seg.helix = true;
@@ -271,8 +337,16 @@ private:
         seg.tip_speed = tip_speed;
         seg.down = down;
         seg.label = kind;
-        mo.segments.push_back(seg);
-        update_kinematics(phase_, s_, s_.time);
+        if (!resumed) {
+            // Place the blade at the start height (it is clear of the bed between traverses).
+            phase_ = full_;
+            phase_fill_ = false;
+            Motion& mo = phase_.meshes[blade_].motion;
+            mo.origin0 = {0, 0, floor_z_ + h0};
+            mo.theta0 = theta0;
+            mo.segments.assign(1, seg);
+            update_kinematics(phase_, s_, s_.time);
+        }
 
         TraverseResult meta;
         meta.index = static_cast<int>(traverses_.size()) + 1;
@@ -285,13 +359,18 @@ private:
         meta.stop_height = h0 + (down ? -1.0 : 1.0) * n * full_.dt * v_ax;
         meta.file = fmt::format("traverse_{:02d}.csv", meta.index);
         TraverseRecorder rec((dir_ / meta.file).string(), meta, body.tip_radius, floor_z_,
-                             cfg_.program.row_spacing);
-        rec.begin(s_.bodies[blade_]);
-        const double t_start = s_.time;
-        for (std::int64_t k = 0; k < n; ++k) {
+                             cfg_.program.row_spacing,
+                             resumed ? TraverseRecorder::saved_offset(resume_recorder_) : -1);
+        if (resumed)
+            rec.load(resume_recorder_);
+        else
+            rec.begin(s_.bodies[blade_]);
+        const double t_start = t0;
+        for (std::int64_t k = k0; k < n; ++k) {
             advance(phase_);
             rec.sample(s_.bodies[blade_], s_.time);
             progress(kind, static_cast<double>(k + 1) / n);
+            tick(k + 1, &rec);
         }
         TraverseResult res;
         rec.finish(s_.bodies[blade_], res);
@@ -301,37 +380,41 @@ private:
         set_blade_still(end.origin.z, end.theta);
         count_lost();
         traverses_.push_back(res);
-        if (cfg_.program.pause > 0) pause(cfg_.program.pause);
-        return res;
     }
 
     double start_height() const { return bed_top() + cfg_.program.start_clearance; }
 
     // A conditioning cycle or a test cycle: down, then back up.
     void cycle(const ProgramStepConfig& st, const std::string& what) {
-        const double top = st.start_height >= 0 ? st.start_height : start_height();
+        const double top = memo(st.start_height >= 0 ? st.start_height : start_height());
         const double bottom = st.stop_height >= 0 ? st.stop_height : cfg_.program.stop_height;
         if (what == "conditioning") {
             traverse("conditioning-down", 0, true, st.tip_speed, st.helix_angle_deg, top, bottom);
-            const double h = blade_height();
+            const double h = memo(blade_height());
             traverse("conditioning-up", 0, false, st.tip_speed, std::fabs(st.helix_angle_deg), h, top);
         } else {
             traverse("test", st.test_number, true, st.tip_speed, st.helix_angle_deg, top, bottom);
             if (!st.return_up) return;
-            const double h = blade_height();
+            const double h = memo(blade_height());
             traverse("test-up", st.test_number, false, st.tip_speed, cfg_.program.up_helix_angle_deg, h, top);
         }
     }
 
     void single_traverse(const ProgramStepConfig& st) {
-        double h0 = st.start_height >= 0 ? st.start_height : (st.down ? start_height() : blade_height());
-        double h1 = st.stop_height >= 0 ? st.stop_height : (st.down ? cfg_.program.stop_height : start_height());
+        const double h0 = memo(st.start_height >= 0 ? st.start_height : (st.down ? start_height() : blade_height()));
+        const double h1 = memo(st.stop_height >= 0 ? st.stop_height : (st.down ? cfg_.program.stop_height : start_height()));
         traverse(st.label, st.test_number, st.down, st.tip_speed, st.helix_angle_deg, h0, h1);
     }
 
     void pause(double duration) {
         const std::int64_t n = std::llround(duration / full_.dt);
-        for (std::int64_t k = 0; k < n; ++k) advance(phase_);
+        bool resumed = false;
+        const std::int64_t k0 = enter_loop(resumed);
+        if (k0 < 0) return;
+        for (std::int64_t k = k0; k < n; ++k) {
+            advance(phase_);
+            tick(k + 1, nullptr);
+        }
     }
 
     void split() {
@@ -368,9 +451,20 @@ private:
 
     const Config& cfg_;
     Model full_, fill_, phase_;
+    bool phase_fill_ = false;  // phase_ derives from fill_ (settling), else from full_
     ProgramRunOptions opt_;
     fs::path dir_;
     SeriesWriter series_;
+    CheckpointClock clock_;
+    // Program position (checkpoints): step (1-based), loop within it, memo values.
+    int program_step_ = 0, loop_no_ = 0, current_loop_ = 0;
+    std::vector<double> memo_;
+    std::size_t memo_pos_ = 0;
+    // Resuming: where the checkpoint was taken; the recorder records of an open traverse.
+    bool resuming_ = false;
+    int resume_step_ = 0, resume_loop_ = 0;
+    std::int64_t resume_done_ = 0;
+    ByteReader resume_recorder_{nullptr, 0, ""};
     State s_;
     int blade_ = -1;
     double floor_z_ = 0, vessel_r_ = 0, park_z_ = 0;
@@ -395,8 +489,138 @@ public:
 };
 
 void ProgramRunner::write_particles_snapshot() {
-    // A diagnostic snapshot of the failing state next to the run's outputs.
+    // A diagnostic snapshot of the failing state next to the run's outputs (VTK for ParaView,
+    // the full state in checkpoint format for `rheodem` tools and debugging).
     write_particles_vtp((dir_ / "failure_snapshot.vtp").string(), s_, full_.output.vtk_binary);
+    write_checkpoint((dir_ / "failure_state.ckpt").string(), opt_.case_hash, "failure", s_, ByteWriter{});
+}
+
+void ProgramRunner::save_checkpoint(std::int64_t done, TraverseRecorder* rec) {
+    ByteWriter w;
+    series_.save(w);  // first: the constructor of a resumed runner reads its offset
+    w("program.step", program_step_);
+    w("program.loop", current_loop_);
+    w("program.done", done);
+    w("program.memo", memo_);
+    w("runner.phase_fill", phase_fill_);
+    if (blade_ >= 0) {
+        const Motion& mo = phase_.meshes[blade_].motion;
+        w("blade.origin0", mo.origin0);
+        w("blade.theta0", mo.theta0);
+        w("blade.segments", static_cast<int>(mo.segments.size()));
+        for (const MotionSegment& g : mo.segments) {
+            w("seg.times", std::vector<double>{g.t0, g.t1, g.omega, g.helix_angle_deg, g.tip_speed});
+            w("seg.velocity", g.velocity);
+            w("seg.label", g.label);
+            w("seg.flags", std::vector<char>{static_cast<char>(g.helix), static_cast<char>(g.down)});
+        }
+    }
+    w("runner.counts", std::vector<std::int64_t>{steps_done_, since_row_, particle_steps_, split_removed_,
+                                                 particles_lost_});
+    w("runner.values", std::vector<double>{settle_time_, settle_rms_, split_mass_, split_volume_,
+                                           prepared_bed_height_, time_base_});
+    w("runner.flags", std::vector<char>{settled_once_, settle_reached_, split_done_});
+    w("runner.beds", static_cast<int>(beds_.size()));
+    for (const auto& b : beds_) w("bed", b);
+    w("runner.warnings", static_cast<int>(warnings_.size()));
+    for (const auto& b : warnings_) w("warning", b);
+    w("runner.traverses", static_cast<int>(traverses_.size()));
+    for (const TraverseResult& t : traverses_) {
+        w("t.ints", std::vector<std::int64_t>{t.index, t.test_number, t.down});
+        w("t.values", std::vector<double>{t.tip_speed, t.helix_angle_deg, t.start_height, t.stop_height,
+                                          t.energy, t.work, t.duration, t.max_force, t.max_torque});
+        w("t.kind", t.kind);
+        w("t.file", t.file);
+    }
+    w("runner.recording", rec != nullptr);
+    if (rec) rec->save(w);
+    write_checkpoint((dir_ / "checkpoint.ckpt").string(), opt_.case_hash, "program", s_, w);
+    nlohmann::ordered_json info = {{"kind", "program"}, {"step", s_.step}, {"steps_done", steps_done_},
+                                   {"time_s", time_base_ + s_.time}, {"program_step", program_step_},
+                                   {"loop", current_loop_}, {"iterations_done", done},
+                                   {"traverse", rec ? static_cast<int>(traverses_.size()) + 1 : 0}};
+    write_file_atomic((dir_ / "checkpoint.json").string(), info.dump(2) + "\n");
+}
+
+void ProgramRunner::load_checkpoint(const Checkpoint& c) {
+    if (c.kind != "program")
+        throw InputError(fmt::format("{}: the checkpoint is of a '{}' run, this case runs an FT4 program",
+                                     (dir_ / "checkpoint.ckpt").string(), c.kind));
+    ByteReader r = driver_reader(c);
+    series_.load(r);
+    r("program.step", resume_step_);
+    r("program.loop", resume_loop_);
+    r("program.done", resume_done_);
+    r("program.memo", memo_);
+    if (resume_step_ < 1 || resume_step_ > static_cast<int>(cfg_.program.steps.size()) || resume_loop_ < 0 ||
+        resume_done_ < 0)
+        r.fail("the program position is outside this case's program");
+    r("runner.phase_fill", phase_fill_);
+    phase_ = phase_fill_ ? fill_ : full_;
+    if (blade_ >= 0) {
+        Motion& mo = phase_.meshes[blade_].motion;
+        r("blade.origin0", mo.origin0);
+        r("blade.theta0", mo.theta0);
+        int segs = 0;
+        r("blade.segments", segs);
+        if (segs < 0 || segs > 1) r.fail("a blade motion of more than one segment");
+        mo.segments.assign(segs, MotionSegment{});
+        for (MotionSegment& g : mo.segments) {
+            std::vector<double> v;
+            r("seg.times", v);
+            if (v.size() != 5) r.fail("a motion segment of the wrong size");
+            g.t0 = v[0], g.t1 = v[1], g.omega = v[2], g.helix_angle_deg = v[3], g.tip_speed = v[4];
+            r("seg.velocity", g.velocity);
+            r("seg.label", g.label);
+            std::vector<char> f;
+            r("seg.flags", f);
+            if (f.size() != 2) r.fail("a motion segment of the wrong size");
+            g.helix = f[0], g.down = f[1];
+        }
+    }
+    std::vector<std::int64_t> counts;
+    r("runner.counts", counts);
+    std::vector<double> values;
+    r("runner.values", values);
+    std::vector<char> flags;
+    r("runner.flags", flags);
+    if (counts.size() != 5 || values.size() != 6 || flags.size() != 3) r.fail("runner records of the wrong size");
+    steps_done_ = counts[0], since_row_ = counts[1], particle_steps_ = counts[2];
+    split_removed_ = static_cast<int>(counts[3]), particles_lost_ = static_cast<int>(counts[4]);
+    settle_time_ = values[0], settle_rms_ = values[1], split_mass_ = values[2], split_volume_ = values[3];
+    prepared_bed_height_ = values[4], time_base_ = values[5];
+    settled_once_ = flags[0], settle_reached_ = flags[1], split_done_ = flags[2];
+    auto strings = [&](const char* count_name, const char* name, std::vector<std::string>& out) {
+        int k = 0;
+        r(count_name, k);
+        if (k < 0 || k > 100000) r.fail(fmt::format("{} = {} is out of range", count_name, k));
+        out.assign(k, "");
+        for (auto& x : out) r(name, x);
+    };
+    strings("runner.beds", "bed", beds_);
+    strings("runner.warnings", "warning", warnings_);
+    int nt = 0;
+    r("runner.traverses", nt);
+    if (nt < 0 || nt > 100000) r.fail("runner.traverses is out of range");
+    traverses_.assign(nt, TraverseResult{});
+    for (TraverseResult& t : traverses_) {
+        std::vector<std::int64_t> ints;
+        r("t.ints", ints);
+        std::vector<double> v;
+        r("t.values", v);
+        if (ints.size() != 3 || v.size() != 9) r.fail("a traverse record of the wrong size");
+        t.index = static_cast<int>(ints[0]), t.test_number = static_cast<int>(ints[1]), t.down = ints[2];
+        t.tip_speed = v[0], t.helix_angle_deg = v[1], t.start_height = v[2], t.stop_height = v[3];
+        t.energy = v[4], t.work = v[5], t.duration = v[6], t.max_force = v[7], t.max_torque = v[8];
+        r("t.kind", t.kind);
+        r("t.file", t.file);
+    }
+    bool recording = false;
+    r("runner.recording", recording);
+    if (recording) resume_recorder_ = r;  // the open traverse reads its records from here
+    series_.set_time_offset(time_base_);
+    s_ = restore_state(full_, c.state, (dir_ / "checkpoint.ckpt").string());
+    resuming_ = true;
 }
 
 void ProgramRunner::write_summary_entries(json& out) {

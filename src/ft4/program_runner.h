@@ -8,6 +8,13 @@
 // continues from that file, exactly as `--from-bed` does: a bed is positions, velocities and
 // spins (contact history is not part of it), so starting from a saved bed is bit-identical to
 // running straight through.
+//
+// Checkpoints (docs/reliability.md) are taken after a step inside a loop that advances time
+// (settle, traverse, pause), never inside fill or split. The program position is (program step,
+// loop number within it, iterations done) plus the values the program step computed from the
+// state before that point (start heights, start time, blade angle: "memo"), so a resumed runner
+// replays the step's control flow with the same values, skips the loops that had finished and
+// enters the interrupted one at the saved iteration.
 #pragma once
 
 #include <string>
@@ -15,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/config.h"
+#include "io/checkpoint.h"
 #include "model/model.h"
 
 namespace rheo {
@@ -23,6 +31,8 @@ struct ProgramRunOptions {
     std::string out_dir;
     bool quiet = false;
     bool from_bed = false;   // the particles come from a bed file: skip fill and settle
+    std::uint64_t case_hash = 0;          // written into checkpoints
+    const Checkpoint* resume = nullptr;   // continue from this checkpoint (kind "program")
 };
 
 // Runs the program; writes traverse CSVs, beds, series.csv and returns the summary entries

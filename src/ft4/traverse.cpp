@@ -9,9 +9,11 @@
 namespace rheo {
 
 TraverseRecorder::TraverseRecorder(const std::string& path, const TraverseResult& meta,
-                                   double tip_radius, double floor_z, double row_spacing)
-    : out_(path), meta_(meta), tip_radius_(tip_radius), floor_z_(floor_z), row_spacing_(row_spacing),
-      tan_alpha_(std::tan(std::fabs(meta.helix_angle_deg) * M_PI / 180.0)) {
+                                   double tip_radius, double floor_z, double row_spacing,
+                                   long long resume_offset)
+    : out_(path, resume_offset), meta_(meta), tip_radius_(tip_radius), floor_z_(floor_z),
+      row_spacing_(row_spacing), tan_alpha_(std::tan(std::fabs(meta.helix_angle_deg) * M_PI / 180.0)) {
+    if (resume_offset >= 0) return;
     out_.stream() << fmt::format(
         "# traverse {} ({}{}): {} at tip speed {} mm/s, helix angle {} deg, tip height {:.4f} -> "
         "{:.4f} mm\n# force_N: axial force resisting the blade; torque_mNm: torque resisting its "
@@ -66,6 +68,37 @@ void TraverseRecorder::finish(const MeshBodyState& blade, TraverseResult& out) {
     out.work = blade.work - w0_;
     out.max_force = std::isfinite(max_f_) ? max_f_ : 0.0;
     out.max_torque = std::isfinite(max_t_) ? max_t_ : 0.0;
+}
+
+}  // namespace rheo
+
+namespace rheo {
+
+void TraverseRecorder::save(ByteWriter& w) {
+    w("traverse.offset", static_cast<std::int64_t>(out_.checkpoint_offset()));
+    w("traverse.values", std::vector<double>{e0_, w0_, last_row_height_, time_, sum_f_, sum_t_, sum_p_,
+                                             max_f_, max_t_});
+    w("traverse.count", static_cast<std::int64_t>(count_));
+    w("traverse.started", started_);
+}
+
+void TraverseRecorder::load(ByteReader& r) {
+    std::int64_t offset = 0, count = 0;
+    r("traverse.offset", offset);
+    std::vector<double> v;
+    r("traverse.values", v);
+    if (v.size() != 9) r.fail("traverse record has the wrong size");
+    e0_ = v[0], w0_ = v[1], last_row_height_ = v[2], time_ = v[3];
+    sum_f_ = v[4], sum_t_ = v[5], sum_p_ = v[6], max_f_ = v[7], max_t_ = v[8];
+    r("traverse.count", count);
+    count_ = static_cast<long>(count);
+    r("traverse.started", started_);
+}
+
+long long TraverseRecorder::saved_offset(ByteReader r) {
+    std::int64_t offset = 0;
+    r("traverse.offset", offset);
+    return offset;
 }
 
 }  // namespace rheo

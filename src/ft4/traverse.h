@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/binary_io.h"
 #include "model/model.h"
 #include "state/state.h"
 
@@ -38,14 +39,19 @@ struct TraverseResult {
 // Accumulates rows of one traverse and writes traverse_NN.csv.
 class TraverseRecorder {
 public:
+    // resume_offset >= 0: continue the file of an interrupted traverse (then load()).
     TraverseRecorder(const std::string& path, const TraverseResult& meta, double tip_radius,
-                     double floor_z, double row_spacing);
+                     double floor_z, double row_spacing, long long resume_offset = -1);
     // Before the first step (the integrals start from the blade's accumulators here).
     void begin(const MeshBodyState& blade);
     // After every step of the traverse.
     void sample(const MeshBodyState& blade, double time);
     // Writes the last row and commits the file; fills energy/work/max in `out`.
     void finish(const MeshBodyState& blade, TraverseResult& out);
+    // Checkpoint records (file offset, running sums, maxima); load() after the resume constructor.
+    void save(ByteWriter& w);
+    void load(ByteReader& r);
+    static long long saved_offset(ByteReader r);  // the offset save() wrote, from a copy
 
 private:
     void row(const MeshBodyState& blade);

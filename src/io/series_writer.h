@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/binary_io.h"
 #include "model/model.h"
 #include "state/state.h"
 #include "measure/probes.h"
@@ -17,8 +18,12 @@ namespace rheo {
 
 class SeriesWriter {
 public:
-    SeriesWriter(const std::string& path, const Model& m)
-        : out_(path), walls_(m.walls.size()), bodies_(m.meshes.size()) {
+    // resume_offset >= 0: continue the file of an interrupted run (then load() the sums).
+    SeriesWriter(const std::string& path, const Model& m, long long resume_offset = -1)
+        : out_(path, resume_offset), walls_(m.walls.size()), bodies_(m.meshes.size()) {
+        sum_.assign(walls_, Vec3{});
+        body_sum_.assign(bodies_, BodySum{});
+        if (resume_offset >= 0) return;
         auto& os = out_.stream();
         os << "time_s,kinetic_energy_J,rotational_energy_J,pair_contacts,wall_contacts,"
               "max_overlap_ratio,bed_top_m";
@@ -29,8 +34,6 @@ public:
                               "{0}_Tz_Nm,{0}_F_axial_N,{0}_T_resist_Nm,{0}_power_W,{0}_work_J,"
                               "{0}_ft4_energy_J,{0}_contacts", b.name);
         os << "\n";
-        sum_.assign(walls_, Vec3{});
-        body_sum_.assign(bodies_, BodySum{});
     }
     void accumulate(const State& s) {
         wall_loads(s, tmp_);
@@ -71,6 +74,41 @@ public:
         count_ = 0;
     }
     void commit() { out_.commit(); }
+    // Checkpoint records: the file offset, the open interval's sums and the time offset.
+    void save(ByteWriter& w) {
+        w("series.offset", static_cast<std::int64_t>(out_.checkpoint_offset()));
+        std::vector<double> v;
+        for (const Vec3& f : sum_) v.insert(v.end(), {f.x, f.y, f.z});
+        for (const BodySum& a : body_sum_)
+            v.insert(v.end(), {a.force.x, a.force.y, a.force.z, a.torque.x, a.torque.y, a.torque.z,
+                               a.f_axial, a.t_resist, a.power});
+        w("series.sums", v);
+        w("series.count", count_);
+        w("series.time_offset", time_offset_);
+    }
+    void load(ByteReader& r) {
+        std::int64_t offset = 0;
+        r("series.offset", offset);
+        std::vector<double> v;
+        r("series.sums", v);
+        if (v.size() != 3 * walls_ + 9 * bodies_) r.fail("series sums do not match the case");
+        std::size_t k = 0;
+        for (Vec3& f : sum_) f = {v[k], v[k + 1], v[k + 2]}, k += 3;
+        for (BodySum& a : body_sum_) {
+            a.force = {v[k], v[k + 1], v[k + 2]};
+            a.torque = {v[k + 3], v[k + 4], v[k + 5]};
+            a.f_axial = v[k + 6], a.t_resist = v[k + 7], a.power = v[k + 8];
+            k += 9;
+        }
+        r("series.count", count_);
+        r("series.time_offset", time_offset_);
+    }
+    // The file offset recorded by save(), read first from a driver record stream.
+    static long long saved_offset(ByteReader r) {
+        std::int64_t offset = 0;
+        r("series.offset", offset);
+        return offset;
+    }
     // Added to the state's time in the time_s column (a program restarts the state's clock at
     // every bed reload; the series stays continuous).
     void set_time_offset(double t) { time_offset_ = t; }

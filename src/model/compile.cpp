@@ -46,6 +46,33 @@ PairParams make_pair_params(const MaterialConfig& a, const MaterialConfig& b, co
 
 // Deepest initial overlap between particles and with walls; throws if beyond the allowed
 // fraction of the smaller radius.
+// The domain: the box of the initial particles, walls and mesh bodies, grown by
+// checks.domain_margin on every side.
+void set_domain(const ParticleSet& ps, Model& m) {
+    Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+    auto add = [&](const Vec3& p, double r) {
+        lo = {std::min(lo.x, p.x - r), std::min(lo.y, p.y - r), std::min(lo.z, p.z - r)};
+        hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r), std::max(hi.z, p.z + r)};
+    };
+    for (std::size_t i = 0; i < ps.size(); ++i) add(ps.position[i], ps.radius[i]);
+    for (const Wall& w : m.walls) {
+        if (w.kind == WallKind::plane) {
+            add(w.point, 0);
+        } else {
+            add({w.center_x, w.center_y, w.z_min}, w.radius);
+            add({w.center_x, w.center_y, w.z_max}, w.radius);
+        }
+    }
+    for (const MeshBody& b : m.meshes) {
+        if (b.box.lo.x > b.box.hi.x) continue;  // empty mesh
+        add(b.motion.origin0, std::max(norm(b.box.hi), norm(b.box.lo)));
+    }
+    if (!(lo.x <= hi.x)) lo = hi = Vec3{};
+    const double g = m.checks.domain_margin;
+    m.domain_lo = lo - Vec3{g, g, g};
+    m.domain_hi = hi + Vec3{g, g, g};
+}
+
 void check_initial_overlaps(const Config& config, const Model& m, const ParticleSet& ps) {
     const std::size_t n = ps.size();
     if (n == 0) return;
@@ -244,6 +271,7 @@ CompiledCase compile(const Config& config) {
             std::max(m.interaction_range, interaction_range(m.models.cohesion, p, r_max));
     m.capacity_per_particle = config.neighbor.capacity_per_particle;
     m.checks = config.checks;
+    set_domain(ps, m);
     m.output = config.output;
 
     check_initial_overlaps(config, m, ps);

@@ -68,6 +68,7 @@ struct Model {
 
     // ---- checks and output
     ChecksConfig checks;
+    Vec3 domain_lo, domain_hi;     // [m] a particle outside this box is a numerical failure
     OutputConfig output;
 
 };

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -15,6 +18,8 @@
 #include "config/load_config.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/checkpoint.h"
+#include "io/checkpoint_clock.h"
 #include "io/series_writer.h"
 #include "ft4/program_runner.h"
 #include "io/vtk_writer.h"
@@ -73,16 +78,43 @@ void write_manifest(const fs::path& dir, json& manifest) {
     write_file_atomic((dir / "manifest.json").string(), manifest.dump(2) + "\n");
 }
 
-int run_program_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest) {
+// Driver records of a plain run's checkpoint: the series, the step loop, the VTK frame lists.
+using FrameList = std::vector<std::pair<double, std::string>>;
+void save_frames(ByteWriter& w, const FrameList& f) {
+    w("frames", static_cast<int>(f.size()));
+    for (const auto& [t, name] : f) {
+        w("frame.time", t);
+        w("frame.file", name);
+    }
+}
+void load_frames(ByteReader& r, FrameList& f) {
+    int n = 0;
+    r("frames", n);
+    if (n < 0 || n > 10000000) r.fail(fmt::format("frames = {} is out of range", n));
+    f.assign(n, {});
+    for (auto& [t, name] : f) {
+        r("frame.time", t);
+        r("frame.file", name);
+    }
+}
+
+int run_program_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
+                     std::uint64_t hash, const Checkpoint* resume) {
     ProgramRunOptions po;
     po.out_dir = dir.string();
     po.quiet = opt.quiet;
     po.from_bed = !opt.from_bed.empty();
+    po.case_hash = hash;
+    po.resume = resume;
     int code = kExitOk;
     json result;
     try {
         result = run_program(l.config.config, l.compiled, po, code);
     } catch (const InputError& e) {
+        if (resume) {  // a run directory that does not fit its checkpoint: leave it as it was
+            std::cerr << "error: " << e.what() << "\n";
+            return kExitBadInput;
+        }
         manifest["status"] = "failed";
         manifest["failure"] = e.what();
         manifest["end_time"] = utc_now();
@@ -96,9 +128,13 @@ int run_program_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json
     if (code != kExitOk) {
         write_manifest(dir, manifest);
         if (code == kExitNumerical)
-            std::cerr << "error: " << result["failure"].get<std::string>() << "\n";
+            std::cerr << "error: " << result["failure"].get<std::string>() << "\n"
+                      << fmt::format("  diagnostic snapshot: {} and {}\n",
+                                     (dir / "failure_snapshot.vtp").string(),
+                                     (dir / "failure_state.ckpt").string());
         else
-            std::cerr << "interrupted; partial series and traverses in " << dir.string() << "\n";
+            std::cerr << "interrupted; partial series and traverses in " << dir.string()
+                      << "; continue with: rheodem run --resume " << dir.string() << "\n";
         return code;
     }
     write_file_atomic((dir / "summary.json").string(), result.dump(2) + "\n");
@@ -147,10 +183,66 @@ int validate_case(const std::string& case_path, const std::vector<std::string>& 
     }
 }
 
-int run_case(const RunOptions& opt) {
-    Loaded l;
+namespace {
+
+// --resume DIR: the options of the run in DIR (its manifest), its manifest and its checkpoint.
+struct ResumeInput {
+    RunOptions options;
+    json manifest;
+    Checkpoint checkpoint;
+};
+
+ResumeInput read_resume(const RunOptions& opt) {
+    const fs::path dir(opt.resume_dir);
+    const fs::path mpath = dir / "manifest.json";
+    std::ifstream in(mpath);
+    if (!in) throw InputError(fmt::format("{}: cannot resume: no manifest.json (not a run directory)",
+                                          mpath.string()));
+    ResumeInput r;
     try {
+        r.manifest = json::parse(in);
+        r.options = opt;
+        r.options.out_dir = dir.string();
+        r.options.case_path = r.manifest.at("case_file").get<std::string>();
+        r.options.overrides = r.manifest.at("overrides").get<std::vector<std::string>>();
+        r.options.from_bed = r.manifest.value("from_bed", std::string());
+    } catch (const json::exception& e) {
+        throw InputError(fmt::format("{}: cannot resume: the manifest is not valid ({})", mpath.string(),
+                                     e.what()));
+    }
+    if (r.manifest.value("status", "") == "complete")
+        throw InputError(fmt::format("{}: the run is complete; there is nothing to resume", mpath.string()));
+    const fs::path ck = dir / "checkpoint.ckpt";
+    if (!fs::exists(ck))
+        throw InputError(fmt::format("{}: cannot resume: no checkpoint was written (the run stopped "
+                                     "before its first checkpoint; start it again)", ck.string()));
+    r.checkpoint = read_checkpoint(ck.string());
+    return r;
+}
+
+int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
+                   std::uint64_t hash, const Checkpoint* resume);
+
+}  // namespace
+
+int run_case(const RunOptions& opt_in) {
+    Loaded l;
+    RunOptions opt = opt_in;
+    std::optional<ResumeInput> resume;
+    std::uint64_t hash = 0;
+    try {
+        if (!opt.resume_dir.empty()) {
+            resume = read_resume(opt_in);
+            opt = resume->options;
+        }
         l = load_and_compile(opt.case_path, opt.overrides, opt.threads, opt.from_bed);
+        hash = case_hash(l.config.resolved);
+        if (resume && resume->checkpoint.case_hash != hash)
+            throw InputError(fmt::format(
+                "{}: cannot resume: the case ({} with its overrides) differs from the one the checkpoint "
+                "was written for (case hash {:016x}, checkpoint {:016x}); restore the case file or start "
+                "a new run", (fs::path(opt.out_dir) / "checkpoint.ckpt").string(), opt.case_path, hash,
+                resume->checkpoint.case_hash));
         if (l.compiled.model.steps <= 0 && l.config.config.program.preset == "none")
             throw InputError(fmt::format("{}: nothing to run: set run.duration (s) or run.steps",
                                          opt.case_path));
@@ -174,6 +266,14 @@ int run_case(const RunOptions& opt) {
     fs::remove(dir / "summary.json", ec);  // an old summary must never describe this run
 
     json manifest;
+    if (resume) {
+        manifest = resume->manifest;
+        manifest["status"] = "running";
+        manifest["end_time"] = nullptr;
+        manifest["threads"] = threads;
+        manifest["resumes"].push_back({{"time", utc_now()}, {"from_step", resume->checkpoint.state.step}});
+        write_manifest(dir, manifest);
+    } else {
     manifest["program"] = "rheodem";
     manifest["version"] = RHEO_VERSION;
     manifest["git_revision"] = RHEO_GIT_REV;
@@ -189,12 +289,31 @@ int run_case(const RunOptions& opt) {
     manifest["end_time"] = nullptr;
     manifest["status"] = "running";
     manifest["config"] = l.config.resolved;
+    if (!opt.from_bed.empty()) manifest["from_bed"] = fs::absolute(opt.from_bed).string();
     write_manifest(dir, manifest);
+    }
+    const Checkpoint* ck = resume ? &resume->checkpoint : nullptr;
 
-    if (l.config.config.program.preset != "none") return run_program_case(opt, l, dir, manifest);
+    if (l.config.config.program.preset != "none") return run_program_case(opt, l, dir, manifest, hash, ck);
+    try {
+        return run_plain_case(opt, l, dir, manifest, hash, ck);
+    } catch (const InputError& e) {  // a run directory that does not fit its checkpoint
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+}
 
+namespace {
+
+int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
+                   std::uint64_t hash, const Checkpoint* resume) {
+    const Model& m = l.compiled.model;
+    const std::string ck_path = (dir / "checkpoint.ckpt").string();
+    if (resume && resume->kind != "run")
+        throw InputError(fmt::format("{}: the checkpoint is of a '{}' run, this case is a plain run",
+                                     ck_path, resume->kind));
     const auto wall_t0 = std::chrono::steady_clock::now();
-    State s = make_state(m, l.compiled.particles);
+    State s = resume ? restore_state(m, resume->state, ck_path) : make_state(m, l.compiled.particles);
 
     const double duration = m.steps * m.dt;
     const double row_dt = m.output.series_interval > 0 ? m.output.series_interval : duration / 200.0;
@@ -219,20 +338,46 @@ int run_case(const RunOptions& opt) {
         }
     };
 
-    SeriesWriter series((dir / "series.csv").string(), m);
-    series.accumulate(s);
-    series.row(s);
-    if (vtk_every) write_frame();
+    std::optional<ByteReader> driver;
+    if (resume) driver.emplace(resume->driver.data(), resume->driver.size(), ck_path + " (driver records)");
+    SeriesWriter series((dir / "series.csv").string(), m,
+                        driver ? SeriesWriter::saved_offset(*driver) : -1);
+    std::int64_t k0 = 0;
+    if (driver) {
+        series.load(*driver);
+        (*driver)("run.k", k0);
+        load_frames(*driver, frames);
+        for (auto& f : mesh_frames) load_frames(*driver, f);
+        if (k0 < 0 || k0 > m.steps) driver->fail("the step loop position is outside this case");
+    } else {
+        series.accumulate(s);
+        series.row(s);
+        if (vtk_every) write_frame();
+    }
+    CheckpointClock clock(m.dt, m.output);
+    auto save = [&](std::int64_t done) {
+        ByteWriter w;
+        series.save(w);
+        w("run.k", done);
+        save_frames(w, frames);
+        for (const auto& f : mesh_frames) save_frames(w, f);
+        write_checkpoint(ck_path, hash, "run", s, w);
+        write_file_atomic((dir / "checkpoint.json").string(),
+                          json{{"kind", "run"}, {"step", s.step}, {"time_s", s.time}}.dump(2) + "\n");
+        clock.written();
+    };
 
     auto last_print = wall_t0;
     bool interrupted = false;
-    for (std::int64_t k = 0; k < m.steps; ++k) {
+    for (std::int64_t k = k0; k < m.steps; ++k) {
         step(m, s);
         if (s.diag.failed) break;
         series.accumulate(s);
         if (s.step % row_every == 0 || k + 1 == m.steps) series.row(s);
         if (vtk_every && s.step % vtk_every == 0) write_frame();
-        if (g_stop_requested.load(std::memory_order_relaxed)) {
+        const bool stop = g_stop_requested.load(std::memory_order_relaxed);
+        if (stop || (k + 1 < m.steps && clock.due(k + 1))) save(k + 1);
+        if (stop) {
             interrupted = true;
             break;
         }
@@ -259,16 +404,19 @@ int run_case(const RunOptions& opt) {
         manifest["status"] = "failed";
         manifest["failure"] = s.diag.failure;
         write_particles_vtp((dir / "failure_snapshot.vtp").string(), s, m.output.vtk_binary);
+        write_checkpoint((dir / "failure_state.ckpt").string(), hash, "failure", s, ByteWriter{});
         write_manifest(dir, manifest);
         std::cerr << "error: " << s.diag.failure << "\n"
-                  << fmt::format("  diagnostic snapshot: {}\n", (dir / "failure_snapshot.vtp").string());
+                  << fmt::format("  diagnostic snapshot: {} and {}\n", (dir / "failure_snapshot.vtp").string(),
+                                 (dir / "failure_state.ckpt").string());
         return kExitNumerical;
     }
     if (interrupted) {
         manifest["status"] = "interrupted";
         write_manifest(dir, manifest);
-        std::cerr << fmt::format("interrupted at step {} (t = {:.6g} s); partial series in {}\n",
-                                 s.step, s.time, (dir / "series.csv").string());
+        std::cerr << fmt::format("interrupted at step {} (t = {:.6g} s); partial series in {}; continue "
+                                 "with: rheodem run --resume {}\n", s.step, s.time,
+                                 (dir / "series.csv").string(), dir.string());
         return kExitInterrupted;
     }
 
@@ -313,5 +461,7 @@ int run_case(const RunOptions& opt) {
             e.translational, dir.string());
     return kExitOk;
 }
+
+}  // namespace
 
 }  // namespace rheo

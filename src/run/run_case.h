@@ -5,6 +5,12 @@
 // series.csv rows and optional VTK frames, and at the end summary.json (success only) and the
 // manifest with its final status: "complete", "failed" (numerical failure, exit 3) or
 // "interrupted" (SIGINT/SIGTERM, exit 130).
+//
+// Checkpoints (docs/reliability.md): DIR/checkpoint.ckpt is rewritten atomically every
+// output.checkpoint_interval (simulated) or output.checkpoint_wall_interval (wall) and on
+// SIGINT/SIGTERM. `rheodem run --resume DIR` reads the case, overrides and bed named in
+// DIR/manifest.json, checks the case against the checkpoint's hash and continues; the resumed
+// run's outputs are identical to an uninterrupted run's (wall-time fields aside).
 #pragma once
 
 #include <atomic>
@@ -20,6 +26,7 @@ struct RunOptions {
     int threads = -1;                    // --threads; -1 = from the case
     bool quiet = false;
     std::string from_bed;                // --from-bed FILE: the bed instead of the case's particles
+    std::string resume_dir;              // --resume DIR: continue the run in DIR from its checkpoint
 };
 
 // Set by the CLI's signal handler; the run stops after the current step.

@@ -17,7 +17,10 @@ void check_state(const Model& m, State& s) {
         const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
         const bool finite = std::isfinite(s.x[i] + s.y[i] + s.z[i]) && std::isfinite(v2) &&
                             std::isfinite(s.wx[i] + s.wy[i] + s.wz[i]);
-        if (!finite || v2 > vmax2 || s.row_max_overlap[i] > m.checks.max_overlap) bad = i < bad ? i : bad;
+        const bool outside = s.x[i] < m.domain_lo.x || s.x[i] > m.domain_hi.x || s.y[i] < m.domain_lo.y ||
+                             s.y[i] > m.domain_hi.y || s.z[i] < m.domain_lo.z || s.z[i] > m.domain_hi.z;
+        if (!finite || outside || v2 > vmax2 || s.row_max_overlap[i] > m.checks.max_overlap)
+            bad = i < bad ? i : bad;
     }
     double worst = 0;
     for (int i = 0; i < s.n; ++i) worst = std::max(worst, s.row_max_overlap[i]);
@@ -31,6 +34,11 @@ void check_state(const Model& m, State& s) {
     else if (v > m.checks.max_speed)
         what = fmt::format("its speed {:.4g} m/s exceeds checks.max_speed = {} m/s", v,
                            m.checks.max_speed);
+    else if (s.row_max_overlap[i] <= m.checks.max_overlap)
+        what = fmt::format("it left the domain [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m "
+                           "(the initial extent grown by checks.domain_margin = {} m)",
+                           m.domain_lo.x, m.domain_hi.x, m.domain_lo.y, m.domain_hi.y, m.domain_lo.z,
+                           m.domain_hi.z, m.checks.domain_margin);
     else
         what = fmt::format("an overlap of {:.3g} of the smaller radius exceeds checks.max_overlap "
                            "= {}", s.row_max_overlap[i], m.checks.max_overlap);

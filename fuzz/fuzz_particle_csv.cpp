@@ -1,0 +1,23 @@
+// fuzz_particle_csv.cpp: read_particle_file (particle CSV and saved beds) on arbitrary bytes.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "core/error.h"
+#include "fuzz_input_file.h"
+#include "model/particle_sources.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string path = rheo::fuzz::scratch_file(".csv", data, size);
+    rheo::MaterialLookup lookup = [](const std::string& name, const std::string& where) {
+        if (name == "particle") return 0;
+        if (name == "blade") return 1;
+        throw rheo::InputError(where + ": unknown material '" + name + "'");
+    };
+    try {
+        rheo::ParticleSet ps;
+        rheo::read_particle_file(path, 1.0, lookup, 0, ps);
+    } catch (const rheo::InputError&) {
+    }
+    return 0;
+}

@@ -1,0 +1,145 @@
+// state_fields.h: the one list of every field of State that a checkpoint carries.
+//
+// for_each_field(s, f) calls f(name, field) for each field, in a fixed order, with field one of
+// int, std::int64_t, double, bool, Vec3, std::string, std::vector<T> (T = double, int,
+// std::int64_t, char) or std::vector<MeshBodyState>. The checkpoint writer and reader
+// (io/checkpoint.cpp) are two such visitors, so a field added to State is saved and restored by
+// adding one line here. Left out on purpose: the per-thread mesh scratch (MeshContacts::scratch_*,
+// sized for the thread count of the process, rebuilt by make_state; it holds nothing between
+// steps) and nothing else. Every other array, including the neighbour list with its contact
+// history, the cell grid, the wall and mesh contact history and the force buffers of the last
+// step, is carried, so a resumed run continues bit for bit.
+#pragma once
+
+#include "state/state.h"
+
+namespace rheo {
+
+// The fields of one mesh body (pose, velocities, loads, measurement accumulators).
+template <class B, class F>
+void for_each_body_field(B& b, F&& f) {
+    f("origin", b.origin);
+    f("theta", b.theta);
+    f("velocity", b.velocity);
+    f("omega", b.omega);
+    f("force", b.force);
+    f("torque", b.torque);
+    f("contacts", b.contacts);
+    f("f_axial", b.f_axial);
+    f("t_resist", b.t_resist);
+    f("power", b.power);
+    f("work", b.work);
+    f("ft4_energy", b.ft4_energy);
+}
+
+template <class S, class F>
+void for_each_field(S& s, F&& f) {
+    f("n", s.n);
+    //---- particles
+    f("id", s.id);
+    f("material", s.material);
+    f("radius", s.radius);
+    f("mass", s.mass);
+    f("inv_mass", s.inv_mass);
+    f("inv_inertia", s.inv_inertia);
+    f("x", s.x);
+    f("y", s.y);
+    f("z", s.z);
+    f("vx", s.vx);
+    f("vy", s.vy);
+    f("vz", s.vz);
+    f("wx", s.wx);
+    f("wy", s.wy);
+    f("wz", s.wz);
+    f("fx", s.fx);
+    f("fy", s.fy);
+    f("fz", s.fz);
+    f("tx", s.tx);
+    f("ty", s.ty);
+    f("tz", s.tz);
+    //---- neighbour list and pair contact history
+    f("nbr.start", s.nbr.start);
+    f("nbr.j", s.nbr.j);
+    f("nbr.hist", s.nbr.hist);
+    f("nbr.touching", s.nbr.touching);
+    f("nbr.fx", s.nbr.fx);
+    f("nbr.fy", s.nbr.fy);
+    f("nbr.fz", s.nbr.fz);
+    f("nbr.ti_x", s.nbr.ti_x);
+    f("nbr.ti_y", s.nbr.ti_y);
+    f("nbr.ti_z", s.nbr.ti_z);
+    f("nbr.tj_x", s.nbr.tj_x);
+    f("nbr.tj_y", s.nbr.tj_y);
+    f("nbr.tj_z", s.nbr.tj_z);
+    f("nbr.rev_start", s.nbr.rev_start);
+    f("nbr.rev_entry", s.nbr.rev_entry);
+    f("nbr.start_old", s.nbr.start_old);
+    f("nbr.j_old", s.nbr.j_old);
+    f("nbr.hist_old", s.nbr.hist_old);
+    f("nbr.row_count", s.nbr.row_count);
+    f("nbr.capacity", s.nbr.capacity);
+    f("nbr.x0", s.nbr.x0);
+    f("nbr.y0", s.nbr.y0);
+    f("nbr.z0", s.nbr.z0);
+    f("nbr.builds", s.nbr.builds);
+    //---- cell grid
+    f("grid.cell", s.grid.cell);
+    f("grid.origin", s.grid.origin);
+    f("grid.nx", s.grid.nx);
+    f("grid.ny", s.grid.ny);
+    f("grid.nz", s.grid.nz);
+    f("grid.cell_start", s.grid.cell_start);
+    f("grid.cell_particles", s.grid.cell_particles);
+    f("grid.particle_cell", s.grid.particle_cell);
+    f("grid.max_cells", s.grid.max_cells);
+    //---- walls
+    f("n_walls", s.n_walls);
+    f("wall_hist", s.wall_hist);
+    f("wall_touch", s.wall_touch);
+    f("wall_fx", s.wall_fx);
+    f("wall_fy", s.wall_fy);
+    f("wall_fz", s.wall_fz);
+    f("wall_tx", s.wall_tx);
+    f("wall_ty", s.wall_ty);
+    f("wall_tz", s.wall_tz);
+    f("row_max_overlap", s.row_max_overlap);
+    //---- mesh contacts and bodies (poses and measurement accumulators)
+    f("mesh.slots", s.mesh.slots);
+    f("mesh.count", s.mesh.count);
+    f("mesh.body", s.mesh.body);
+    f("mesh.triangle", s.mesh.triangle);
+    f("mesh.hist", s.mesh.hist);
+    f("mesh.fx", s.mesh.fx);
+    f("mesh.fy", s.mesh.fy);
+    f("mesh.fz", s.mesh.fz);
+    f("mesh.tx", s.mesh.tx);
+    f("mesh.ty", s.mesh.ty);
+    f("mesh.tz", s.mesh.tz);
+    f("mesh.bx", s.mesh.bx);
+    f("mesh.by", s.mesh.by);
+    f("mesh.bz", s.mesh.bz);
+    f("mesh.px", s.mesh.px);
+    f("mesh.py", s.mesh.py);
+    f("mesh.pz", s.mesh.pz);
+    f("bodies", s.bodies);
+    //---- time
+    f("time", s.time);
+    f("step", s.step);
+    //---- diagnostics and stage timings
+    f("diag.failed", s.diag.failed);
+    f("diag.failure", s.diag.failure);
+    f("diag.fail_particle", s.diag.fail_particle);
+    f("diag.fail_step", s.diag.fail_step);
+    f("diag.max_overlap_ratio", s.diag.max_overlap_ratio);
+    f("profile.neighbor", s.profile.neighbor);
+    f("profile.pair_forces", s.profile.pair_forces);
+    f("profile.wall_forces", s.profile.wall_forces);
+    f("profile.mesh_forces", s.profile.mesh_forces);
+    f("profile.gather", s.profile.gather);
+    f("profile.integrate", s.profile.integrate);
+    f("profile.checks", s.profile.checks);
+    f("profile.kinematics", s.profile.kinematics);
+    f("profile.total", s.profile.total);
+}
+
+}  // namespace rheo
