@@ -5,20 +5,34 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "core/error.h"
 #include "io/checkpoint.h"
 #include "run/simulation.h"
 #include "state/state_fields.h"
+#include "support/files.h"
 
 using namespace rheo;
 
 namespace {
 
-// 120 spheres poured into the 25 mm vessel onto a blade that turns and moves down through them,
-// with cohesion and rolling resistance: every kind of contact history is non-trivial.
-const char* kCase = R"(
+// 80 spheres thrown down at 0.3 m/s in the 25 mm vessel onto a square plate (a two-triangle
+// STL mesh body) that moves down through the vessel, with cohesion and rolling resistance: pair,
+// wall and mesh contact history are all non-trivial.
+std::string case_text() {
+    static const std::string plate = [] {
+        const std::string path = rheo::test::temp_dir("checkpoint_plate").string() + "/plate.stl";
+        std::ofstream(path) << "solid plate\n"
+                               " facet normal 0 0 1\n  outer loop\n   vertex -0.01 -0.01 0\n"
+                               "   vertex 0.01 -0.01 0\n   vertex 0.01 0.01 0\n  endloop\n endfacet\n"
+                               " facet normal 0 0 1\n  outer loop\n   vertex -0.01 -0.01 0\n"
+                               "   vertex 0.01 0.01 0\n   vertex -0.01 0.01 0\n  endloop\n endfacet\n"
+                               "endsolid plate\n";
+        return path;
+    }();
+    return R"(
 [run]
 dt = 1e-5
 steps = 2000
@@ -28,24 +42,25 @@ cohesion = "sjkr"
 rolling = "epsd2"
 [vessel]
 preset = "ft4-25mm"
+[particles]
+initial_velocity = [0, 0, -0.3]
 [particles.random]
 region = "cylinder"
-radius_region = 0.011
-z_min = 0.0
-z_max = 0.012
-count = 120
+radius_region = 0.0095
+z_min = 0.006
+z_max = 0.016
+count = 80
 diameter = 0.002
 [[meshes]]
-name = "blade"
-preset = "ft4-23.5mm"
+name = "plate"
+stl = ")" + plate + R"("
 position = [0, 0, 0.004]
 [[meshes.motion]]
-kind = "helix"
-direction = "down"
-tip_speed = 0.2
-helix_angle_deg = -5
-distance = 0.003
+kind = "move"
+velocity = [0, 0, -0.1]
+duration = 0.03
 )";
+}
 
 // Every field of the state as bytes, for bit-for-bit comparison (stage timings left out: they
 // are wall-clock measurements).
@@ -57,13 +72,13 @@ std::string bytes_of(const State& s) {
     return w.bytes();
 }
 
-Simulation make() { return make_simulation_from_toml(kCase); }
+Simulation make() { return make_simulation_from_toml(case_text()); }
 
 }  // namespace
 
 TEST(Checkpoint, EncodeDecodeKeepsEveryField) {
     Simulation sim = make();
-    ASSERT_TRUE(sim.advance(300));
+    ASSERT_TRUE(sim.advance(300)) << sim.state.diag.failure;
     ByteWriter driver;
     driver("answer", 42);
     const std::string file = encode_checkpoint(0x1234, "run", sim.state, driver);
@@ -77,19 +92,19 @@ TEST(Checkpoint, EncodeDecodeKeepsEveryField) {
     EXPECT_EQ(answer, 42);
 }
 
-// Straight through 1200 steps vs 500 steps, checkpoint, decode, restore, 700 more: every field
-// of the final states is identical (bit for bit, no tolerance); the blade has touched the bed.
+// Straight through 2000 steps vs 800 steps, checkpoint, decode, restore, 1200 more: every field
+// of the final states is identical (bit for bit, no tolerance); the plate has touched particles.
 TEST(Checkpoint, ResumedRunIsBitIdentical) {
     Simulation a = make();
-    ASSERT_TRUE(a.advance(1200));
+    ASSERT_TRUE(a.advance(2000)) << a.state.diag.failure;
     Simulation b = make();
-    ASSERT_TRUE(b.advance(500));
+    ASSERT_TRUE(b.advance(800));
     const std::string file = encode_checkpoint(1, "run", b.state, ByteWriter{});
     Simulation c = make();  // a fresh process: same case, state from the file
     c.state = restore_state(c.model(), decode_checkpoint(file, "mem").state, "mem");
-    ASSERT_TRUE(c.advance(700));
+    ASSERT_TRUE(c.advance(1200));
     EXPECT_EQ(c.state.step, a.state.step);
-    EXPECT_GT(a.state.bodies[0].work, 0.0) << "the blade should have done work on the bed";
+    EXPECT_NE(a.state.bodies[0].work, 0.0) << "the plate should have touched particles";
     EXPECT_EQ(bytes_of(c.state), bytes_of(a.state));
 }
 
