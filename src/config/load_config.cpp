@@ -340,6 +340,8 @@ void read_particles(const Section& root, ParticlesConfig& pc) {
         for (double c : {cnt.x, cnt.y, cnt.z})
             if (c < 1 || c != static_cast<int>(c) || c > 1e6)
                 lat.fail("count", "must be three integers >= 1");
+        if (cnt.x * cnt.y * cnt.z > 1e8)
+            lat.fail("count", fmt::format("{:g} spheres in all: at most 1e8", cnt.x * cnt.y * cnt.z));
         l.count = {static_cast<int>(cnt.x), static_cast<int>(cnt.y), static_cast<int>(cnt.z)};
         l.radius = radius_of(lat, true);
         l.spacing = lat.number("spacing", 2.0 * l.radius, Range::positive(), "centre spacing in m");
@@ -402,9 +404,15 @@ void read_fill(const Section& root, Config& c) {
     if (!(density > 0))
         s.fail("diameter", fmt::format("particles.material = \"{}\" is not a defined material",
                                        c.particles.material));
-    if (f.mass > 0) f.count = static_cast<int>(std::llround(f.mass / (density * vp)));
+    // Spheres the mass or bed height asks for, capped like `count` (and before the cast to int).
+    auto resolved_count = [&](const char* key, double n) {
+        if (!(n <= 1e8))
+            s.fail(key, fmt::format("asks for {:.3g} spheres of diameter {} m: at most 1e8", n, f.diameter));
+        return static_cast<int>(std::llround(n));
+    };
+    if (f.mass > 0) f.count = resolved_count("mass", f.mass / (density * vp));
     if (f.bed_height > 0)
-        f.count = static_cast<int>(std::llround(f.packing_fraction * M_PI * rv * rv * f.bed_height / vp));
+        f.count = resolved_count("bed_height", f.packing_fraction * M_PI * rv * rv * f.bed_height / vp);
     if (f.count < 1) s.fail("count", "the bed would hold no sphere");
     // Insertion region: the vessel bore, tall enough to hold the spheres at insertion_fraction.
     RandomFillConfig& rf = c.particles.random;

@@ -28,7 +28,7 @@ constexpr std::size_t kHeaderBytes = 32;
 // Sizes and index ranges of the loaded state against the model.
 class ShapeCheck {
 public:
-    ShapeCheck(const State& s, const std::string& where) : s_(s), where_(where) {}
+    explicit ShapeCheck(const std::string& where) : where_(where) {}
     template <class T>
     void size(const char* name, const std::vector<T>& v, std::size_t n) const {
         if (v.size() != n)
@@ -54,12 +54,11 @@ public:
     [[noreturn]] void bad(const std::string& what) const { fail(where_, what); }
 
 private:
-    const State& s_;
     const std::string& where_;
 };
 
 void check_shape(const Model& m, const State& s, const std::string& where) {
-    const ShapeCheck c(s, where);
+    const ShapeCheck c(where);
     if (s.n < 0) c.bad(fmt::format("checkpoint particle count {} is negative", s.n));
     const auto n = static_cast<std::size_t>(s.n);
     c.size("id", s.id, n);

@@ -93,6 +93,10 @@ MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& 
         std::filesystem::path path(mc.stl);
         if (path.is_relative() && !case_dir.empty() && !std::filesystem::exists(path))
             path = std::filesystem::path(case_dir) / path;
+        if (!std::filesystem::is_regular_file(path))
+            throw InputError(fmt::format("{}: meshes '{}': stl = \"{}\": no such file ({} relative to the "
+                                         "case file or the working directory)", case_name, mc.name, mc.stl,
+                                         path.string()));
         b.mesh = read_stl(path.string(), mc.scale);
     }
     b.topology = build_mesh_topology(b.mesh);

@@ -35,7 +35,7 @@ std::vector<std::string> split_fields(const std::string& line) {
 bool parse_double(const std::string& s, double& v) {
     char* end = nullptr;
     v = std::strtod(s.c_str(), &end);
-    return end && *end == '\0' && !s.empty();
+    return end == s.c_str() + s.size() && !s.empty();  // the whole field (an embedded NUL is not)
 }
 
 // Spatial hash of placed spheres for overlap tests during random placement.
@@ -172,6 +172,13 @@ void read_particle_file(const std::string& path, double scale, const MaterialLoo
                     throw InputError(fmt::format("{}:{}: the header must name columns x, y, z and "
                                                  "radius (or diameter); missing '{}'",
                                                  path, line_no, req));
+            for (const char* g : {"v", "w"}) {
+                const int k = static_cast<int>(col.count(std::string(g) + "x")) + col.count(std::string(g) + "y") +
+                              col.count(std::string(g) + "z");
+                if (k != 0 && k != 3)
+                    throw InputError(fmt::format("{}:{}: give all three of {}x, {}y, {}z or none", path,
+                                                 line_no, g, g, g));
+            }
             if (!col.count("radius") && !col.count("diameter"))
                 throw InputError(fmt::format("{}:{}: the header must name a 'radius' or "
                                              "'diameter' column", path, line_no));
@@ -222,6 +229,10 @@ void build_particles(const Config& config, const MaterialLookup& lookup, Particl
     for (const auto& f : config.particles.files) {
         std::filesystem::path p(f.path);
         if (p.is_relative() && !base.empty() && !std::filesystem::exists(p)) p = base / p;
+        if (!std::filesystem::is_regular_file(p))
+            throw InputError(fmt::format("{}: particles.files path = \"{}\": no such file ({} relative to "
+                                         "the case file or the working directory)", config.source, f.path,
+                                         p.string()));
         read_particle_file(p.string(), f.scale, lookup, def_mat, out);
     }
     if (config.particles.lattice.enabled) add_lattice(config, def_mat, out);
