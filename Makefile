@@ -11,7 +11,7 @@ DEMO_OUT ?= out/demo
 
 # The end-to-end tests that run FT4 programs or long CLI runs: minutes each under ASan, and the
 # code they run is covered by the fast tests.
-ASAN_EXCLUDE ?= Ft4Program|Resume\.|MalformedInput|Validation
+ASAN_EXCLUDE ?= Ft4Program|Resume\.|MalformedInput
 
 .PHONY: all deps build test demo bench asan asan-fast fuzz clean
 

@@ -172,13 +172,6 @@ void read_particle_file(const std::string& path, double scale, const MaterialLoo
                     throw InputError(fmt::format("{}:{}: the header must name columns x, y, z and "
                                                  "radius (or diameter); missing '{}'",
                                                  path, line_no, req));
-            for (const char* g : {"v", "w"}) {
-                const int k = static_cast<int>(col.count(std::string(g) + "x")) + col.count(std::string(g) + "y") +
-                              col.count(std::string(g) + "z");
-                if (k != 0 && k != 3)
-                    throw InputError(fmt::format("{}:{}: give all three of {}x, {}y, {}z or none", path,
-                                                 line_no, g, g, g));
-            }
             if (!col.count("radius") && !col.count("diameter"))
                 throw InputError(fmt::format("{}:{}: the header must name a 'radius' or "
                                              "'diameter' column", path, line_no));
