@@ -9,9 +9,9 @@ JOBS ?= $(shell nproc)
 DEMO_CASE ?= cases/ft4-25mm-paper-baseline.toml
 DEMO_OUT ?= out/demo
 
-# The end-to-end tests that run FT4 programs or long CLI runs: minutes each under ASan, and the
-# code they run is covered by the fast tests.
-ASAN_EXCLUDE ?= Ft4Program|Resume\.|MalformedInput
+# The end-to-end tests that run FT4 programs (minutes each under ASan; the code they run is
+# covered by the faster tests, and they run in the release suite).
+ASAN_EXCLUDE ?= Ft4Program|Resume\.KillDuringFt4
 
 .PHONY: all deps build test demo bench asan asan-fast fuzz clean
 
