@@ -35,7 +35,7 @@ std::vector<std::string> split_fields(const std::string& line) {
 bool parse_double(const std::string& s, double& v) {
     char* end = nullptr;
     v = std::strtod(s.c_str(), &end);
-    return end && *end == '\0' && !s.empty();
+    return end == s.c_str() + s.size() && !s.empty();  // the whole field (an embedded NUL is not)
 }
 
 // Spatial hash of placed spheres for overlap tests during random placement.
@@ -290,6 +290,10 @@ void build_particles(const Config& config, const MaterialLookup& lookup, ClumpLi
     for (const auto& f : config.particles.files) {
         std::filesystem::path p(f.path);
         if (p.is_relative() && !base.empty() && !std::filesystem::exists(p)) p = base / p;
+        if (!std::filesystem::is_regular_file(p))
+            throw InputError(fmt::format("{}: particles.files path = \"{}\": no such file ({} relative to "
+                                         "the case file or the working directory)", config.source, f.path,
+                                         p.string()));
         read_particle_file(p.string(), f.scale, lookup, def_mat, out,
                            [&](const std::string& name, double d, const std::string& where) {
                                return lib.index(name, d, where);

@@ -1,0 +1,142 @@
+// test_checkpoint.cpp: the checkpoint format in process: a state survives encode/decode field by
+// field, a run continued from a decoded checkpoint is bit-identical to one that went straight
+// through (pair, wall and mesh contact history all in play), and damaged or foreign files are
+// refused with messages that say what is wrong.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "io/checkpoint.h"
+#include "run/simulation.h"
+#include "state/state_fields.h"
+#include "support/files.h"
+
+using namespace rheo;
+
+namespace {
+
+// 80 spheres thrown down at 0.3 m/s in the 25 mm vessel onto a square plate (a two-triangle
+// STL mesh body) that moves down through the vessel, with cohesion and rolling resistance: pair,
+// wall and mesh contact history are all non-trivial.
+std::string case_text() {
+    static const std::string plate = [] {
+        const std::string path = rheo::test::temp_dir("checkpoint_plate").string() + "/plate.stl";
+        std::ofstream(path) << "solid plate\n"
+                               " facet normal 0 0 1\n  outer loop\n   vertex -0.01 -0.01 0\n"
+                               "   vertex 0.01 -0.01 0\n   vertex 0.01 0.01 0\n  endloop\n endfacet\n"
+                               " facet normal 0 0 1\n  outer loop\n   vertex -0.01 -0.01 0\n"
+                               "   vertex 0.01 0.01 0\n   vertex -0.01 0.01 0\n  endloop\n endfacet\n"
+                               "endsolid plate\n";
+        return path;
+    }();
+    return R"(
+[run]
+dt = 1e-5
+steps = 2000
+threads = 1
+[contact]
+cohesion = "sjkr"
+rolling = "epsd2"
+[vessel]
+preset = "ft4-25mm"
+[particles]
+initial_velocity = [0, 0, -0.3]
+[particles.random]
+region = "cylinder"
+radius_region = 0.0095
+z_min = 0.006
+z_max = 0.016
+count = 80
+diameter = 0.002
+[[meshes]]
+name = "plate"
+stl = ")" + plate + R"("
+position = [0, 0, 0.004]
+[[meshes.motion]]
+kind = "move"
+velocity = [0, 0, -0.1]
+duration = 0.03
+)";
+}
+
+// Every field of the state as bytes, for bit-for-bit comparison (stage timings left out: they
+// are wall-clock measurements).
+std::string bytes_of(const State& s) {
+    State t = s;
+    t.profile = Profile{};
+    ByteWriter w;
+    for_each_field(t, w);
+    return w.bytes();
+}
+
+Simulation make() { return make_simulation_from_toml(case_text()); }
+
+}  // namespace
+
+TEST(Checkpoint, EncodeDecodeKeepsEveryField) {
+    Simulation sim = make();
+    ASSERT_TRUE(sim.advance(300)) << sim.state.diag.failure;
+    ByteWriter driver;
+    driver("answer", 42);
+    const std::string file = encode_checkpoint(0x1234, "run", sim.state, driver);
+    const Checkpoint c = decode_checkpoint(file, "mem");
+    EXPECT_EQ(c.case_hash, 0x1234u);
+    EXPECT_EQ(c.kind, "run");
+    EXPECT_EQ(bytes_of(c.state), bytes_of(sim.state));
+    ByteReader r(c.driver.data(), c.driver.size(), "driver");
+    int answer = 0;
+    r("answer", answer);
+    EXPECT_EQ(answer, 42);
+}
+
+// Straight through 2000 steps vs 800 steps, checkpoint, decode, restore, 1200 more: every field
+// of the final states is identical (bit for bit, no tolerance); the plate has touched particles.
+TEST(Checkpoint, ResumedRunIsBitIdentical) {
+    Simulation a = make();
+    ASSERT_TRUE(a.advance(2000)) << a.state.diag.failure;
+    Simulation b = make();
+    ASSERT_TRUE(b.advance(800));
+    const std::string file = encode_checkpoint(1, "run", b.state, ByteWriter{});
+    Simulation c = make();  // a fresh process: same case, state from the file
+    c.state = restore_state(c.model(), decode_checkpoint(file, "mem").state, "mem");
+    ASSERT_TRUE(c.advance(1200));
+    EXPECT_EQ(c.state.step, a.state.step);
+    EXPECT_NE(a.state.bodies[0].work, 0.0) << "the plate should have touched particles";
+    EXPECT_EQ(bytes_of(c.state), bytes_of(a.state));
+}
+
+TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
+    Simulation sim = make();
+    const std::string good = encode_checkpoint(7, "run", sim.state, ByteWriter{});
+    auto message = [](const std::string& bytes) {
+        try {
+            decode_checkpoint(bytes, "ck");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_NE(message("").find("not a rheodem checkpoint"), std::string::npos);
+    EXPECT_NE(message("PK\x03\x04 a zip file").find("not a rheodem checkpoint"), std::string::npos);
+    EXPECT_NE(message(good.substr(0, 20)).find("header is incomplete"), std::string::npos);
+    EXPECT_NE(message(good.substr(0, good.size() - 1)).find("truncated"), std::string::npos);
+    std::string flipped = good;
+    flipped[good.size() / 2] ^= 1;
+    EXPECT_NE(message(flipped).find("checksum"), std::string::npos);
+    std::string version = good;
+    version[8] = 9;  // format version 9
+    EXPECT_NE(message(version).find("format version 9"), std::string::npos);
+    // A checkpoint of another case: the particle count does not match.
+    Simulation other = make_simulation_from_toml("[run]\ndt = 1e-5\nsteps = 10\n[[particles.spheres]]\n"
+                                                 "position = [0, 0, 0.01]\nradius = 0.001\n");
+    const Checkpoint c = decode_checkpoint(encode_checkpoint(7, "run", other.state, ByteWriter{}), "ck");
+    try {
+        restore_state(sim.model(), c.state, "ck");
+        FAIL() << "a foreign state was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("ck: checkpoint"), std::string::npos) << e.what();
+    }
+}
