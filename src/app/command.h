@@ -16,5 +16,6 @@ struct Command {
 Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_blade_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
 
 }  // namespace rheo::app

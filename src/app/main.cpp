@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     commands.push_back(rheo::app::add_run_command(app));
     commands.push_back(rheo::app::add_validate_command(app));
     commands.push_back(rheo::app::add_blade_command(app));
+    commands.push_back(rheo::app::add_bench_command(app));
 
     try {
         app.parse(argc, argv);

@@ -1,0 +1,224 @@
+// bench.cpp: see bench.h.
+#include "run/bench.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "config/load_config.h"
+#include "core/error.h"
+#include "dynamics/mesh_forces.h"
+#include "ft4/program_runner.h"
+#include "io/atomic_file.h"
+#include "io/bed_file.h"
+#include "run/liggghts_export.h"
+#include "state/state_memory.h"
+#include "step/step.h"
+
+namespace rheo {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot read the bench case", path));
+    std::ostringstream os;
+    os << in.rdbuf();
+    return os.str();
+}
+
+// FNV-1a, 64 bit: names the cache directory after the case text.
+std::string text_hash(const std::string& text) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 1099511628211ULL;
+    }
+    return fmt::format("{:016x}", h);
+}
+
+struct Helix {
+    double tip_speed = 0.1;     // [m/s]
+    double angle_deg = -5.0;    // [deg]
+};
+
+Helix first_test_helix(const Config& c) {
+    Helix h;
+    for (const auto& st : c.program.steps)
+        if (st.kind == ProgramStepKind::test) {
+            h.tip_speed = st.tip_speed;
+            h.angle_deg = st.helix_angle_deg;
+            break;
+        }
+    return h;
+}
+
+int blade_index(const Model& m, const std::string& source) {
+    for (std::size_t b = 0; b < m.meshes.size(); ++b)
+        if (m.meshes[b].name == "blade") return static_cast<int>(b);
+    throw InputError(fmt::format("{}: a bench case needs a blade ([blade] preset)", source));
+}
+
+// Compiles the case with its particles replaced by the bed file (as --from-bed does).
+CompiledCase compile_with_bed(const std::string& case_path, const std::string& bed) {
+    Config c = load_config_file(case_path, {}, true).config;
+    c.particles.spheres.clear();
+    c.particles.lattice.enabled = false;
+    c.particles.random.enabled = false;
+    c.particles.files = {ParticleFileConfig{fs::absolute(bed).string(), 1.0}};
+    return compile(c);
+}
+
+// Puts the blade at tip height z (absolute), angle theta, on a downward helix from t = 0 for
+// `steps` steps, with the axial speed multiplied by `axial_factor`.
+void set_descent(Model& m, int b, double z, double theta, const Helix& h, double axial_factor,
+                 std::int64_t steps) {
+    MeshBody& body = m.meshes[b];
+    const double alpha = h.angle_deg * M_PI / 180.0;
+    MotionSegment seg;
+    seg.t0 = 0.0;
+    seg.t1 = (static_cast<double>(steps) + 0.5) * m.dt;
+    seg.velocity = {0, 0, -axial_factor * h.tip_speed * std::tan(std::fabs(alpha))};
+    seg.omega = (alpha > 0 ? -1.0 : 1.0) * h.tip_speed / body.tip_radius;  // down: see motion.h
+    seg.helix = true;
+    seg.helix_angle_deg = h.angle_deg;
+    seg.tip_speed = h.tip_speed;
+    seg.down = true;
+    seg.label = "bench";
+    body.motion.origin0 = {0, 0, z};
+    body.motion.theta0 = theta;
+    body.motion.segments = {seg};
+}
+
+double bed_top(const State& s, double floor_z, double vessel_r) {
+    double top = floor_z;
+    for (int i = 0; i < s.n; ++i)
+        if (std::hypot(s.x[i], s.y[i]) <= vessel_r) top = std::max(top, s.z[i] + s.radius[i]);
+    return top;
+}
+
+bool say_failure(const State& s, std::ostream& out) {
+    if (!s.diag.failed) return false;
+    out << "error: " << s.diag.failure << "\n";
+    return true;
+}
+
+void settle_bed(const Config& full, const fs::path& dir, bool quiet) {
+    Config c = full;
+    std::vector<ProgramStepConfig> keep;
+    for (const auto& st : c.program.steps)
+        if (st.kind == ProgramStepKind::fill || st.kind == ProgramStepKind::settle) keep.push_back(st);
+    c.program.steps = keep;
+    const CompiledCase cc = compile(c);
+    ProgramRunOptions po;
+    po.out_dir = dir.string();
+    po.quiet = quiet;
+    int code = 0;
+    const auto result = run_program(c, cc, po, code);
+    if (code != 0)
+        throw std::runtime_error(fmt::format("bench preparation (fill + settle) ended '{}'",
+                                             result["status"].get<std::string>()));
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o, std::ostream& out) {
+    const std::string text = read_text(o.case_path);
+    const LoadedConfig lc = load_config_file(o.case_path, {});
+    const Config& cfg = lc.config;
+    if (cfg.vessel_diameter <= 0)
+        throw InputError(fmt::format("{}: a bench case needs a [vessel] preset", o.case_path));
+    const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const fs::path dir = fs::path(o.cache_dir) / (fs::path(o.case_path).stem().string() + "-" + text_hash(text));
+    fs::create_directories(dir);
+    const double floor_z = cfg.vessel_floor_z, vessel_r = 0.5 * cfg.vessel_diameter;
+    const Helix helix = first_test_helix(cfg);
+
+    // 1. Settled bed (cached).
+    const fs::path settled = dir / "bed_settled.csv";
+    if (!fs::exists(settled)) {
+        if (!o.quiet) std::cerr << "bench: preparing the settled bed in " << dir.string() << "\n";
+        settle_bed(cfg, dir, o.quiet);
+    }
+    // 2. The blade driven into the bed (cached).
+    const fs::path start = dir / "start_bed.csv", pose = dir / "start_pose.json";
+    if (!fs::exists(start) || !fs::exists(pose)) {
+        CompiledCase cc = compile_with_bed(o.case_path, settled.string());
+        Model& m = cc.model;
+        const int b = blade_index(m, o.case_path);
+        State probe = make_state(m, cc.particles);
+        const double top = bed_top(probe, floor_z, vessel_r);
+        constexpr double kFast = 10.0, kGap = 5e-4;
+        const double v_fast = kFast * helix.tip_speed * std::tan(std::fabs(helix.angle_deg * M_PI / 180.0));
+        const auto n = static_cast<std::int64_t>(std::llround((o.approach_depth + kGap) / v_fast / m.dt));
+        set_descent(m, b, top + kGap, 0.0, helix, kFast, n);
+        State s = make_state(m, cc.particles);
+        if (!o.quiet) std::cerr << fmt::format("bench: driving the blade {:.1f} mm into the bed ({} steps)\n",
+                                               o.approach_depth * 1e3, n);
+        for (std::int64_t k = 0; k < n && !s.diag.failed; ++k) step(m, s);
+        if (say_failure(s, out)) return kExitNumerical;
+        write_bed_file(start.string(), m, s);
+        const nlohmann::json pj = {{"tip_z_m", s.bodies[b].origin.z}, {"theta_rad", s.bodies[b].theta},
+                                   {"bed_top_m", top}};
+        write_file_atomic(pose.string(), pj.dump(2) + "\n");
+    }
+
+    // 3. The timed window.
+    nlohmann::json pj;
+    std::ifstream(pose) >> pj;
+    const double z0 = pj["tip_z_m"].get<double>(), th0 = pj["theta_rad"].get<double>();
+    CompiledCase cc = compile_with_bed(o.case_path, start.string());
+    Model& m = cc.model;
+    const int b = blade_index(m, o.case_path);
+    set_descent(m, b, z0, th0, helix, 1.0, o.steps);
+    if (!o.liggghts_dir.empty())
+        write_liggghts_inputs(o.liggghts_dir, cfg, m, cc.particles, b, o.steps);
+    State s = make_state(m, cc.particles);
+    s.profile = Profile{};
+    const std::int64_t builds0 = s.nbr.builds;
+    const std::size_t mem0 = state_bytes(s);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::int64_t k = 0; k < o.steps && !s.diag.failed; ++k) step(m, s);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (say_failure(s, out)) return kExitNumerical;
+    const std::size_t mem1 = state_bytes(s);
+
+    const Profile& p = s.profile;
+    const double ns = static_cast<double>(o.steps);
+    out << fmt::format("rheodem bench: {}, {} particles, {} thread(s), {} steps of dt {:g} s\n",
+                       o.case_path, s.n, threads, o.steps, m.dt);
+    out << fmt::format("blade: tip {:.2f} -> {:.2f} mm above the floor, {:.2f} rad turned, {} "
+                       "blade contacts at the end\n", (z0 - floor_z) * 1e3,
+                       (s.bodies[b].origin.z - floor_z) * 1e3, s.bodies[b].theta - th0,
+                       s.bodies[b].contacts);
+    out << fmt::format("{:<18}{:>12}{:>8}\n", "stage", "us/step", "share");
+    const std::pair<const char*, double> stages[] = {
+        {"neighbour build", p.neighbor}, {"pair forces", p.pair_forces}, {"wall forces", p.wall_forces},
+        {"mesh contacts", p.mesh_forces}, {"force gather", p.gather}, {"integration", p.integrate},
+        {"kinematics", p.kinematics}, {"measurement", p.checks}};
+    for (const auto& [name, t] : stages)
+        out << fmt::format("{:<18}{:>12.2f}{:>7.1f}%\n", name, 1e6 * t / ns, p.total > 0 ? 100 * t / p.total : 0.0);
+    out << fmt::format("{:<18}{:>12.2f}\n", "step total", 1e6 * p.total / ns);
+    const std::int64_t builds = s.nbr.builds - builds0;
+    out << fmt::format("neighbour builds: {} ({:.1f} steps per build)\n", builds,
+                       builds > 0 ? ns / static_cast<double>(builds) : ns);
+    out << fmt::format("memory: {:.0f} bytes per particle at the start, {:.0f} at the end ({})\n",
+                       static_cast<double>(mem0) / s.n, static_cast<double>(mem1) / s.n,
+                       mem1 == mem0 ? "no growth" : "GREW");
+    out << fmt::format("wall_s: {:.3f}\n", wall);
+    out << fmt::format("particle_steps_per_s: {:.0f}\n", wall > 0 ? ns * s.n / wall : 0.0);
+    return mem1 == mem0 ? kExitOk : kExitNumerical;
+}
+
+}  // namespace rheo

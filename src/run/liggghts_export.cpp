@@ -1,0 +1,120 @@
+// liggghts_export.cpp: see liggghts_export.h.
+#include "run/liggghts_export.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "mesh/stl.h"
+
+namespace rheo {
+
+namespace {
+
+const MaterialConfig& material_named(const Config& c, const std::string& name) {
+    for (const auto& mc : c.materials)
+        if (mc.name == name) return mc;
+    throw InputError(fmt::format("{}: material '{}' not found", c.source, name));
+}
+
+// A per-type-pair table, row-major, from the case's [pairs] (missing pairs: `fallback`).
+template <class F>
+std::string pair_table(const Config& c, const Model& m, F&& value, double fallback) {
+    std::string s = fmt::format("{}", m.n_materials);
+    for (int a = 0; a < m.n_materials; ++a)
+        for (int b = 0; b < m.n_materials; ++b) {
+            double v = fallback;
+            for (const auto& p : c.pairs)
+                if ((p.a == m.material_name[a] && p.b == m.material_name[b]) ||
+                    (p.b == m.material_name[a] && p.a == m.material_name[b]))
+                    v = value(p);
+            s += fmt::format(" {:.17g}", v);
+        }
+    return s;
+}
+
+}  // namespace
+
+void write_liggghts_inputs(const std::string& dir, const Config& c, const Model& m,
+                           const ParticleSet& ps, int blade, std::int64_t steps) {
+    namespace fs = std::filesystem;
+    fs::create_directories(dir);
+    const fs::path d(dir);
+    const MeshBody& body = m.meshes[static_cast<std::size_t>(blade)];
+    const MotionSegment& seg = body.motion.segments.at(0);
+
+    // Blade at its start pose (world frame).
+    TriangleMesh mesh = body.mesh;
+    for (auto& v : mesh.vertices) v = body.motion.origin0 + rotate_about(body.motion.axis, body.motion.theta0, v);
+    write_stl((d / "blade.stl").string(), mesh, false, 1.0, "rheodem_bench_blade");
+    double blade_top = -INFINITY;
+    for (const auto& v : mesh.vertices) blade_top = std::max(blade_top, v.z);
+
+    // Bed.
+    const double rv = 0.5 * c.vessel_diameter, zf = c.vessel_floor_z;
+    double top = zf;
+    for (std::size_t i = 0; i < ps.size(); ++i) top = std::max(top, ps.position[i].z + ps.radius[i]);
+    const double lo = -rv - 2e-3, hi = rv + 2e-3, zlo = zf - 2e-3, zhi = std::max(top, blade_top) + 5e-3;
+    std::ostringstream os;
+    os << "LIGGGHTS data file written by rheodem bench\n\n";
+    os << fmt::format("{} atoms\n{} atom types\n\n", ps.size(), m.n_materials);
+    os << fmt::format("{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\n",
+                      lo, hi, lo, hi, zlo, zhi);
+    os << "Atoms\n\n";
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        os << fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, ps.material[i] + 1,
+                          2 * ps.radius[i], m.material_density[ps.material[i]], ps.position[i].x,
+                          ps.position[i].y, ps.position[i].z);
+    os << "\nVelocities\n\n";
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        os << fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, ps.velocity[i].x,
+                          ps.velocity[i].y, ps.velocity[i].z, ps.angular_velocity[i].x,
+                          ps.angular_velocity[i].y, ps.angular_velocity[i].z);
+    write_file_atomic((d / "bed.data").string(), os.str());
+
+    // Materials per atom type.
+    std::string youngs = "", poisson = "";
+    for (int k = 0; k < m.n_materials; ++k) {
+        const MaterialConfig& mc = material_named(c, m.material_name[k]);
+        youngs += fmt::format(" {:.17g}", mc.youngs_modulus);
+        poisson += fmt::format(" {:.17g}", mc.poisson_ratio);
+    }
+    std::ostringstream mat;
+    mat << "# materials.in: written by rheodem bench (one atom type per material:";
+    for (int k = 0; k < m.n_materials; ++k) mat << fmt::format(" {}={}", k + 1, m.material_name[k]);
+    mat << ")\n";
+    mat << "fix m1 all property/global youngsModulus peratomtype" << youngs << "\n";
+    mat << "fix m2 all property/global poissonsRatio peratomtype" << poisson << "\n";
+    mat << "fix m3 all property/global coefficientRestitution peratomtypepair "
+        << pair_table(c, m, [](const PairConfig& p) { return p.restitution; }, 0.5) << "\n";
+    mat << "fix m4 all property/global coefficientFriction peratomtypepair "
+        << pair_table(c, m, [](const PairConfig& p) { return p.friction; }, 0.5) << "\n";
+    mat << "fix m5 all property/global coefficientRollingFriction peratomtypepair "
+        << pair_table(c, m, [](const PairConfig& p) { return p.rolling_friction; }, 0.0) << "\n";
+    mat << "fix m6 all property/global cohesionEnergyDensity peratomtypepair "
+        << pair_table(c, m, [](const PairConfig& p) { return p.cohesion_energy_density; }, 0.0) << "\n";
+    write_file_atomic((d / "materials.in").string(), mat.str());
+
+    // Run variables.
+    int vessel_type = 1;
+    for (const auto& w : m.walls) vessel_type = w.material + 1;
+    std::ostringstream par;
+    par << "# params.in: written by rheodem bench\n";
+    par << fmt::format("variable dt equal {:.17g}\n", m.dt);
+    par << fmt::format("variable nsteps equal {}\n", steps);
+    par << fmt::format("variable skin equal {:.17g}\n", m.skin);
+    par << fmt::format("variable zfloor equal {:.17g}\n", zf);
+    par << fmt::format("variable rvessel equal {:.17g}\n", rv);
+    par << fmt::format("variable vessel_type equal {}\n", vessel_type);
+    par << fmt::format("variable blade_type equal {}\n", body.material + 1);
+    par << fmt::format("variable vz equal {:.17g}\n", seg.velocity.z);
+    par << fmt::format("variable period equal {:.17g}\n", 2 * M_PI / std::fabs(seg.omega));
+    par << fmt::format("variable axis_z equal {}\n", seg.omega >= 0 ? 1 : -1);
+    write_file_atomic((d / "params.in").string(), par.str());
+}
+
+}  // namespace rheo

@@ -1,0 +1,46 @@
+// state_memory.cpp: see state_memory.h.
+#include "state/state_memory.h"
+
+namespace rheo {
+
+namespace {
+
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+    return v.capacity() * sizeof(T);
+}
+
+template <class T, class... More>
+std::size_t bytes(const std::vector<T>& v, const More&... more) {
+    return bytes(v) + bytes(more...);
+}
+
+template <class T>
+std::size_t nested(const std::vector<std::vector<T>>& vv) {
+    std::size_t b = bytes(vv);
+    for (const auto& v : vv) b += bytes(v);
+    return b;
+}
+
+}  // namespace
+
+std::size_t state_bytes(const State& s) {
+    const NeighborList& nl = s.nbr;
+    const CellGrid& g = s.grid;
+    const MeshContacts& mc = s.mesh;
+    std::size_t b = bytes(s.id, s.material, s.radius, s.mass, s.inv_mass, s.inv_inertia);
+    b += bytes(s.x, s.y, s.z, s.vx, s.vy, s.vz, s.wx, s.wy, s.wz, s.fx, s.fy, s.fz, s.tx, s.ty, s.tz);
+    b += bytes(nl.start, nl.j, nl.hist, nl.touching, nl.fx, nl.fy, nl.fz, nl.ti_x, nl.ti_y, nl.ti_z,
+               nl.tj_x, nl.tj_y, nl.tj_z, nl.rev_start, nl.rev_entry, nl.start_old, nl.j_old,
+               nl.hist_old, nl.row_count, nl.x0, nl.y0, nl.z0);
+    b += bytes(g.cell_start, g.cell_particles, g.particle_cell);
+    b += bytes(s.wall_hist, s.wall_touch, s.wall_fx, s.wall_fy, s.wall_fz, s.wall_tx, s.wall_ty,
+               s.wall_tz, s.row_max_overlap, s.bodies);
+    b += bytes(mc.count, mc.body, mc.triangle, mc.hist, mc.fx, mc.fy, mc.fz, mc.tx, mc.ty, mc.tz,
+               mc.bx, mc.by, mc.bz, mc.px, mc.py, mc.pz);
+    b += nested(mc.scratch_candidates) + nested(mc.scratch_contacts) + nested(mc.scratch_hist) +
+         nested(mc.scratch_ids);
+    return b;
+}
+
+}  // namespace rheo
