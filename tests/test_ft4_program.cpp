@@ -166,6 +166,30 @@ TEST(Ft4Program, CompactingHelixTakesMoreEnergyThanSlicing) {
     EXPECT_GT(em, 1.2 * ep);
 }
 
+// 1 and 2 threads give the same summary.json but for the wall-time fields, the same settled bed
+// and the same traverse CSV, bit for bit. The bed (1100 spheres, about 16 mm) is above
+// kParallelMinParticles, so every parallel stage really splits; the program is fill, a short
+// settle (0.12 s) and a downward traverse from 0.5 mm above the bed top to 15.5 mm.
+TEST(Ft4Program, OneAndTwoThreadsGiveIdenticalSummary) {
+    std::string text = small_case(
+        "[program]\npreset = \"custom\"\nstart_clearance = 0.0005\nstop_height = 0.0155\n"
+        "[[program.step]]\nkind = \"settle\"\n"
+        "[[program.step]]\nkind = \"traverse\"\nlabel = \"test\"\ntest_number = 1\ndirection = \"down\"\n");
+    text.replace(text.find("count = 300"), 11,
+                 "count = 1100\nsettle_min_time = 0.12\nsettle_max_time = 0.12");
+    std::string log;
+    ASSERT_EQ(run("threads1", text, "--threads 1", &log), 0) << log;
+    ASSERT_EQ(run("threads2", text, "--threads 2", &log), 0) << log;
+    json a = summary("threads1"), b = summary("threads2");
+    for (json* j : {&a, &b})
+        for (const char* k : {"wall_time_s", "particle_steps_per_s", "profile_s"}) j->erase(k);
+    EXPECT_GT(a["particles"].get<int>(), 1024);
+    EXPECT_GT(a["traverses"][0]["max_force_N"].get<double>(), 0.0);  // the blade met the bed
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(slurp(root() / "threads1" / "bed_settled.csv"), slurp(root() / "threads2" / "bed_settled.csv"));
+    EXPECT_EQ(slurp(root() / "threads1" / "traverse_01.csv"), slurp(root() / "threads2" / "traverse_01.csv"));
+}
+
 // Friction mu_s = 0.5 takes clearly more energy than mu_s = 0.05 (same bed, same seed).
 TEST(Ft4Program, HigherFrictionTakesMoreEnergy) {
     paper();

@@ -19,6 +19,10 @@ void update_kinematics(const Model& m, State& s, double t) {
         MeshBodyState& bs = s.bodies[b];
         m.meshes[b].motion.pose(t, bs.origin, bs.theta);
         m.meshes[b].motion.velocity(t, bs.velocity, bs.omega);
+        bs.cos_theta = std::cos(bs.theta);
+        bs.sin_theta = std::sin(bs.theta);
+        bs.cos_neg = std::cos(-bs.theta);
+        bs.sin_neg = std::sin(-bs.theta);
     }
 }
 
@@ -34,6 +38,22 @@ bool coplanar_neighbours(const MeshBody& mb, int ta, int tb) {
         for (int v : b)
             if (u == v) return true;
     return false;
+}
+
+// Drops the candidates whose triangle box is farther than r from c (the grid query tests the
+// cube around the sphere): such a triangle cannot touch, so the narrow phase's result is the
+// same, without its closest-point tests on the cube's corners.
+void keep_boxes_within(const MeshGrid& grid, const Vec3& c, double r, std::vector<int>& cand) {
+    std::size_t k = 0;
+    const double r2 = r * r;
+    for (const int t : cand) {
+        const MeshAabb& b = grid.triangle_box(t);
+        const double dx = std::max({b.lo.x - c.x, 0.0, c.x - b.hi.x});
+        const double dy = std::max({b.lo.y - c.y, 0.0, c.y - b.hi.y});
+        const double dz = std::max({b.lo.z - c.z, 0.0, c.z - b.hi.z});
+        if (dx * dx + dy * dy + dz * dz <= r2) cand[k++] = t;
+    }
+    cand.resize(k);
 }
 
 template <class Law>
@@ -62,11 +82,13 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
             const MeshBody& mb = m.meshes[b];
             const MeshBodyState& bs = s.bodies[b];
             const Vec3& a = mb.motion.axis;
-            const Vec3 p = rotate_about(a, -bs.theta, x - bs.origin);  // body frame
+            if (!mb.profile.may_touch(x - bs.origin, r)) continue;  // rotation-free cull
+            const Vec3 p = rotate_cs(a, bs.cos_neg, bs.sin_neg, x - bs.origin);  // body frame
             if (p.x < mb.box.lo.x - r || p.y < mb.box.lo.y - r || p.z < mb.box.lo.z - r ||
                 p.x > mb.box.hi.x + r || p.y > mb.box.hi.y + r || p.z > mb.box.hi.z + r)
                 continue;
             mb.grid.query_sphere(p, r, cand);
+            keep_boxes_within(mb.grid, p, r, cand);
             if (cand.empty()) continue;
             const int nc = collide_sphere_mesh(p, r, mb.mesh, mb.topology, cand, raw, mb.two_sided);
             if (nc > static_cast<int>(raw.size()) || nn + nc > slots) {
@@ -98,13 +120,13 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
                 else std::fill_n(hist, stride, 0.0);
 
                 ContactGeometry g;
-                g.n = rotate_about(a, bs.theta, rc.normal);
+                g.n = rotate_cs(a, bs.cos_theta, bs.sin_theta, rc.normal);
                 g.overlap = rc.overlap;
                 g.r_i = r;
                 g.r_eff = r;
                 g.m_i = s.mass[i];
                 g.m_eff = g.m_i;
-                const Vec3 point = bs.origin + rotate_about(a, bs.theta, rc.point);
+                const Vec3 point = bs.origin + rotate_cs(a, bs.cos_theta, bs.sin_theta, rc.point);
                 const Vec3 v_wall = bs.velocity + bs.omega * cross(a, point - bs.origin);
                 g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - v_wall;
                 g.w_i = {s.wx[i], s.wy[i], s.wz[i]};

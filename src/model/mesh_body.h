@@ -7,6 +7,7 @@
 
 #include "config/config.h"
 #include "mesh/mesh_grid.h"
+#include "mesh/radial_profile.h"
 #include "mesh/mesh_topology.h"
 #include "mesh/triangle_mesh.h"
 #include "model/motion.h"
@@ -20,6 +21,7 @@ struct MeshBody {
     MeshTopology topology;
     MeshGrid grid;
     MeshAabb box;             // body-frame bounding box of the triangles
+    RadialProfile profile;    // axial slabs' largest radius about the motion axis (cull)
     Motion motion;
     double tip_radius = 0;    // [m] largest distance of a vertex from the axis (helix R)
     bool two_sided = false;

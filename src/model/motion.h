@@ -48,9 +48,13 @@ struct Motion {
 };
 
 // Rotation of p by angle theta about unit axis a (Rodrigues' formula).
-inline Vec3 rotate_about(const Vec3& a, double theta, const Vec3& p) {
-    const double c = std::cos(theta), s = std::sin(theta);
+// The same with c = cos(theta), s = sin(theta) given (one pair per body and step in the contact
+// pass); rotate_about is exactly rotate_cs(a, cos(theta), sin(theta), p).
+inline Vec3 rotate_cs(const Vec3& a, double c, double s, const Vec3& p) {
     return c * p + s * cross(a, p) + ((1.0 - c) * dot(a, p)) * a;
+}
+inline Vec3 rotate_about(const Vec3& a, double theta, const Vec3& p) {
+    return rotate_cs(a, std::cos(theta), std::sin(theta), p);
 }
 
 }  // namespace rheo

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -105,6 +106,21 @@ double bed_top(const State& s, double floor_z, double vessel_r) {
     for (int i = 0; i < s.n; ++i)
         if (std::hypot(s.x[i], s.y[i]) <= vessel_r) top = std::max(top, s.z[i] + s.radius[i]);
     return top;
+}
+
+// FNV-1a over the bits of positions, velocities and spins: equal bits, equal runs.
+std::string state_checksum(const State& s) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (const auto* v : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
+        for (double d : *v) {
+            std::uint64_t u;
+            std::memcpy(&u, &d, sizeof u);
+            for (int k = 0; k < 8; ++k) {
+                h ^= (u >> (8 * k)) & 0xffu;
+                h *= 1099511628211ULL;
+            }
+        }
+    return fmt::format("{:016x}", h);
 }
 
 bool say_failure(const State& s, std::ostream& out) {
@@ -216,6 +232,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     out << fmt::format("memory: {:.0f} bytes per particle at the start, {:.0f} at the end ({})\n",
                        static_cast<double>(mem0) / s.n, static_cast<double>(mem1) / s.n,
                        mem1 == mem0 ? "no growth" : "GREW");
+    out << fmt::format("state checksum: {}\n", state_checksum(s));
     out << fmt::format("wall_s: {:.3f}\n", wall);
     out << fmt::format("particle_steps_per_s: {:.0f}\n", wall > 0 ? ns * s.n / wall : 0.0);
     return mem1 == mem0 ? kExitOk : kExitNumerical;

@@ -55,6 +55,8 @@ struct CellGrid {
 struct MeshBodyState {
     Vec3 origin;          // [m] body origin (world)
     double theta = 0;     // [rad] rotation about the axis since t = 0
+    double cos_theta = 1, sin_theta = 0;  // cos, sin of theta (set with the pose)
+    double cos_neg = 1, sin_neg = 0;      // cos, sin of -theta (world -> body frame)
     Vec3 velocity;        // [m/s] origin velocity
     double omega = 0;     // [rad/s] about the axis
     Vec3 force;           // [N] of the particles on the body
