@@ -19,10 +19,12 @@ ours() {  # threads -> particle-steps/s
         | tee "$WORK/rheodem_t$1.txt" | awk '/^particle_steps_per_s:/ {print $2}'
 }
 theirs() {  # ranks -> particle-steps/s, from "Loop time of T on P procs for N steps with M atoms"
+    local deck="$PWD/bench/liggghts/in.ft4-bench"
     (cd "$WORK" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$1" \
-        liggghts -var dir . -in "$OLDPWD/bench/liggghts/in.ft4-bench" -log "log_np$1.lammps" \
-        -echo none -screen none)
-    awk '/^Loop time of/ {printf "%.0f\n", $9 * $12 / $4}' "$WORK/log_np$1.lammps"
+        liggghts -var dir . -in "$deck" -log "log_np$1.lammps" -echo none > "screen_np$1.txt" 2>&1) ||
+        echo "liggghts -np $1 exited with status $? (see $WORK/screen_np$1.txt)" >&2
+    awk '/^Loop time of/ {printf "%.0f\n", $9 * $12 / $4; found = 1} END {if (!found) print 0}' \
+        "$WORK/log_np$1.lammps"
 }
 r1=$(ours 1); l1=$(theirs 1)
 r2=$(ours 2); l2=$(theirs 2)

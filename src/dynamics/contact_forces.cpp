@@ -147,7 +147,7 @@ KernelPair select(const ContactModels& models) {
 
 // Rows per parallel chunk: fixed, so the work split never changes a result (each row is
 // independent anyway) and threads get cache-friendly contiguous rows.
-constexpr int kChunk = 256;
+constexpr int kChunk = 64;
 
 }  // namespace
 

@@ -159,7 +159,7 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
 
 using RowFn = void (*)(const Model&, State&, int, int);
 
-constexpr int kChunk = 256;
+constexpr int kChunk = 64;
 
 }  // namespace
 
