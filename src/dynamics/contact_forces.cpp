@@ -93,14 +93,21 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
                 const double ex = x.x - wall.center_x, ey = x.y - wall.center_y;
                 const double rho = std::sqrt(ex * ex + ey * ey);
                 if (rho > 0.0) {
-                    g.n = Vec3{-ex / rho, -ey / rho, 0.0};  // towards the axis
                     g.overlap = ri + rho - wall.radius;
                     candidate = g.overlap > -m.interaction_range;
+                    if (candidate) g.n = Vec3{-ex / rho, -ey / rho, 0.0};  // towards the axis
                 }
+            }
+            if (!candidate) {  // the common case: out of reach (same zeros as below, fewer stores)
+                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
+                s.wall_touch[slot] = 0;
+                s.wall_fx[slot] = s.wall_fy[slot] = s.wall_fz[slot] = 0.0;
+                s.wall_tx[slot] = s.wall_ty[slot] = s.wall_tz[slot] = 0.0;
+                continue;
             }
             ContactResult res;
             bool touching = false;
-            if (candidate) {
+            {
                 g.r_i = ri;
                 g.r_j = 0.0;
                 g.r_eff = ri;
@@ -113,8 +120,6 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
                 g.wall = true;
                 touching = Law::evaluate(m.pair(s.material[i], wall.material), g, dt, hist, res);
                 if (g.overlap > 0.0) worst = std::max(worst, g.overlap / ri);
-            } else {
-                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
             }
             s.wall_touch[slot] = touching ? 1 : 0;
             s.wall_fx[slot] = res.force.x;
