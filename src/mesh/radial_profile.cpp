@@ -49,8 +49,8 @@ bool RadialProfile::may_touch(const Vec3& d, double r) const noexcept {
     double rm = -1.0;
     for (int s = a; s <= b; ++s) rm = std::max(rm, rmax_[static_cast<std::size_t>(s)]);
     if (rm < 0.0) return false;
-    const double rho = norm(d - h * axis_);
-    return rho - reach <= rm;
+    const double lim = rm + reach;
+    return norm2(d - h * axis_) <= lim * lim;
 }
 
 }  // namespace rheo

@@ -100,7 +100,7 @@ MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& 
     b.box = bounding_box(b.mesh);
     b.tip_radius = radius_about_axis(b.mesh, normalized(mc.axis));
     b.motion = compile_motion(mc, b.tip_radius, case_name);
-    b.profile = RadialProfile(b.mesh, b.motion.axis, 2.5e-4);
+    b.profile = RadialProfile(b.mesh, b.motion.axis, 5e-4);
     for (const auto& s : b.motion.segments)
         if (norm(s.velocity) > 0 || s.omega != 0) b.moving = true;
     return b;
