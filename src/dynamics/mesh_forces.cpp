@@ -56,6 +56,36 @@ void keep_boxes_within(const MeshGrid& grid, const Vec3& c, double r, std::vecto
     cand.resize(k);
 }
 
+// The triangles whose box is within r of the body-frame centre p, ascending: from the particle's
+// cached list (list = query at c_ref with reach r + margin, so it holds every triangle whose box
+// meets the cube of half-width r around any p within margin of c_ref per axis), refreshed when p
+// has left that range; a list that would not fit falls back to the direct query. Either way the
+// result is exactly that of query_sphere(p, r) filtered by keep_boxes_within.
+void candidates_near(const MeshGrid& grid, const Vec3& p, double r, MeshContacts& mc, std::size_t list,
+                     std::vector<int>& cand) {
+    int& count = mc.cache_count[list];
+    double* ref = mc.cache_ref.data() + 3 * list;
+    int* ids = mc.cache_ids.data() + list * static_cast<std::size_t>(mc.cache_slots);
+    const double h = mc.cache_margin;
+    // (written so that a NaN centre counts as having moved: the direct query then returns nothing)
+    if (count < 0 || !(std::fabs(p.x - ref[0]) <= h && std::fabs(p.y - ref[1]) <= h && std::fabs(p.z - ref[2]) <= h)) {
+        grid.query_sphere(p, r + h, cand);
+        if (cand.size() > static_cast<std::size_t>(mc.cache_slots)) {
+            count = -1;
+            grid.query_sphere(p, r, cand);
+            keep_boxes_within(grid, p, r, cand);
+            return;
+        }
+        count = static_cast<int>(cand.size());
+        std::copy(cand.begin(), cand.end(), ids);
+        ref[0] = p.x;
+        ref[1] = p.y;
+        ref[2] = p.z;
+    }
+    cand.assign(ids, ids + count);
+    keep_boxes_within(grid, p, r, cand);
+}
+
 template <class Law>
 void mesh_batch(const Model& m, State& s, int begin, int end) {
     MeshContacts& mc = s.mesh;
@@ -87,8 +117,7 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
             if (p.x < mb.box.lo.x - r || p.y < mb.box.lo.y - r || p.z < mb.box.lo.z - r ||
                 p.x > mb.box.hi.x + r || p.y > mb.box.hi.y + r || p.z > mb.box.hi.z + r)
                 continue;
-            mb.grid.query_sphere(p, r, cand);
-            keep_boxes_within(mb.grid, p, r, cand);
+            candidates_near(mb.grid, p, r, mc, static_cast<std::size_t>(i) * m.meshes.size() + b, cand);
             if (cand.empty()) continue;
             const int nc = collide_sphere_mesh(p, r, mb.mesh, mb.topology, cand, raw, mb.two_sided);
             if (nc > static_cast<int>(raw.size()) || nn + nc > slots) {

@@ -100,6 +100,12 @@ State make_state(const Model& m, const ParticleSet& ps) {
         mc.scratch_hist[t].assign(static_cast<std::size_t>(mc.slots) * std::max(stride, 1), 0.0);
         mc.scratch_ids[t].assign(2 * static_cast<std::size_t>(mc.slots), 0);
     }
+    const std::size_t lists = static_cast<std::size_t>(n) * m.meshes.size();
+    mc.cache_slots = kMeshCandidateSlots;
+    mc.cache_margin = m.skin;
+    mc.cache_ref.assign(3 * lists, 0.0);
+    mc.cache_count.assign(lists, -1);
+    mc.cache_ids.assign(lists * mc.cache_slots, 0);
     update_kinematics(m, s, 0.0);
 
     compute_forces(m, s);

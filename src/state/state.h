@@ -70,6 +70,9 @@ struct MeshBodyState {
     double ft4_energy = 0;// [J] running FT4 integral of (T/(R tan a) + F) dh over helix segments
 };
 
+// Length of a particle's cached candidate-triangle list per mesh body (MeshContacts::cache_*).
+inline constexpr int kMeshCandidateSlots = 384;
+
 // Mesh contacts of each particle: up to Model::mesh_slots (body, triangle) partners with their
 // history, rebuilt every step (a partner not seen this step is dropped; its history is copied to
 // a coplanar neighbour triangle that takes over the contact).
@@ -87,6 +90,15 @@ struct MeshContacts {
     std::vector<std::vector<MeshContact>> scratch_contacts;
     std::vector<std::vector<double>> scratch_hist;
     std::vector<std::vector<int>> scratch_ids;
+    // Candidate triangles per (particle, body), cached in the body frame (docs/performance.md):
+    // the grid query at centre c_ref with reach r + cache_margin, valid while the body-frame
+    // centre stays within cache_margin of c_ref per axis. A cache, not state: any entry may be
+    // dropped (count -1) at any time without changing a result.
+    int cache_slots = 0;                 // triangles per list
+    double cache_margin = 0;             // [m]
+    std::vector<double> cache_ref;       // [m] (n x bodies x 3) body-frame centre of the list
+    std::vector<int> cache_count;        // (n x bodies) triangles in the list; -1 = none
+    std::vector<int> cache_ids;          // (n x bodies x cache_slots) ascending triangle ids
 };
 
 // Counted numerical anomalies (tier c of the error policy): the run driver decides to stop.

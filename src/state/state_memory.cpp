@@ -37,7 +37,7 @@ std::size_t state_bytes(const State& s) {
     b += bytes(s.wall_hist, s.wall_touch, s.wall_fx, s.wall_fy, s.wall_fz, s.wall_tx, s.wall_ty,
                s.wall_tz, s.row_max_overlap, s.bodies);
     b += bytes(mc.count, mc.body, mc.triangle, mc.hist, mc.fx, mc.fy, mc.fz, mc.tx, mc.ty, mc.tz,
-               mc.bx, mc.by, mc.bz, mc.px, mc.py, mc.pz);
+               mc.bx, mc.by, mc.bz, mc.px, mc.py, mc.pz, mc.cache_ref, mc.cache_count, mc.cache_ids);
     b += nested(mc.scratch_candidates) + nested(mc.scratch_contacts) + nested(mc.scratch_hist) +
          nested(mc.scratch_ids);
     return b;
