@@ -5,9 +5,16 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "contact/registry.h"
+#include "mesh/blade.h"
+#include "mesh/mesh_grid.h"
+#include "mesh/mesh_topology.h"
+#include "mesh/radial_profile.h"
+#include "mesh/sphere_mesh_contact.h"
 #include "core/rng.h"
 #include "measure/probes.h"
 #include "run/simulation.h"
@@ -17,9 +24,10 @@ using namespace rheo;
 
 namespace {
 
-// The pair-force kernel alone on a batch of random touching contacts (Hertz + Mindlin history).
-void BM_PairKernel(benchmark::State& st) {
-    using Law = LawOf<TangentialModel::history, CohesionModel::none, RollingModel::none>;
+// A contact kernel alone on a batch of random touching contacts: Hertz + Mindlin history, and the
+// FT4 bench's full law (Hertz + history + SJKR + EPSD2).
+template <class Law>
+void BM_Kernel(benchmark::State& st) {
     constexpr int kN = 4096;
     Rng rng(7);
     std::vector<ContactGeometry> geo(kN);
@@ -39,7 +47,9 @@ void BM_PairKernel(benchmark::State& st) {
     p.g_eff = 4e6;
     p.beta = -0.05;
     p.friction = 0.3;
-    std::vector<double> hist(kN * Law::kHistorySlots, 0.0);
+    p.rolling_friction = 0.05;
+    p.cohesion_energy_density = 1e5;
+    std::vector<double> hist(kN * std::max(1, Law::kHistorySlots), 0.0);
     double sink = 0;
     for (auto _ : st) {
         for (int k = 0; k < kN; ++k) {
@@ -52,7 +62,40 @@ void BM_PairKernel(benchmark::State& st) {
     st.counters["contacts_per_s"] =
         benchmark::Counter(static_cast<double>(kN) * st.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PairKernel);
+using HertzHistory = LawOf<TangentialModel::history, CohesionModel::none, RollingModel::none>;
+using Ft4Law = LawOf<TangentialModel::history, CohesionModel::sjkr, RollingModel::epsd2>;
+BENCHMARK(BM_Kernel<HertzHistory>)->Name("BM_PairKernel");
+BENCHMARK(BM_Kernel<Ft4Law>)->Name("BM_PairKernelSjkrEpsd2");
+
+// The mesh narrow phase of the FT4 blade: random spheres (r = 1 mm) around the 23.5 mm blade,
+// radial-profile cull, grid query and sphere-mesh contact (the work of the mesh pass per particle).
+void BM_BladeNarrowPhase(benchmark::State& st) {
+    const TriangleMesh mesh = generate_blade(ft4_blade_23_5mm());
+    const MeshTopology topo = build_mesh_topology(mesh);
+    const MeshGrid grid(mesh);
+    const RadialProfile prof(mesh, {0, 0, 1}, 5e-4);
+    Rng rng(11);
+    std::vector<Vec3> c(4096);
+    for (auto& p : c) {
+        const double rho = 12e-3 * std::sqrt(rng.uniform()), phi = 2 * M_PI * rng.uniform();
+        p = {rho * std::cos(phi), rho * std::sin(phi), -1e-3 + 8e-3 * rng.uniform()};
+    }
+    std::vector<int> cand;
+    cand.reserve(mesh.triangles.size());
+    std::vector<MeshContact> out(64);
+    long contacts = 0;
+    for (auto _ : st) {
+        for (const Vec3& p : c) {
+            if (!prof.may_touch(p, 1e-3)) continue;
+            grid.query_sphere(p, 1e-3, cand);
+            contacts += collide_sphere_mesh(p, 1e-3, mesh, topo, cand, out);
+        }
+        benchmark::DoNotOptimize(contacts);
+    }
+    st.counters["spheres_per_s"] = benchmark::Counter(static_cast<double>(c.size()) * st.iterations(),
+                                                      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BladeNarrowPhase);
 
 // A settled bed of 10,000 spheres of 2 mm (Table 1 particle material, mu = 0.5) in a box.
 const char* kBed = R"(
