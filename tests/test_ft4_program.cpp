@@ -170,11 +170,11 @@ TEST(Ft4Program, CompactingHelixTakesMoreEnergyThanSlicing) {
 // 1 and 2 threads give the same settled bed and, from it, the same summary.json but for the
 // wall-time fields and the same traverse CSV, bit for bit. The bed (1100 spheres) is above
 // kParallelMinParticles, so every parallel stage really splits: fill and a short settle (0.1 s),
-// then a downward traverse from 0.5 mm above the bed top to 1.5 mm below it.
+// then a downward traverse from 0.5 mm above the bed top (its highest sphere) to 3.5 mm below it.
 TEST(Ft4Program, OneAndTwoThreadsGiveIdenticalSummary) {
     const auto sized = [](std::string text) {
         text.replace(text.find("count = 300"), 11,
-                     "count = 1100\ninsertion_fraction = 0.45\nsettle_min_time = 0.1\nsettle_max_time = 0.1");
+                     "count = 1100\ninsertion_fraction = 0.34\nsettle_min_time = 0.1\nsettle_max_time = 0.1");
         return text;
     };
     const std::string settle = sized(small_case("[program]\npreset = \"custom\"\n[[program.step]]\nkind = \"settle\"\n"));
@@ -187,7 +187,7 @@ TEST(Ft4Program, OneAndTwoThreadsGiveIdenticalSummary) {
     const std::string traverse = sized(small_case(fmt::format(
         "[program]\npreset = \"custom\"\nstart_clearance = 0.0005\nstop_height = {:.6f}\n"
         "[[program.step]]\nkind = \"traverse\"\nlabel = \"test\"\ntest_number = 1\ndirection = \"down\"\n",
-        top - 1.5e-3)));
+        top - 3.5e-3)));
     const std::string from = "--from-bed " + (root() / "settle_t1" / "bed_settled.csv").string();
     ASSERT_EQ(run("threads1", traverse, from + " --threads 1", &log), 0) << log;
     ASSERT_EQ(run("threads2", traverse, from + " --threads 2", &log), 0) << log;
@@ -195,7 +195,7 @@ TEST(Ft4Program, OneAndTwoThreadsGiveIdenticalSummary) {
     for (json* j : {&a, &b})
         for (const char* k : {"wall_time_s", "particle_steps_per_s", "profile_s"}) j->erase(k);
     EXPECT_GT(a["particles"].get<int>(), 1024);
-    EXPECT_GT(a["traverses"][0]["max_force_N"].get<double>(), 0.0);  // the blade met the bed
+    EXPECT_NE(a["traverses"][0]["work_mJ"].get<double>(), 0.0) << a["traverses"].dump();  // the blade met the bed
     EXPECT_EQ(a, b);
     EXPECT_EQ(slurp(root() / "threads1" / "traverse_01.csv"), slurp(root() / "threads2" / "traverse_01.csv"));
 }
