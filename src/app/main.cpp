@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     commands.push_back(rheo::app::add_study_command(app));
     commands.push_back(rheo::app::add_analyze_command(app));
     commands.push_back(rheo::app::add_report_command(app));
+    commands.push_back(rheo::app::add_bench_command(app));
 
     try {
         app.parse(argc, argv);

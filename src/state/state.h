@@ -56,6 +56,8 @@ struct CellGrid {
 struct MeshBodyState {
     Vec3 origin;          // [m] body origin (world)
     double theta = 0;     // [rad] rotation about the axis since t = 0
+    double cos_theta = 1, sin_theta = 0;  // cos, sin of theta (set with the pose)
+    double cos_neg = 1, sin_neg = 0;      // cos, sin of -theta (world -> body frame)
     Vec3 velocity;        // [m/s] origin velocity
     double omega = 0;     // [rad/s] about the axis
     Vec3 force;           // [N] of the particles on the body
@@ -68,6 +70,9 @@ struct MeshBodyState {
     double work = 0;      // [J] running integral of power dt
     double ft4_energy = 0;// [J] running FT4 integral of (T/(R tan a) + F) dh over helix segments
 };
+
+// Length of a particle's cached candidate-triangle list per mesh body (MeshContacts::cache_*).
+inline constexpr int kMeshCandidateSlots = 384;
 
 // Mesh contacts of each particle: up to Model::mesh_slots (body, triangle) partners with their
 // history, rebuilt every step (a partner not seen this step is dropped; its history is copied to
@@ -86,6 +91,15 @@ struct MeshContacts {
     std::vector<std::vector<MeshContact>> scratch_contacts;
     std::vector<std::vector<double>> scratch_hist;
     std::vector<std::vector<int>> scratch_ids;
+    // Candidate triangles per (particle, body), cached in the body frame (docs/performance.md):
+    // the grid query at centre c_ref with reach r + cache_margin, valid while the body-frame
+    // centre stays within cache_margin of c_ref per axis. A cache, not state: any entry may be
+    // dropped (count -1) at any time without changing a result.
+    int cache_slots = 0;                 // triangles per list
+    double cache_margin = 0;             // [m]
+    std::vector<double> cache_ref;       // [m] (n x bodies x 3) body-frame centre of the list
+    std::vector<int> cache_count;        // (n x bodies) triangles in the list; -1 = none
+    std::vector<int> cache_ids;          // (n x bodies x cache_slots) ascending triangle ids
 };
 
 // Counted numerical anomalies (tier c of the error policy): the run driver decides to stop.
