@@ -272,6 +272,12 @@ State restore_state(const Model& m, State loaded, const std::string& where) {
     loaded.mesh.scratch_contacts = std::move(fresh.mesh.scratch_contacts);
     loaded.mesh.scratch_hist = std::move(fresh.mesh.scratch_hist);
     loaded.mesh.scratch_ids = std::move(fresh.mesh.scratch_ids);
+    // The mesh candidate cache starts empty (any entry may be dropped without changing results).
+    loaded.mesh.cache_slots = fresh.mesh.cache_slots;
+    loaded.mesh.cache_margin = fresh.mesh.cache_margin;
+    loaded.mesh.cache_ref = std::move(fresh.mesh.cache_ref);
+    loaded.mesh.cache_count = std::move(fresh.mesh.cache_count);
+    loaded.mesh.cache_ids = std::move(fresh.mesh.cache_ids);
     return loaded;
 }
 

@@ -6,7 +6,8 @@
 // (io/checkpoint.cpp) are two such visitors, so a field added to State is saved and restored by
 // adding one line here. Left out on purpose: the per-thread mesh scratch (MeshContacts::scratch_*,
 // sized for the thread count of the process, rebuilt by make_state; it holds nothing between
-// steps) and nothing else. Every other array, including the neighbour list with its contact
+// steps), the mesh candidate cache (MeshContacts::cache_*: restored empty, which does not change
+// results) and the per-step sin/cos of the mesh body angles (recomputed every step), and nothing else. Every other array, including the neighbour list with its contact
 // history, the cell grid, the wall and mesh contact history and the force buffers of the last
 // step, is carried, so a resumed run continues bit for bit.
 #pragma once

@@ -28,7 +28,11 @@ std::size_t state_bytes(const State& s) {
     const NeighborList& nl = s.nbr;
     const CellGrid& g = s.grid;
     const MeshContacts& mc = s.mesh;
-    std::size_t b = bytes(s.id, s.material, s.radius, s.mass, s.inv_mass, s.inv_inertia);
+    std::size_t b = bytes(s.id, s.material, s.radius, s.mass, s.inv_mass, s.inv_inertia, s.body);
+    const Clumps& c = s.clumps;
+    b += bytes(c.id, c.shape, c.material, c.member_start, c.member, c.ox, c.oy, c.oz, c.mass, c.inv_mass,
+               c.i1, c.i2, c.i3, c.x, c.y, c.z, c.vx, c.vy, c.vz, c.qw, c.qx, c.qy, c.qz);
+    b += bytes(c.lx, c.ly, c.lz, c.wx, c.wy, c.wz, c.fx, c.fy, c.fz, c.tx, c.ty, c.tz);
     b += bytes(s.x, s.y, s.z, s.vx, s.vy, s.vz, s.wx, s.wy, s.wz, s.fx, s.fy, s.fz, s.tx, s.ty, s.tz);
     b += bytes(nl.start, nl.j, nl.hist, nl.touching, nl.fx, nl.fy, nl.fz, nl.ti_x, nl.ti_y, nl.ti_z,
                nl.tj_x, nl.tj_y, nl.tj_z, nl.rev_start, nl.rev_entry, nl.start_old, nl.j_old,
