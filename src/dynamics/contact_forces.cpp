@@ -159,7 +159,7 @@ constexpr int kChunk = 64;
 void compute_pair_forces(const Model& m, State& s) {
     const RowFn fn = select(m.models).pair;
     const int chunks = (s.n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(dynamic, 1) if (s.n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
 }
 
@@ -167,7 +167,7 @@ void compute_wall_forces(const Model& m, State& s) {
     if (s.n_walls == 0) return;
     const RowFn fn = select(m.models).wall;
     const int chunks = (s.n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(dynamic, 1) if (s.n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
 }
 
