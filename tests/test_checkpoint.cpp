@@ -74,6 +74,15 @@ std::string bytes_of(const State& s) {
 
 Simulation make() { return make_simulation_from_toml(case_text()); }
 
+// The same scene with cube clumps (Table 2, 64 spheres each) instead of spheres: clump poses,
+// angular momenta and the members' contact history must all carry over.
+Simulation make_clumps() {
+    std::string t = case_text();
+    t.replace(t.find("count = 80\ndiameter = 0.002"), std::string("count = 80\ndiameter = 0.002").size(),
+              "count = 6\nshape = \"cube\"\ndiameter = 0.003");
+    return make_simulation_from_toml(t);
+}
+
 }  // namespace
 
 TEST(Checkpoint, EncodeDecodeKeepsEveryField) {
@@ -105,6 +114,20 @@ TEST(Checkpoint, ResumedRunIsBitIdentical) {
     ASSERT_TRUE(c.advance(1200));
     EXPECT_EQ(c.state.step, a.state.step);
     EXPECT_NE(a.state.bodies[0].work, 0.0) << "the plate should have touched particles";
+    EXPECT_EQ(bytes_of(c.state), bytes_of(a.state));
+}
+
+TEST(Checkpoint, ResumedClumpRunIsBitIdentical) {
+    Simulation a = make_clumps();
+    ASSERT_EQ(a.state.clumps.nb, 6);
+    ASSERT_TRUE(a.advance(1500)) << a.state.diag.failure;
+    Simulation b = make_clumps();
+    ASSERT_TRUE(b.advance(600));
+    const std::string file = encode_checkpoint(1, "run", b.state, ByteWriter{});
+    Simulation c = make_clumps();
+    c.state = restore_state(c.model(), decode_checkpoint(file, "mem").state, "mem");
+    ASSERT_TRUE(c.advance(900));
+    EXPECT_NE(a.state.clumps.lx[0], 0.0) << "the clumps should have been turned by contacts";
     EXPECT_EQ(bytes_of(c.state), bytes_of(a.state));
 }
 

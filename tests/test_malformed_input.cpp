@@ -69,6 +69,16 @@ TEST(MalformedInput, EveryCorpusFileExits2WithAMessage) {
         std::ofstream(c) << "[run]\ndt = 1e-5\nsteps = 10\n[[particles.files]]\npath = \"" << f.string() << "\"\n";
         return "validate " + c.string();
     };
+    readers["template_csv"] = [](const fs::path& f, const fs::path& w) {
+        const fs::path c = w / "template_case.toml";
+        std::ofstream(c) << "[run]\ndt = 1e-5\nsteps = 10\n[[particles.templates]]\nname = \"t\"\nfile = \""
+                         << f.string() << "\"\n[[particles.clumps]]\nshape = \"t\"\nposition = [0, 0, 0.01]\n";
+        return "validate " + c.string();
+    };
+    readers["study_toml"] = [](const fs::path& f, const fs::path& w) {
+        fs::remove_all(w / "study_out");
+        return "study " + f.string() + " -o " + (w / "study_out").string() + " -q";
+    };
     readers["checkpoint"] = [&base](const fs::path& f, const fs::path& w) {
         const fs::path d = w / "resume";
         fs::remove_all(d);
