@@ -10,8 +10,10 @@ DEMO_CASE ?= cases/ft4-25mm-paper-baseline.toml
 DEMO_OUT ?= out/demo
 
 # The end-to-end tests that run FT4 programs (minutes each under ASan; the code they run is
-# covered by the faster tests, and they run in the release suite).
-ASAN_EXCLUDE ?= Ft4Program|Resume\.KillDuringFt4
+# covered by the faster tests, and they run in the release suite), and the 2-rank MPI study
+# (LeakSanitizer reports the Open MPI runtime's own allocations, in its dlopen'ed components,
+# which no suppression by module can name; the dispatcher runs in the release suite).
+ASAN_EXCLUDE ?= Ft4Program|Ft4Clumps|Resume\.KillDuringFt4|StudyRun\.TwoRankMpi
 
 .PHONY: all deps build test demo bench asan asan-fast fuzz clean
 
