@@ -92,3 +92,20 @@ TEST(Populations, BadPopulationInputExitsTwoNamingTheKey) {
         EXPECT_NE(log.find("error:"), std::string::npos) << log;
     }
 }
+
+TEST(Populations, ClumpVtkOutputHasBodyIdsAndPoses) {
+    const std::string text =
+        "[run]\ndt = 5e-6\nsteps = 20\nthreads = 1\n[output]\nvtk_interval = 5e-5\nvtk_binary = false\n"
+        "[[particles.clumps]]\nshape = \"cube\"\nposition = [0, 0, 0.01]\n"
+        "[[particles.spheres]]\nposition = [0.01, 0, 0.01]\nradius = 1e-3\n";
+    ASSERT_EQ(run("vtk", text), 0);
+    const fs::path d = root() / "vtk";
+    EXPECT_TRUE(fs::exists(d / "clumps.pvd"));
+    const std::string particles = rheo::test::slurp(d / "vtk" / "particles_000000.vtp");
+    const std::string clumps = rheo::test::slurp(d / "vtk" / "clumps_000000.vtp");
+    EXPECT_NE(particles.find("NumberOfPoints=\"65\""), std::string::npos);  // 1 sphere + 64 members
+    EXPECT_NE(particles.find("Name=\"body\""), std::string::npos);
+    EXPECT_NE(clumps.find("NumberOfPoints=\"1\""), std::string::npos);
+    for (const char* a : {"orientation", "axis_1", "axis_3", "angular_velocity", "shape"})
+        EXPECT_NE(clumps.find(std::string("Name=\"") + a + "\""), std::string::npos) << a;
+}

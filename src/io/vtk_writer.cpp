@@ -68,17 +68,22 @@ std::vector<double> interleave(const std::vector<double>& a, const std::vector<d
     return out;
 }
 
-}  // namespace
-
-void write_particles_vtp(const std::string& path, const State& s, bool binary) {
-    std::ostringstream os;
-    const int n = s.n;
+// XML head of a PolyData file of n points without cells, up to the opening <Points> tag.
+void point_cloud_header(std::ostream& os, int n) {
     os << "<?xml version=\"1.0\"?>\n"
           "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
           "header_type=\"UInt32\">\n  <PolyData>\n";
     os << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
                       "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", n);
     os << "      <Points>\n";
+}
+
+}  // namespace
+
+void write_particles_vtp(const std::string& path, const State& s, bool binary) {
+    std::ostringstream os;
+    const int n = s.n;
+    point_cloud_header(os, n);
     data_array(os, "Float64", "position", 3, interleave(s.x, s.y, s.z, n), binary);
     os << "      </Points>\n      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
     data_array(os, "Float64", "radius", 1, s.radius, binary);
@@ -96,12 +101,7 @@ void write_clumps_vtp(const std::string& path, const State& s, bool binary) {
     std::ostringstream os;
     const Clumps& c = s.clumps;
     const int n = c.nb;
-    os << "<?xml version=\"1.0\"?>\n"
-          "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
-          "header_type=\"UInt32\">\n  <PolyData>\n";
-    os << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
-                      "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", n);
-    os << "      <Points>\n";
+    point_cloud_header(os, n);
     data_array(os, "Float64", "position", 3, interleave(c.x, c.y, c.z, n), binary);
     os << "      </Points>\n      <PointData Vectors=\"velocity\">\n";
     data_array(os, "Float64", "velocity", 3, interleave(c.vx, c.vy, c.vz, n), binary);
