@@ -580,9 +580,13 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
     read_particles(root, c.particles);
     for (TemplateConfig& t : c.particles.templates) {
         const std::filesystem::path base = std::filesystem::path(name).parent_path();
+        std::error_code ec;
         if (!t.file.empty() && std::filesystem::path(t.file).is_relative() && !base.empty() &&
-            !std::filesystem::exists(t.file))
+            !std::filesystem::exists(t.file, ec))
             t.file = (base / t.file).string();
+        if (!t.file.empty() && !std::filesystem::is_regular_file(t.file, ec))
+            throw InputError(fmt::format("{}: {}.file = \"{}\": no such file (relative to the case file "
+                                         "or the working directory)", name, t.where, t.file));
     }
     read_fill(root, c);
     if (!c.fill.enabled) apply_coarse_grain(c);

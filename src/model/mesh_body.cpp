@@ -91,9 +91,10 @@ MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& 
         b.mesh = generate_vessel_mesh(mc.blade_diameter, mc.vessel_height, mc.vessel_floor_z);
     } else {
         std::filesystem::path path(mc.stl);
-        if (path.is_relative() && !case_dir.empty() && !std::filesystem::exists(path))
+        std::error_code ec;  // names the file system rejects count as missing files
+        if (path.is_relative() && !case_dir.empty() && !std::filesystem::exists(path, ec))
             path = std::filesystem::path(case_dir) / path;
-        if (!std::filesystem::is_regular_file(path))
+        if (!std::filesystem::is_regular_file(path, ec))
             throw InputError(fmt::format("{}: meshes '{}': stl = \"{}\": no such file ({} relative to the "
                                          "case file or the working directory)", case_name, mc.name, mc.stl,
                                          path.string()));

@@ -289,8 +289,9 @@ void build_particles(const Config& config, const MaterialLookup& lookup, ClumpLi
     const std::filesystem::path base = std::filesystem::path(config.source).parent_path();
     for (const auto& f : config.particles.files) {
         std::filesystem::path p(f.path);
-        if (p.is_relative() && !base.empty() && !std::filesystem::exists(p)) p = base / p;
-        if (!std::filesystem::is_regular_file(p))
+        std::error_code ec;  // names the file system rejects count as missing files
+        if (p.is_relative() && !base.empty() && !std::filesystem::exists(p, ec)) p = base / p;
+        if (!std::filesystem::is_regular_file(p, ec))
             throw InputError(fmt::format("{}: particles.files path = \"{}\": no such file ({} relative to "
                                          "the case file or the working directory)", config.source, f.path,
                                          p.string()));

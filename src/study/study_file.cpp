@@ -158,7 +158,8 @@ Study load_study(const std::string& path) {
     const std::string base = s.string("base_case", "");
     if (base.empty()) s.fail("base_case", "required: the case file every run starts from");
     fs::path bp = fs::path(base).is_absolute() ? fs::path(base) : fs::path(path).parent_path() / base;
-    if (!fs::exists(bp)) s.fail("base_case", fmt::format("= \"{}\": no such file ({})", base, bp.string()));
+    std::error_code ec;  // a name the file system rejects (too long, ...) is "no such file" too
+    if (!fs::exists(bp, ec)) s.fail("base_case", fmt::format("= \"{}\": no such file ({})", base, bp.string()));
     st.base_case = fs::absolute(bp).lexically_normal().string();
     st.master_seed = static_cast<std::uint64_t>(s.integer("master_seed", 1, Range::non_negative()));
     st.replicates = static_cast<int>(s.integer("replicates", 1, Range::closed(1, 10000)));
