@@ -4,9 +4,7 @@
 // (--from-bed reads the clump rows of bed_settled.csv) must give the same bits.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -56,13 +54,7 @@ tip_speed = 0.5
 )";
 
 int run(const std::string& name, const std::string& extra) {
-    const fs::path c = root() / "cubes.toml";
-    std::ofstream(c) << kCase;
-    const std::string cmd = std::string(RHEODEM_EXE) + " run " + c.string() + " -o " +
-                            (root() / name).string() + " -q " + extra + " > " +
-                            (root() / (name + ".log")).string() + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return rheo::test::run_case_cli(root(), name, kCase, "-q " + extra);
 }
 
 json summary(const std::string& name) { return json::parse(rheo::test::slurp(root() / name / "summary.json")); }

@@ -3,9 +3,7 @@
 // grain coarsening of the fill, and bad population input (exit 2 with the key named).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -30,13 +28,7 @@ std::string box_case(const std::string& size, const std::string& extra = "") {
 }
 
 int run(const std::string& name, const std::string& text, std::string* log = nullptr) {
-    const fs::path c = root() / (name + ".toml");
-    std::ofstream(c) << text;
-    const std::string cmd = std::string(RHEODEM_EXE) + " run " + c.string() + " -o " +
-                            (root() / name).string() + " -q > " + (root() / (name + ".log")).string() + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    if (log) *log = rheo::test::slurp(root() / (name + ".log"));
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return rheo::test::run_case_cli(root(), name, text, "-q", log);
 }
 
 json summary(const std::string& name) { return json::parse(rheo::test::slurp(root() / name / "summary.json")); }

@@ -1,7 +1,10 @@
 // files.h: small file helpers shared by the tests that run the command line or write inputs.
 #pragma once
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
@@ -26,5 +29,21 @@ inline std::string slurp(const std::filesystem::path& p) {
     ss << in.rdbuf();
     return ss.str();
 }
+
+#ifdef RHEODEM_EXE
+// Writes DIR/NAME.toml with `text`, runs `rheodem run` on it into DIR/NAME with the `extra`
+// arguments, stdout and stderr to DIR/NAME.log (returned in *log if given); returns the exit
+// code, -1 if the process did not exit normally.
+inline int run_case_cli(const std::filesystem::path& dir, const std::string& name, const std::string& text,
+                        const std::string& extra, std::string* log = nullptr) {
+    const std::filesystem::path c = dir / (name + ".toml");
+    std::ofstream(c) << text;
+    const std::string cmd = std::string(RHEODEM_EXE) + " run " + c.string() + " -o " + (dir / name).string() +
+                            " " + extra + " > " + (dir / (name + ".log")).string() + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    if (log) *log = slurp(dir / (name + ".log"));
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+#endif
 
 }  // namespace rheo::test
