@@ -20,6 +20,9 @@ Command add_bench_command(CLI::App& app) {
         ->check(CLI::Range(0.0, 0.2));
     cmd->add_option("--liggghts", o->liggghts_dir,
                     "Also write the start of the window as LIGGGHTS inputs into this directory");
+    cmd->add_option("--set", o->window_overrides,
+                    "Override a case key in the timed window only (the prepared beds stay those of "
+                    "the case): --set key=value (repeatable), e.g. neighbor.sort_interval=0");
     cmd->add_flag("-q,--quiet", o->quiet, "No preparation progress");
     return {cmd, [o] { return run_bench(*o, std::cout); }};
 }

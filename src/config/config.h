@@ -194,6 +194,7 @@ struct NeighborConfig {
     double skin_fraction = 0.25;     // [-] skin = fraction x smallest radius when skin is not given
     int capacity_per_particle = 24;  // average neighbour-list entries per particle (half list)
     int mesh_contacts_per_particle = 8;  // mesh-triangle contacts one particle may have at once
+    int sort_interval = 1000;        // steps between spatial re-sorts of the particles; 0 = off
 };
 
 struct OutputConfig {

@@ -541,6 +541,8 @@ void read_neighbor(const Section& s, NeighborConfig& n) {
         s.integer("capacity_per_particle", 24, Range::closed(1, 10000), "neighbour capacity"));
     n.mesh_contacts_per_particle = static_cast<int>(s.integer(
         "mesh_contacts_per_particle", 8, Range::closed(1, 256), "mesh contacts per particle"));
+    n.sort_interval = static_cast<int>(s.integer(
+        "sort_interval", 1000, Range::closed(0, 1000000000), "steps between spatial re-sorts; 0 = off"));
 }
 
 void read_output(const Section& s, OutputConfig& o) {

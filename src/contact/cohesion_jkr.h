@@ -66,6 +66,7 @@ namespace rheo {
 
 struct CohesionJkr {
     static constexpr int kHistorySlots = 1;  // [0]: 1.0 once the contact has formed
+    static constexpr double kHistoryMirror = 1.0;  // a flag: the same for (j, i)
     static constexpr bool kLongRange = true;
     static constexpr double kPi = std::numbers::pi;
     static constexpr double kTMin = -1.1905507889761495;   // -(27/16)^(1/3), branch end

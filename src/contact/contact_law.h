@@ -24,6 +24,15 @@ struct ContactLaw {
     static constexpr int kRollingOffset = kCohesionOffset + Cohesion::kHistorySlots;
     static constexpr int kHistorySlots = kRollingOffset + Rolling::kHistorySlots;
 
+    // Sign of each history slot when the pair is stored the other way round, (j, i) instead of
+    // (i, j) (collide/spatial_sort.h re-orders particles): -1 for a quantity of i relative to j,
+    // +1 for a symmetric one. Every sub-model with history declares kHistoryMirror.
+    static void mirror_signs(double* sign) noexcept {
+        fill_signs<Tangential>(sign + kTangentialOffset);
+        fill_signs<Cohesion>(sign + kCohesionOffset);
+        fill_signs<Rolling>(sign + kRollingOffset);
+    }
+
     // Returns false (and zeroes the history) when the pair does not interact this step.
     static bool evaluate(const PairParams& p, const ContactGeometry& g, double dt, double* hist,
                          ContactResult& out) noexcept {
@@ -52,6 +61,16 @@ struct ContactLaw {
         out.torque_j = -c_j * n_x_ft + m_r;
         out.f_normal_total = f_n;
         return true;
+    }
+
+private:
+    template <class Sub>
+    static void fill_signs(double* sign) noexcept {
+        if constexpr (Sub::kHistorySlots > 0) {
+            static_assert(requires { Sub::kHistoryMirror; },
+                          "a sub-model with history must declare kHistoryMirror (+1 or -1)");
+            for (int k = 0; k < Sub::kHistorySlots; ++k) sign[k] = Sub::kHistoryMirror;
+        }
     }
 };
 

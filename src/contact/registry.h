@@ -8,6 +8,7 @@
 
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "contact/cohesion_jkr.h"
 #include "contact/cohesion_none.h"
@@ -93,6 +94,21 @@ inline int history_slots(const ContactModels& m) {
         });
     });
     return slots;
+}
+
+// Sign per history slot when a pair's order is swapped (ContactLaw::mirror_signs).
+inline std::vector<double> history_mirror_signs(const ContactModels& m) {
+    std::vector<double> signs;
+    dispatch_enum<kTangentialKernels>(m.tangential, [&](auto t) {
+        dispatch_enum<kCohesionKernels>(m.cohesion, [&](auto c) {
+            dispatch_enum<kRollingKernels>(m.rolling, [&](auto r) {
+                using Law = LawOf<decltype(t)::value, decltype(c)::value, decltype(r)::value>;
+                signs.assign(Law::kHistorySlots, 1.0);
+                Law::mirror_signs(signs.data());
+            });
+        });
+    });
+    return signs;
 }
 
 // How far beyond touching (delta < 0) the cohesion model can act for a pair [m].

@@ -65,6 +65,7 @@ inline Vec3 spring_limit_dashpot(const PairParams& p, const ContactGeometry& g,
 
 struct RollingEpsd {
     static constexpr int kHistorySlots = 3;
+    static constexpr double kHistoryMirror = -1.0;  // M grows along w_i - w_j
 
     // [N m/rad] k_r = 2.25 k_n mu_r^2 R*^2.
     static double stiffness(const PairParams& p, const ContactGeometry& g,

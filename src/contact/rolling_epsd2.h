@@ -19,6 +19,7 @@ namespace rheo {
 
 struct RollingEpsd2 {
     static constexpr int kHistorySlots = 3;
+    static constexpr double kHistoryMirror = -1.0;  // M grows along w_i - w_j
 
     // [N m/rad] k_r = k_t R*^2.
     static double stiffness(const PairParams&, const ContactGeometry& g,

@@ -21,6 +21,7 @@ namespace rheo {
 
 struct RollingEpsd3 {
     static constexpr int kHistorySlots = 3;
+    static constexpr double kHistoryMirror = -1.0;  // M grows along w_i - w_j
 
     // [N m/rad] k_r = k_rs k_n mu_r^2 R*^2.
     static double stiffness(const PairParams& p, const ContactGeometry& g,

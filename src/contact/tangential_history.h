@@ -30,6 +30,8 @@ struct TangentialNone {
 
 struct TangentialHistory {
     static constexpr int kHistorySlots = 3;
+    // The spring is the displacement of i relative to j: swapping i and j negates it.
+    static constexpr double kHistoryMirror = -1.0;
 
     // v_tr: relative tangential velocity at the contact point; returns F_t on i.
     static Vec3 force(const PairParams& p, const ContactGeometry& g, const NormalState& ns,

@@ -200,7 +200,9 @@ void compute_mesh_forces(const Model& m, State& s) {
     // One scratch set per thread was allocated in make_state; never use more threads than that.
     const int threads = std::min<int>(omp_get_max_threads(),
                                       static_cast<int>(s.mesh.scratch_candidates.size()));
-#pragma omp parallel for schedule(static) num_threads(threads) if (s.n >= kParallelMinParticles)
+    // Dynamic: the work is where the blade is (one end of a spatially sorted bed), so equal
+    // halves would leave one thread idle. Each chunk writes only its own rows: same bits.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (s.n >= kParallelMinParticles)
     for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
 }
 

@@ -208,6 +208,7 @@ CompiledCase compile(const Config& config) {
             "combination in this build", config.source,
             model_name(kCohesionNames, m.models.cohesion), model_name(kRollingNames, m.models.rolling)));
     m.history_stride = history_slots(m.models);
+    m.history_mirror = history_mirror_signs(m.models);
     m.limit_force = config.contact.limit_force;
 
     // ---- walls
@@ -307,6 +308,7 @@ CompiledCase compile(const Config& config) {
         m.interaction_range =
             std::max(m.interaction_range, interaction_range(m.models.cohesion, p, r_max));
     m.capacity_per_particle = config.neighbor.capacity_per_particle;
+    m.sort_interval = config.neighbor.sort_interval;
     m.checks = config.checks;
     set_domain(ps, m);
     m.output = config.output;

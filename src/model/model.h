@@ -44,6 +44,7 @@ struct Model {
     // ---- contact
     ContactModels models;
     int history_stride = 0;        // doubles of history per contact (all sub-models)
+    std::vector<double> history_mirror;  // (history_stride) sign of a slot when i, j swap
     bool limit_force = false;
 
     // ---- materials (n_materials entries) and pairs (n_materials^2, symmetric)
@@ -71,6 +72,7 @@ struct Model {
     double skin = 0;               // [m] Verlet skin; rebuild when a particle moved > skin/2
     double interaction_range = 0;  // [m] largest separation at which a contact may still act
     int capacity_per_particle = 24;
+    int sort_interval = 1000;     // steps between spatial re-sorts (collide/spatial_sort.h); 0 = off
 
     // ---- checks and output
     ChecksConfig checks;

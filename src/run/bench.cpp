@@ -71,8 +71,9 @@ int blade_index(const Model& m, const std::string& source) {
 }
 
 // Compiles the case with its particles replaced by the bed file (as --from-bed does).
-CompiledCase compile_with_bed(const std::string& case_path, const std::string& bed) {
-    Config c = load_config_file(case_path, {}, true).config;
+CompiledCase compile_with_bed(const std::string& case_path, const std::string& bed,
+                              const std::vector<std::string>& overrides = {}) {
+    Config c = load_config_file(case_path, overrides, true).config;
     c.particles.spheres.clear();
     c.particles.lattice.enabled = false;
     c.particles.random.enabled = false;
@@ -194,7 +195,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     nlohmann::json pj;
     std::ifstream(pose) >> pj;
     const double z0 = pj["tip_z_m"].get<double>(), th0 = pj["theta_rad"].get<double>();
-    CompiledCase cc = compile_with_bed(o.case_path, start.string());
+    CompiledCase cc = compile_with_bed(o.case_path, start.string(), o.window_overrides);
     Model& m = cc.model;
     const int b = blade_index(m, o.case_path);
     set_descent(m, b, z0, th0, helix, 1.0, o.steps);
@@ -229,6 +230,8 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     const std::int64_t builds = s.nbr.builds - builds0;
     out << fmt::format("neighbour builds: {} ({:.1f} steps per build)\n", builds,
                        builds > 0 ? ns / static_cast<double>(builds) : ns);
+    out << fmt::format("spatial sorts: {} (neighbor.sort_interval = {})\n", s.sort.sorts,
+                       m.sort_interval);
     out << fmt::format("memory: {:.0f} bytes per particle at the start, {:.0f} at the end ({})\n",
                        static_cast<double>(mem0) / s.n, static_cast<double>(mem1) / s.n,
                        mem1 == mem0 ? "no growth" : "GREW");

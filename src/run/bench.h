@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace rheo {
 
@@ -27,6 +28,9 @@ struct BenchOptions {
     double approach_depth = 0.010;   // [m] blade tip below the bed top at the start of timing
     std::string liggghts_dir;        // write the LIGGGHTS inputs here ("" = no)
     bool quiet = false;              // no preparation progress
+    // Overrides (key=value) of the timed window only: the prepared beds are the case's, so an
+    // option of the engine can be compared on the same bits (docs/performance.md).
+    std::vector<std::string> window_overrides;
 };
 
 // Returns the exit code (0, 2 bad input, 3 numerical failure). Results go to `out`.

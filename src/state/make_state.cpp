@@ -5,9 +5,11 @@
 
 #include <omp.h>
 
+#include "collide/spatial_sort.h"
 #include "dynamics/mesh_forces.h"
 #include "dynamics/rigid_body.h"
 #include "mesh/sphere_mesh_contact.h"
+#include "state/particle_arrays.h"
 #include "state/state.h"
 #include "step/step.h"
 
@@ -198,6 +200,19 @@ State make_state(const Model& m, const ParticleSet& ps) {
     mc.cache_ref.assign(3 * lists, 0.0);
     mc.cache_count.assign(lists, -1);
     mc.cache_ids.assign(lists * mc.cache_slots, 0);
+
+    // Spatial sort scratch (collide/spatial_sort.h): one block of the widest per-particle array
+    // per particle, only where the sort runs.
+    if (spatial_sort_enabled(m, n)) {
+        std::size_t widest = 0;
+        for_each_particle_array(s, [&](const char*, const auto& v) {
+            widest = std::max(widest, v.size() / n * sizeof(v[0]));
+        });
+        s.sort.key.assign(n, 0);
+        s.sort.order.assign(n, 0);
+        s.sort.inv.assign(n, 0);
+        s.sort.block.assign(static_cast<std::size_t>(n) * widest, 0);
+    }
     update_kinematics(m, s, 0.0);
 
     compute_forces(m, s);

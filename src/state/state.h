@@ -102,6 +102,15 @@ struct MeshContacts {
     std::vector<int> cache_ids;          // (n x bodies x cache_slots) ascending triangle ids
 };
 
+// Scratch of the spatial sort (collide/spatial_sort.h), allocated once by make_state.
+struct SortScratch {
+    std::vector<std::uint64_t> key;   // (n) Morton code << 32 | index before the sort
+    std::vector<int> order;           // (n) position after the sort -> index before it
+    std::vector<int> inv;             // (n) index before the sort -> position after it
+    std::vector<unsigned char> block; // (n x widest block of for_each_particle_array) bytes
+    std::int64_t sorts = 0;           // number of sorts so far
+};
+
 // Counted numerical anomalies (tier c of the error policy): the run driver decides to stop.
 struct Diagnostics {
     bool failed = false;
@@ -150,6 +159,7 @@ struct State {
     std::vector<double> row_max_overlap;            // (n) deepest overlap / smaller radius, this step
     MeshContacts mesh;
     std::vector<MeshBodyState> bodies;              // (meshes)
+    SortScratch sort;                               // spatial re-ordering scratch
 
     //---- rigid clumps (their members are particles with body >= 0)
     Clumps clumps;

@@ -7,7 +7,9 @@
 // adding one line here. Left out on purpose: the per-thread mesh scratch (MeshContacts::scratch_*,
 // sized for the thread count of the process, rebuilt by make_state; it holds nothing between
 // steps), the mesh candidate cache (MeshContacts::cache_*: restored empty, which does not change
-// results) and the per-step sin/cos of the mesh body angles (recomputed every step), and nothing else. Every other array, including the neighbour list with its contact
+// results) and the per-step sin/cos of the mesh body angles (recomputed every step), the spatial sort's
+// scratch (State::sort: filled by each sort; the sort schedule is a function of the step), and
+// nothing else. Every other array, including the neighbour list with its contact
 // history, the cell grid, the wall and mesh contact history and the force buffers of the last
 // step, is carried, so a resumed run continues bit for bit.
 #pragma once

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "collide/neighbor_list.h"
+#include "collide/spatial_sort.h"
 #include "dynamics/contact_forces.h"
 #include "dynamics/integrate.h"
 #include "dynamics/mesh_forces.h"
@@ -37,7 +38,12 @@ namespace {
 void compute_forces_impl(const Model& m, State& s, bool accumulate) {
     {
         StageTimer t(s.profile.neighbor);
-        if (neighbor_list_stale(m, s)) build_neighbor_list(m, s);
+        if (spatial_sort_due(m, s)) {
+            spatial_sort(m, s);
+            build_neighbor_list(m, s);
+        } else if (neighbor_list_stale(m, s)) {
+            build_neighbor_list(m, s);
+        }
     }
     {
         StageTimer t(s.profile.pair_forces);

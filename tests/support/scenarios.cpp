@@ -267,6 +267,7 @@ std::string scene_toml(const Scene& s, const SceneMaterial& m) {
                     pair_toml(m.grain.name, m.wall.name, m.restitution, m.friction);
     t += "[neighbor]\ncapacity_per_particle = " + std::to_string(m.capacity_per_particle) + "\n";
     if (m.skin > 0) t += "skin = " + num(m.skin) + "\n";
+    if (m.sort_interval >= 0) t += "sort_interval = " + std::to_string(m.sort_interval) + "\n";
     t += "[checks]\nmax_initial_overlap = 0.3\n";
     for (const Plane& w : s.walls) t += plane_wall_toml(w.point, w.normal, m.wall.name);
     t.reserve(t.size() + 200 * s.x.size());

@@ -187,6 +187,7 @@ struct SceneMaterial {
     double dt = 1e-6;
     double skin = 0;                   // [m]; 0 = engine default
     int capacity_per_particle = 24;
+    int sort_interval = -1;            // [neighbor] sort_interval; < 0 = engine default
     std::string tangential = "history";
 };
 std::string scene_toml(const Scene& s, const SceneMaterial& m);
