@@ -10,6 +10,8 @@ run:   F, T and dE/dH against blade height for each test traverse (FT4 style), a
 study: the test traverse of every case overlaid (coloured by design point), the response
        against each factor with replicate SD error bars, main-effect and interaction plots,
        a Pareto chart of the effects and a PCA biplot (tables from DIR/analysis/).
+       A categorical factor (results.json "categorical") is plotted by level: points with
+       error bars per level, a bar per level in the main effects.
 """
 import argparse
 import csv
@@ -60,6 +62,29 @@ def fnum(s):
         return float("nan")
 
 
+def level_order(rows, factor):
+    """The level texts of a categorical factor in order of first appearance in results.json."""
+    seen = []
+    for r in rows:
+        v = str(r["factors"][factor])
+        if v not in seen:
+            seen.append(v)
+    return seen
+
+
+def factor_axis(ax, factor, values, levels):
+    """x positions of `values` on axis `ax`: the numbers themselves, or, for a categorical factor
+    (levels not None), the level's index with the level texts as tick labels."""
+    ax.set_xlabel(factor)
+    ax.grid(alpha=0.3)
+    if levels is None:
+        return [fnum(v) for v in values]
+    ax.set_xticks(range(len(levels)))
+    ax.set_xticklabels(levels, rotation=30 if len(levels) > 4 else 0)
+    ax.set_xlim(-0.6, len(levels) - 0.4)
+    return [levels.index(v) if v in levels else float("nan") for v in values]
+
+
 def report_run(d, out):
     with open(os.path.join(d, "summary.json")) as f:
         s = json.load(f)
@@ -99,6 +124,8 @@ def report_study(d, out):
         res = json.load(f)
     factors, responses = res["factors"], res["responses"]
     rows = [r for r in res["rows"] if r["status"] == "complete"]
+    # Categorical factors (string or boolean keys): plotted by level, bars / points per level.
+    levels = {f: level_order(res["rows"], f) if f in res.get("categorical", []) else None for f in factors}
     if not rows or not responses:
         sys.stderr.write("report.py: %s has no complete case with responses yet\n" % d)
         return 2
@@ -117,7 +144,8 @@ def report_study(d, out):
         if not tests:
             continue
         c = traverse(cdir, tests[-1])
-        lab = ", ".join("%s=%.3g" % (k, v) for k, v in r["factors"].items()) if r["replicate"] == 0 else None
+        lab = ", ".join("%s=%s" % (k, v if isinstance(v, str) else "%.3g" % v)
+                        for k, v in r["factors"].items()) if r["replicate"] == 0 else None
         ax[0].plot(c["force_N"], c["height_mm"], color=colour[r["point"]], alpha=0.8, label=lab)
         ax[1].plot(c["energy_mJ"], c["height_mm"], color=colour[r["point"]], alpha=0.8)
     ax[0].set_xlabel("axial force F (N)")
@@ -134,10 +162,8 @@ def report_study(d, out):
     ps = [r for r in read_csv(os.path.join(an, "point_stats.csv")) if r["response"] == resp]
     fig, ax = plt.subplots(1, len(factors), figsize=(4.2 * len(factors), 3.8), squeeze=False)
     for j, fa in enumerate(factors):
-        x = [fnum(r[fa]) for r in ps]
+        x = factor_axis(ax[0][j], fa, [r[fa] for r in ps], levels[fa])
         ax[0][j].errorbar(x, [fnum(r["mean"]) for r in ps], yerr=[fnum(r["sd"]) for r in ps], fmt="o", capsize=3)
-        ax[0][j].set_xlabel(fa)
-        ax[0][j].grid(alpha=0.3)
     ax[0][0].set_ylabel("%s (mean ± SD)" % resp)
     save(fig, out, "response_vs_factors")
 
@@ -147,11 +173,13 @@ def report_study(d, out):
     if main:
         fig, ax = plt.subplots(1, len(factors), figsize=(4 * len(factors), 3.6), squeeze=False, sharey=True)
         for j, fa in enumerate(factors):
-            m = sorted(((fnum(r["level_a"]), fnum(r["mean"])) for r in main if r["factor_a"] == fa))
-            if m:
+            mine = [r for r in main if r["factor_a"] == fa]
+            x = factor_axis(ax[0][j], fa, [r["level_a"] for r in mine], levels[fa])
+            m = sorted(zip(x, (fnum(r["mean"]) for r in mine)))
+            if m and levels[fa] is not None:  # a bar per level
+                ax[0][j].bar([a for a, _ in m], [b for _, b in m], width=0.6, color="C0", alpha=0.8)
+            elif m:
                 ax[0][j].plot([a for a, _ in m], [b for _, b in m], "o-")
-            ax[0][j].set_xlabel(fa)
-            ax[0][j].grid(alpha=0.3)
         ax[0][0].set_ylabel("mean %s" % resp)
         fig.suptitle("main effects")
         save(fig, out, "main_effects")
@@ -160,12 +188,14 @@ def report_study(d, out):
         fig, ax = plt.subplots(1, len(pairs), figsize=(4.2 * len(pairs), 3.6), squeeze=False)
         for j, (fa, fb) in enumerate(pairs):
             cell = [r for r in lm if r["factor_a"] == fa and r["factor_b"] == fb]
-            for lb in sorted({fnum(r["level_b"]) for r in cell}):
-                m = sorted((fnum(r["level_a"]), fnum(r["mean"])) for r in cell if fnum(r["level_b"]) == lb)
-                ax[0][j].plot([a for a, _ in m], [b for _, b in m], "o-", label="%s = %.3g" % (fb, lb))
-            ax[0][j].set_xlabel(fa)
+            x = factor_axis(ax[0][j], fa, [r["level_a"] for r in cell], levels[fa])
+            lbs = levels[fb] if levels[fb] is not None else sorted({fnum(r["level_b"]) for r in cell})
+            for lb in lbs:
+                same = (lambda r: r["level_b"] == lb) if levels[fb] is not None else (lambda r: fnum(r["level_b"]) == lb)
+                m = sorted((xa, fnum(r["mean"])) for xa, r in zip(x, cell) if same(r))
+                name = lb if levels[fb] is not None else "%.3g" % lb
+                ax[0][j].plot([a for a, _ in m], [b for _, b in m], "o-", label="%s = %s" % (fb, name))
             ax[0][j].legend(fontsize=7)
-            ax[0][j].grid(alpha=0.3)
         ax[0][0].set_ylabel("mean %s" % resp)
         fig.suptitle("two-factor interactions")
         save(fig, out, "interactions")

@@ -29,9 +29,12 @@ Command add_analyze_command(CLI::App& app) {
                 const study::Study st = study::study_of_dir(a->dir);
                 const study::Results r = study::collect_results(st, a->dir);
                 const auto out = (std::filesystem::path(a->dir) / "analysis").string();
-                study::analyze_results(r, out, a->opt);
+                const auto j = study::analyze_results(r, out, a->opt);
                 std::cout << "analysis of " << r.rows.size() << " cases in " << out
                           << " (analysis.md, effects.csv, surface.csv, pca_*.csv)\n";
+                for (const auto& c : j["categorical_factors"])
+                    std::cout << "categorical factor " << c.get<std::string>()
+                              << ": left out of the effects, response surface and PCA (level means only)\n";
                 return 0;
             }};
 }

@@ -1,8 +1,11 @@
 // cmd_study.cpp: `rheodem study STUDY.toml -o DIR [--jobs N] [--threads-per-job T] [--resume]
-// [--shard I/N]`, also under `mpirun -np N` (docs/studies.md).
+// [--shard I/N] [--dry-run]`, also under `mpirun -np N` (docs/studies.md).
+#include <iostream>
 #include <memory>
 
 #include "app/command.h"
+#include "core/error.h"
+#include "study/print_plan.h"
 #include "study/run_study.h"
 #include "study/study_file.h"
 
@@ -13,6 +16,7 @@ namespace {
 struct StudyArgs {
     std::string file;
     std::string shard;
+    bool dry_run = false;
     study::StudyRunOptions run;
 };
 
@@ -22,7 +26,7 @@ Command add_study_command(CLI::App& app) {
     auto a = std::make_shared<StudyArgs>();
     auto* cmd = app.add_subcommand("study", "Run a parametric study (design of simulations) into DIR");
     cmd->add_option("study", a->file, "Study file (TOML)")->required();
-    cmd->add_option("-o,--out", a->run.out_dir, "Study directory")->required();
+    cmd->add_option("-o,--out", a->run.out_dir, "Study directory (required unless --dry-run)");
     cmd->add_option("--jobs", a->run.jobs, "Cases run at once (per MPI rank)")->check(CLI::Range(1, 4096));
     cmd->add_option("--threads-per-job", a->run.threads_per_job, "OpenMP threads of each case")
         ->check(CLI::Range(1, 4096));
@@ -30,9 +34,17 @@ Command add_study_command(CLI::App& app) {
     cmd->add_option("--shard", a->shard,
                     "Run only the cases with index % N == I (I/N, 0 <= I < N; e.g. a Slurm job array)");
     cmd->add_flag("-q,--quiet", a->run.quiet, "No progress lines");
+    cmd->add_flag("--dry-run", a->dry_run,
+                  "Check the study file and every design point through the case reader, print the plan, run nothing");
     return {cmd, [a] {
                 if (!a->shard.empty()) study::parse_shard(a->shard, a->run.shard_index, a->run.shard_count);
                 const study::Study st = study::load_study(a->file);
+                if (a->run.out_dir.empty() && !a->dry_run)
+                    throw InputError("rheodem study: -o/--out DIR is required (the study directory)");
+                if (a->dry_run) {
+                    study::print_plan(st, std::cout);
+                    return 0;
+                }
                 return study::run_study(st, a->run);
             }};
 }

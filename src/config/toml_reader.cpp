@@ -268,6 +268,31 @@ std::vector<std::string> Section::string_list(std::string_view key,
     return v;
 }
 
+std::vector<Scalar> Section::scalar_list(std::string_view key) const {
+    const toml::node* n = node(key);
+    std::vector<Scalar> v;
+    if (!n) return v;
+    const auto* arr = n->as_array();
+    if (!arr || arr->empty())
+        fail(key, "expected a non-empty array of numbers, strings or booleans");
+    nlohmann::json rec = nlohmann::json::array();
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+        const toml::node& e = (*arr)[i];
+        Scalar x;
+        if (auto d = e.value_exact<double>()) x.number = *d;
+        else if (auto k = e.value_exact<std::int64_t>()) x.number = static_cast<double>(*k);
+        else if (auto str = e.value_exact<std::string>()) x = {Scalar::Kind::string, 0, *str};
+        else if (auto b = e.value_exact<bool>()) x = {Scalar::Kind::boolean, 0, *b ? "true" : "false"};
+        else fail(key, fmt::format("element {} is a {}: expected a number, a string or a boolean", i, type_name(e)));
+        if (x.kind == Scalar::Kind::number) rec.push_back(x.number);
+        else if (x.kind == Scalar::Kind::string) rec.push_back(x.text);
+        else rec.push_back(x.text == "true");
+        v.push_back(std::move(x));
+    }
+    record(key, rec);
+    return v;
+}
+
 Vec3 Section::required_vec3(std::string_view key) const {
     if (!has(key)) {
         node(key);

@@ -40,6 +40,15 @@ struct Range {
 
 class TomlReader;
 
+// One element of an array that may mix numbers, strings and booleans (a study's categorical
+// factor levels and list-design values).
+struct Scalar {
+    enum class Kind { number, string, boolean };
+    Kind kind = Kind::number;
+    double number = 0;   // Kind::number
+    std::string text;    // Kind::string: the string; Kind::boolean: "true" or "false"
+};
+
 class Section {
 public:
     Section(TomlReader* reader, const toml::table* table, std::string path)
@@ -68,6 +77,8 @@ public:
     // An array of strings (may be empty).
     std::vector<std::string> string_list(std::string_view key,
                                          const std::vector<std::string>& def) const;
+    // A non-empty array of numbers, strings and booleans in any mix (empty vector if absent).
+    std::vector<Scalar> scalar_list(std::string_view key) const;
     // Required variants: error if absent.
     double required_number(std::string_view key, const Range& range,
                            std::string_view what = {}) const;

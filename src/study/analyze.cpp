@@ -22,27 +22,42 @@ namespace {
 
 std::string g(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string(); }
 
-// Complete rows with a finite value of response k: factor matrix and response vector.
+// The numeric factors (the regression, effects and PCA leave categorical ones out).
+std::vector<std::size_t> numeric_factors(const Results& r) {
+    std::vector<std::size_t> j;
+    for (std::size_t f = 0; f < r.factor_labels.size(); ++f)
+        if (!r.categorical(f)) j.push_back(f);
+    return j;
+}
+
+// Complete rows with a finite value of response k: numeric factor matrix and response vector.
 void observations(const Results& r, std::size_t k, Eigen::MatrixXd& x, Eigen::VectorXd& y) {
     std::vector<const ResultRow*> rows;
     for (const auto& row : r.rows)
         if (row.status == "complete" && std::isfinite(row.responses[k])) rows.push_back(&row);
-    const auto nf = static_cast<Eigen::Index>(r.factor_labels.size());
+    const auto num = numeric_factors(r);
+    const auto nf = static_cast<Eigen::Index>(num.size());
     x.resize(static_cast<Eigen::Index>(rows.size()), nf);
     y.resize(static_cast<Eigen::Index>(rows.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        for (Eigen::Index j = 0; j < nf; ++j) x(static_cast<Eigen::Index>(i), j) = rows[i]->factors[j];
+        for (Eigen::Index j = 0; j < nf; ++j)
+            x(static_cast<Eigen::Index>(i), j) = rows[i]->factors[num[static_cast<std::size_t>(j)]];
         y(static_cast<Eigen::Index>(i)) = rows[i]->responses[k];
     }
 }
 
 std::string auto_model(const Results& r) {
-    for (std::size_t j = 0; j < r.factor_labels.size(); ++j) {
+    for (std::size_t j : numeric_factors(r)) {
         std::set<double> lv;
         for (const auto& row : r.rows) lv.insert(row.factors[j]);
         if (lv.size() >= 3) return "quadratic";
     }
     return "interaction";
+}
+
+// A factor's value in a table: the level text of a categorical factor, else as g().
+std::string level_cell(const Results& r, std::size_t j, double v) {
+    return r.categorical(j) ? r.factor_text(j, v) : g(v);
 }
 
 std::string md_row(const std::vector<std::string>& cells) {
@@ -75,6 +90,13 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
                       fmt::join(F, ", "), fmt::join(R, ", "));
     j["cases"] = r.rows.size();
     j["complete"] = complete;
+    std::vector<std::string> NF, CF;  // numeric and categorical factor labels
+    for (std::size_t f = 0; f < F.size(); ++f) (r.categorical(f) ? CF : NF).push_back(F[f]);
+    j["categorical_factors"] = CF;
+    if (!CF.empty())
+        md += fmt::format("Categorical factors ({}) are left out of the effects, the response surface and the PCA, "
+                          "which need numeric factors; their level means are in level_means.csv and the "
+                          "replicate statistics below.\n\n", fmt::join(CF, ", "));
 
     // Replicate statistics per design point.
     const auto ps = point_stats(r);
@@ -88,11 +110,11 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
     md += md_header(head);
     for (const auto& p : ps) {
         std::vector<std::string> cells = {std::to_string(p.point)};
-        for (double v : p.factors) cells.push_back(g(v));
+        for (std::size_t f = 0; f < p.factors.size(); ++f) cells.push_back(level_cell(r, f, p.factors[f]));
         for (std::size_t k = 0; k < R.size(); ++k) {
             const Summary& s = p.responses[k];
             csv += fmt::format("{}", p.point);
-            for (double v : p.factors) csv += fmt::format(",{}", g(v));
+            for (std::size_t f = 0; f < p.factors.size(); ++f) csv += fmt::format(",{}", level_cell(r, f, p.factors[f]));
             csv += fmt::format(",{},{},{},{},{}\n", R[k], s.n, g(s.mean), g(s.sd), g(s.rsd_pct));
             cells.push_back(s.n ? fmt::format("{:.4g} ± {:.2g} ({:.1f}%, n={})", s.mean, s.sd, s.rsd_pct, s.n) : "–");
             j["point_stats"].push_back({{"point", p.point}, {"response", R[k]}, {"n", s.n}, {"mean", s.mean},
@@ -105,8 +127,10 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
     // Level means (main-effect and interaction plots).
     csv = "response,factor_a,level_a,factor_b,level_b,n,mean,sd\n";
     for (const auto& lm : level_means(r))
-        csv += fmt::format("{},{},{},{},{},{},{},{}\n", R[lm.response], F[lm.factor_a], g(lm.level_a),
-                           lm.factor_b < 0 ? "" : F[lm.factor_b], lm.factor_b < 0 ? "" : g(lm.level_b),
+        csv += fmt::format("{},{},{},{},{},{},{},{}\n", R[lm.response], F[lm.factor_a],
+                           level_cell(r, static_cast<std::size_t>(lm.factor_a), lm.level_a),
+                           lm.factor_b < 0 ? "" : F[lm.factor_b],
+                           lm.factor_b < 0 ? "" : level_cell(r, static_cast<std::size_t>(lm.factor_b), lm.level_b),
                            lm.s.n, g(lm.s.mean), g(lm.s.sd));
     write(out_dir, "level_means.csv", csv);
 
@@ -124,7 +148,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         Eigen::VectorXd y;
         observations(r, k, x, y);
         if (y.size() < 2) continue;
-        const SurfaceFit e = fit_surface(x, y, "interaction", F);
+        const SurfaceFit e = fit_surface(x, y, "interaction", NF);
         for (std::size_t t = 0; t < e.terms.size(); ++t) {
             eff += fmt::format("{},{},{},{},{},{}\n", R[k], e.terms[t], kinds[e.kind[t]], g(2 * e.coefficient[t]),
                                g(e.coefficient[t]), g(e.std_coefficient[t]));
@@ -132,7 +156,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
             j["effects"].push_back({{"response", R[k]}, {"term", e.terms[t]}, {"kind", kinds[e.kind[t]]},
                                     {"effect", 2 * e.coefficient[t]}, {"std_coefficient", e.std_coefficient[t]}});
         }
-        const SurfaceFit s = fit_surface(x, y, model, F);
+        const SurfaceFit s = fit_surface(x, y, model, NF);
         surf += fmt::format("{},{},intercept,{},,{},{}\n", R[k], model, g(s.intercept), g(s.r2), s.n);
         md_surf += md_row({R[k], "intercept", g(s.intercept), "", g(s.r2), std::to_string(s.n)});
         for (std::size_t t = 0; t < s.terms.size(); ++t) {
@@ -159,12 +183,13 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         for (double v : row.responses) ok = ok && std::isfinite(v);
         if (ok) rows.push_back(&row);
     }
-    std::vector<std::string> names = F;
+    const auto num = numeric_factors(r);
+    std::vector<std::string> names = NF;
     names.insert(names.end(), R.begin(), R.end());
     Eigen::MatrixXd d(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(names.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) {
         std::size_t c = 0;
-        for (double v : rows[i]->factors) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = v;
+        for (std::size_t f : num) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = rows[i]->factors[f];
         for (double v : rows[i]->responses) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = v;
     }
     const Pca p = principal_components(d, names);

@@ -16,6 +16,15 @@ namespace rheo::study {
 using Matrix = std::vector<std::vector<double>>;  // [point][factor]
 
 struct Factor {
+    // number: any numeric key. string / boolean (categorical): the base case's value of `key` is
+    // a string (e.g. particles.fill.shape) or a boolean; `categories` holds the level texts in
+    // order and the design values of the factor are level indices 0, 1, 2, ... (factorial,
+    // one-at-a-time and list designs only; factor_level.h turns an index back into its text).
+    enum class Type { number, string, boolean };
+    Type type = Type::number;
+    std::vector<std::string> categories;
+    bool categorical() const { return type != Type::number; }
+
     std::string key;              // dotted case key, e.g. "pairs.particle-particle.friction"
     std::string label;            // short name for tables and plots (default: the key)
     std::vector<double> levels;   // factorial, one-at-a-time and fractional designs

@@ -37,9 +37,18 @@ std::string num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std
 
 }  // namespace
 
+std::string Results::factor_text(std::size_t j, double v) const {
+    if (!categorical(j)) return num(v);
+    const auto i = static_cast<std::size_t>(std::llround(v));
+    return i < factor_categories[j].size() ? factor_categories[j][i] : std::string();
+}
+
 Results gather_results(const Study& st, const std::string& dir) {
     Results r;
-    for (const auto& f : st.factors) r.factor_labels.push_back(f.label);
+    for (const auto& f : st.factors) {
+        r.factor_labels.push_back(f.label);
+        r.factor_categories.push_back(f.categorical() ? f.categories : std::vector<std::string>{});
+    }
     std::vector<nlohmann::json> summaries;
     std::vector<bool> present(kResponseKeys.size(), false);
     for (const auto& c : st.cases) {
@@ -82,6 +91,9 @@ Results collect_results(const Study& st, const std::string& dir) {
     j["factors"] = r.factor_labels;
     j["factor_keys"] = ojson::array();
     for (const auto& f : st.factors) j["factor_keys"].push_back(f.key);
+    j["categorical"] = ojson::array();  // labels of the categorical factors (their values are level texts)
+    for (std::size_t j2 = 0; j2 < r.factor_labels.size(); ++j2)
+        if (r.categorical(j2)) j["categorical"].push_back(r.factor_labels[j2]);
     j["responses"] = r.response_names;
     j["rows"] = ojson::array();
     for (const auto& row : r.rows) {
@@ -92,8 +104,9 @@ Results collect_results(const Study& st, const std::string& dir) {
         jr["replicate"] = row.replicate;
         jr["seed"] = row.seed;
         for (std::size_t j2 = 0; j2 < row.factors.size(); ++j2) {
-            csv += fmt::format(",{}", num(row.factors[j2]));
-            jr["factors"][r.factor_labels[j2]] = row.factors[j2];
+            csv += fmt::format(",{}", r.factor_text(j2, row.factors[j2]));
+            if (r.categorical(j2)) jr["factors"][r.factor_labels[j2]] = r.factor_text(j2, row.factors[j2]);
+            else jr["factors"][r.factor_labels[j2]] = row.factors[j2];
         }
         jr["responses"] = ojson::object();
         for (std::size_t k = 0; k < row.responses.size(); ++k) {

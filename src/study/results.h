@@ -1,5 +1,6 @@
 // results.h: DIR/results.csv and DIR/results.json, one row per case (design point x replicate):
-// case id, point, replicate, seed, the factor values (by label), the responses its summary.json
+// case id, point, replicate, seed, the factor values (by label; a categorical factor's level
+// as text), the responses its summary.json
 // gives (kResponseKeys, the columns present in at least one case), wall time (s) and status.
 // Rebuilt from the case directories, so it is the same whoever (a job slot, a rank, a shard,
 // `rheodem analyze`) writes it last.
@@ -28,6 +29,13 @@ struct ResultRow {
 
 struct Results {
     std::vector<std::string> factor_labels;
+    // Per factor: the level texts of a categorical factor (row values are indices into them),
+    // empty for a numeric factor.
+    std::vector<std::vector<std::string>> factor_categories;
+    bool categorical(std::size_t j) const { return j < factor_categories.size() && !factor_categories[j].empty(); }
+    // A factor value as text: the level text of a categorical factor, else the shortest
+    // round-trip decimal ("" for NaN).
+    std::string factor_text(std::size_t j, double v) const;
     std::vector<std::string> response_names;  // the kResponseKeys present
     std::vector<ResultRow> rows;
 };

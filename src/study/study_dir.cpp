@@ -72,9 +72,12 @@ ojson plan_json(const Study& st) {
         j["defining_relation"] = st.defining_relation;
         j["resolution"] = st.resolution;
     }
-    for (const auto& f : st.factors)
+    for (const auto& f : st.factors) {
         j["factors"].push_back({{"key", f.key}, {"label", f.label}, {"levels", f.levels}, {"min", f.min},
                                 {"max", f.max}, {"base", f.base}, {"log", f.log_scale}, {"integer", f.integer}});
+        if (f.categorical())  // levels and values are indices into these
+            j["factors"].back()["categories"] = f.categories;
+    }
     for (const auto& c : st.cases)
         j["cases"].push_back({{"id", c.id}, {"point", c.point}, {"replicate", c.replicate}, {"seed", c.seed},
                               {"values", c.values}, {"overrides", c.overrides}});

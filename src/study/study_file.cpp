@@ -14,6 +14,7 @@
 #include "config/load_config.h"
 #include "config/toml_reader.h"
 #include "core/error.h"
+#include "study/factor_level.h"
 #include "study/seeds.h"
 
 namespace rheo::study {
@@ -40,6 +41,52 @@ const nlohmann::json* resolved_value(const nlohmann::json& resolved, const std::
     }
 }
 
+bool space_filling(const std::string& design) {
+    return design == "latin-hypercube" || design == "sobol" || design == "halton";
+}
+
+const char* kind_name(Scalar::Kind k) {
+    return k == Scalar::Kind::number ? "number" : k == Scalar::Kind::string ? "string" : "boolean";
+}
+
+std::string scalar_text(const Scalar& x) {
+    return x.kind == Scalar::Kind::number ? fmt::format("{}", x.number)
+                                          : x.kind == Scalar::Kind::string ? fmt::format("\"{}\"", x.text) : x.text;
+}
+
+// A string or boolean key: levels are its texts (indices 0, 1, ... in the design), no ranges.
+void read_categorical(Factor& f, const Section& s, const nlohmann::json& v, const std::string& design) {
+    f.type = v.is_boolean() ? Factor::Type::boolean : Factor::Type::string;
+    const Scalar::Kind want = v.is_boolean() ? Scalar::Kind::boolean : Scalar::Kind::string;
+    const std::string allowed = "\"list\", \"full-factorial\" or \"one-at-a-time\"";
+    if (space_filling(design) || design == "fractional-factorial")
+        s.fail("key", fmt::format("= \"{}\": a categorical factor (the base case's value {} is a {}) cannot be "
+                                  "used in a {} design, which needs numeric ranges; use a {} design",
+                                  f.key, v.dump(), kind_name(want), design, allowed));
+    for (const char* k : {"min", "max", "scale", "integer"})
+        if (s.has(k))
+            s.fail(k, fmt::format("categorical factor \"{}\" (a {} key): has levels only, no {}", f.key,
+                                  kind_name(want), k));
+    for (const auto& x : s.scalar_list("levels")) {
+        if (x.kind != want)
+            s.fail("levels", fmt::format("level {}: the base case's value of \"{}\" is a {} ({}), so every level "
+                                         "must be a {}", scalar_text(x), f.key, kind_name(want), v.dump(),
+                                         kind_name(want)));
+        const std::size_t before = f.categories.size();
+        f.levels.push_back(category_index(f, x.text));
+        if (f.categories.size() == before) s.fail("levels", fmt::format("level {} is given twice", scalar_text(x)));
+    }
+    if (design != "list" && f.levels.empty())
+        s.fail("levels", fmt::format("required for a {} design", design));
+    const std::string base_text = v.is_boolean() ? (v.get<bool>() ? "true" : "false") : v.get<std::string>();
+    const std::string base = want == Scalar::Kind::boolean ? (s.boolean("base", base_text == "true") ? "true" : "false")
+                                                           : s.string("base", base_text);
+    const auto at = std::find(f.categories.begin(), f.categories.end(), base);
+    if (design == "one-at-a-time" && at == f.categories.end())
+        s.fail("base", fmt::format("= \"{}\": the one-at-a-time centre must be one of the levels", base));
+    f.base = static_cast<double>(at - f.categories.begin());  // only the one-at-a-time design uses it
+}
+
 Factor read_factor(const Section& s, const nlohmann::json& resolved, const std::string& design) {
     Factor f;
     f.key = s.string("key", "");
@@ -48,14 +95,24 @@ Factor read_factor(const Section& s, const nlohmann::json& resolved, const std::
         s.fail("key", "= \"run.seed\": the fill seed is set by the study (master_seed, replicates)");
     const nlohmann::json* v = resolved_value(resolved, f.key);
     if (!v) s.fail("key", fmt::format("= \"{}\": not a key of the base case (see docs/config.md)", f.key));
-    if (!v->is_number())
-        s.fail("key", fmt::format("= \"{}\": the base case's value {} is not a number", f.key, v->dump()));
     f.label = s.string("label", f.key);
+    if (v->is_string() || v->is_boolean()) {
+        read_categorical(f, s, *v, design);
+        return f;
+    }
+    if (!v->is_number())
+        s.fail("key", fmt::format("= \"{}\": the base case's value {} is not a number, a string or a boolean",
+                                  f.key, v->dump()));
     f.integer = s.boolean("integer", v->is_number_integer());
     f.log_scale = s.choice("scale", "linear", {"linear", "log"}) == "log";
-    f.levels = s.number_list("levels", {}, Range::any());
+    for (const auto& x : s.scalar_list("levels")) {
+        if (x.kind != Scalar::Kind::number)
+            s.fail("levels", fmt::format("level {}: the base case's value of \"{}\" is a number ({}), so every "
+                                         "level must be a number", scalar_text(x), f.key, v->dump()));
+        f.levels.push_back(x.number);
+    }
     f.base = s.number("base", v->get<double>());
-    const bool filling = design == "latin-hypercube" || design == "sobol" || design == "halton";
+    const bool filling = space_filling(design);
     const double lo = f.levels.empty() ? 0 : *std::min_element(f.levels.begin(), f.levels.end());
     const double hi = f.levels.empty() ? 0 : *std::max_element(f.levels.begin(), f.levels.end());
     f.min = s.number("min", lo);
@@ -70,6 +127,25 @@ Factor read_factor(const Section& s, const nlohmann::json& resolved, const std::
         s.fail("levels", fmt::format("a fractional-factorial design needs exactly 2 levels (low, high), got {}",
                                      f.levels.size()));
     return f;
+}
+
+// One [[design.point]]: numbers for numeric factors, level texts for categorical ones.
+std::vector<double> list_point(const Section& p, std::vector<Factor>& factors) {
+    const auto vals = p.scalar_list("values");
+    if (vals.size() != factors.size())
+        p.fail("values", fmt::format("has {} values for {} factors", vals.size(), factors.size()));
+    std::vector<double> row;
+    for (std::size_t j = 0; j < vals.size(); ++j) {
+        Factor& f = factors[j];
+        const Scalar::Kind want = f.type == Factor::Type::number   ? Scalar::Kind::number
+                                  : f.type == Factor::Type::string ? Scalar::Kind::string
+                                                                   : Scalar::Kind::boolean;
+        if (vals[j].kind != want)
+            p.fail("values", fmt::format("value {} for factor {} (\"{}\"): expected a {}", scalar_text(vals[j]),
+                                         j + 1, f.label, kind_name(want)));
+        row.push_back(f.categorical() ? category_index(f, vals[j].text) : vals[j].number);
+    }
+    return row;
 }
 
 Matrix make_points(Study& st, const Section& d) {
@@ -94,12 +170,7 @@ Matrix make_points(Study& st, const Section& d) {
     }
     if (st.design == "list") {
         Matrix m;
-        for (const auto& p : d.array_of_tables("point")) {
-            const auto v = p.number_list("values", {}, Range::any());
-            if (static_cast<int>(v.size()) != k)
-                p.fail("values", fmt::format("has {} values for {} factors", v.size(), k));
-            m.push_back(v);
-        }
+        for (const auto& p : d.array_of_tables("point")) m.push_back(list_point(p, st.factors));
         if (m.empty()) d.fail("point", "a \"list\" design needs [[design.point]] tables with values = [...]");
         return m;
     }
@@ -135,11 +206,6 @@ bool bed_relevant_key(const std::string& key, bool fill_cohesion) {
                           "output.", "program."})
         if (key.rfind(p, 0) == 0) return key == "program.preset";
     return key != "run.threads";
-}
-
-std::string override_text(const std::string& key, double value, bool integer) {
-    if (integer) return fmt::format("{}={}", key, static_cast<long long>(std::llround(value)));
-    return fmt::format("{}={}", key, value);
 }
 
 Study load_study(const std::string& path) {
@@ -181,7 +247,7 @@ Study load_study(const std::string& path) {
     for (std::size_t p = 0; p < st.points.size(); ++p) {
         std::vector<std::string> point_set = st.overrides;
         for (std::size_t j = 0; j < st.factors.size(); ++j)
-            point_set.push_back(override_text(st.factors[j].key, st.points[p][j], st.factors[j].integer));
+            point_set.push_back(factor_override(st.factors[j], st.points[p][j]));
         bool fill_cohesion = !base_fill_coh || !base_fill_coh->is_boolean() || base_fill_coh->get<bool>();
         for (const auto& o : point_set)
             if (o.rfind("particles.fill.cohesion=", 0) == 0) fill_cohesion = o.substr(o.find('=') + 1) != "false";

@@ -1,7 +1,7 @@
 // study_file.h: a parametric study file (TOML, docs/studies.md) -> the list of cases.
 //
-// The study file names a base case, the factors (any numeric case key by dotted name) and a
-// design; every design point is run `replicates` times with fill seeds from derive_seed().
+// The study file names a base case, the factors (any numeric case key by dotted name, or a
+// string or boolean key as a categorical factor: design.h Factor::Type) and a design; every design point is run `replicates` times with fill seeds from derive_seed().
 // load_study() reads and validates everything before anything runs: unknown keys, factor keys
 // that are not keys of the base case, and factor values the case would reject are all
 // InputError (exit 2) naming the file, key and value.
@@ -21,7 +21,7 @@ struct Case {
     int replicate = 0;    // 0-based replicate
     std::string id;       // directory name "p0003_r01"
     std::uint64_t seed = 0;
-    std::vector<double> values;          // factor values, in [[factors]] order
+    std::vector<double> values;          // factor values (level indices of categorical ones), in [[factors]] order
     std::vector<std::string> overrides;  // every --set of the case (study, factors, run.seed)
     std::string bed_key;                 // cases with the same bed_key fill the same bed
 };
@@ -50,8 +50,5 @@ Study load_study(const std::string& path);
 // pairs.*.cohesion_energy_density when the fill settles without cohesion (`fill_cohesion`
 // false, the default of particles.fill.cohesion: the fill zeroes it until settling has ended).
 bool bed_relevant_key(const std::string& key, bool fill_cohesion = true);
-
-// "key=value" with the value as TOML (shortest round-trip decimal, integer when `integer`).
-std::string override_text(const std::string& key, double value, bool integer);
 
 }  // namespace rheo::study
