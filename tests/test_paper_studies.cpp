@@ -2,13 +2,15 @@
 // table, sub-folders included) passes `rheodem study FILE --dry-run` (the study file, its base
 // case and every design point through the case reader; nothing runs), so the paper's study
 // files cannot rot; the paper's figure studies (examples/paper/*.toml) have >= 3 replicates
-// (issue 10), and every base case is checked by `rheodem validate`.
+// (issue 10), and every base case is checked by `rheodem validate`; and the direction check of
+// `make validate-quick` (scripts/check_validate_quick.py) passes and fails as it should.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -23,10 +25,8 @@ namespace {
 const fs::path kPaper = fs::path(__FILE__).parent_path().parent_path() / "examples" / "paper";
 
 int sh(const std::string& cmd, std::string* log) {
-    const fs::path lf = rheo::test::temp_dir("paper_studies") / "log.txt";
-    const int rc = std::system((cmd + " > " + lf.string() + " 2>&1").c_str());
-    *log = rheo::test::slurp(lf);
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    static const fs::path lf = rheo::test::temp_dir("paper_studies") / "log.txt";
+    return rheo::test::shell(cmd, lf, log);
 }
 
 }  // namespace
@@ -54,4 +54,48 @@ TEST(PaperStudies, EveryStudyFilePassesTheDryRun) {
         std::string log;
         EXPECT_EQ(sh(std::string(RHEODEM_EXE) + " validate " + b.string(), &log), 0) << b << "\n" << log;
     }
+}
+
+namespace {
+
+// results.json of a 2 x 2 study (mu_s, mu_r) x 2 replicates with flow energy
+// base + ds [mu_s high] + dr [mu_r high] + 0.1 r (replicate r); `failed` marks the last case.
+std::string quick_results(double ds, double dr, bool failed) {
+    std::string rows;
+    int i = 0;
+    for (double ms : {0.05, 0.5})
+        for (double mr : {0.05, 0.45})
+            for (int r = 0; r < 2; ++r, ++i) {
+                const double y = 2.0 + (ms > 0.1 ? ds : 0.0) + (mr > 0.1 ? dr : 0.0) + 0.1 * r;
+                const bool bad = failed && i == 7;
+                rows += std::string(rows.empty() ? "" : ",") + "{\"case\": \"c" + std::to_string(i) +
+                        "\", \"status\": \"" + (bad ? "failed" : "complete") + "\", \"factors\": {\"mu_s\": " +
+                        std::to_string(ms) + ", \"mu_r\": " + std::to_string(mr) + "}, \"responses\": {" +
+                        (bad ? "" : "\"flow_energy_mJ\": " + std::to_string(y)) + "}}";
+            }
+    return "{\"factors\": [\"mu_s\", \"mu_r\"], \"responses\": [\"flow_energy_mJ\"], \"rows\": [" + rows + "]}";
+}
+
+int check_quick(const std::string& name, const std::string& results, std::string* log) {
+    const fs::path d = rheo::test::temp_dir("check_quick_" + name);
+    std::ofstream(d / "results.json") << results;
+    const fs::path script = kPaper.parent_path().parent_path() / "scripts" / "check_validate_quick.py";
+    return sh("/usr/bin/python3 " + script.string() + " " + d.string(), log);
+}
+
+}  // namespace
+
+// The direction check of `make validate-quick` on synthetic results: PASS (exit 0) only when both
+// main effects are positive and every case is complete.
+TEST(PaperStudies, ValidateQuickCheckPassesAndFails) {
+    std::string log;
+    EXPECT_EQ(check_quick("rise", quick_results(3.0, 0.5, false), &log), 0) << log;
+    EXPECT_NE(log.find("PASS"), std::string::npos) << log;
+    EXPECT_NE(log.find("2.05"), std::string::npos) << log;  // the (0.05, 0.05) mean of 2.0 and 2.1
+    EXPECT_EQ(check_quick("fall", quick_results(3.0, -0.5, false), &log), 1) << log;
+    EXPECT_NE(log.find("does NOT rise with mu_r"), std::string::npos) << log;
+    EXPECT_EQ(check_quick("flat", quick_results(0.0, 0.5, false), &log), 1) << log;  // an effect of 0 fails
+    EXPECT_EQ(check_quick("failed", quick_results(3.0, 0.5, true), &log), 1) << log;
+    EXPECT_NE(log.find("status failed"), std::string::npos) << log;
+    EXPECT_EQ(check_quick("bad", "not json", &log), 2) << log;
 }

@@ -16,6 +16,7 @@
 #include "study/analyze.h"
 #include "study/study_file.h"
 #include "support/files.h"
+#include "support/study_case.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -28,34 +29,7 @@ const fs::path& root() {
     return d;
 }
 
-// A tiny FT4 case (100 spheres, one fast downward test), as test_study_runner.cpp's.
-const char* kBase = R"(
-[run]
-rayleigh_fraction = 0.25
-threads = 1
-[contact]
-cohesion = "sjkr"
-rolling = "epsd2"
-[vessel]
-preset = "ft4-25mm"
-[particles.fill]
-count = 100
-diameter = 0.0025
-settle_min_time = 0.02
-[program]
-preset = "custom"
-stop_height = 0.001
-start_clearance = 0.001
-test_tip_speed = 0.3
-[[program.step]]
-kind = "fill"
-[[program.step]]
-kind = "settle"
-[[program.step]]
-kind = "test"
-test_number = 1
-return_up = false
-)";
+const char* kBase = rheo::test::kTinyStudyBase;
 
 fs::path write_study(const std::string& name, const std::string& text) {
     std::ofstream(root() / "base.toml") << kBase;
@@ -73,12 +47,7 @@ const std::string kShape =
 const std::string kFriction =
     "[[factors]]\nkey = \"pairs.particle-particle.friction\"\nlabel = \"mu_s\"\nlevels = [0.1, 0.5]\n";
 
-int sh(const std::string& cmd, std::string* log = nullptr) {
-    const fs::path lf = root() / "last.log";
-    const int rc = std::system((cmd + " > " + lf.string() + " 2>&1").c_str());
-    if (log) *log = slurp(lf);
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+int sh(const std::string& cmd, std::string* log = nullptr) { return rheo::test::shell(cmd, root() / "last.log", log); }
 
 std::string exe() { return RHEODEM_EXE; }
 

@@ -22,6 +22,7 @@
 #include "core/error.h"
 #include "study/study_file.h"
 #include "support/files.h"
+#include "support/study_case.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -34,33 +35,7 @@ const fs::path& root() {
     return d;
 }
 
-const char* kBase = R"(
-[run]
-rayleigh_fraction = 0.25
-threads = 1
-[contact]
-cohesion = "sjkr"
-rolling = "epsd2"
-[vessel]
-preset = "ft4-25mm"
-[particles.fill]
-count = 100
-diameter = 0.0025
-settle_min_time = 0.02
-[program]
-preset = "custom"
-stop_height = 0.001
-start_clearance = 0.001
-test_tip_speed = 0.3
-[[program.step]]
-kind = "fill"
-[[program.step]]
-kind = "settle"
-[[program.step]]
-kind = "test"
-test_number = 1
-return_up = false
-)";
+const char* kBase = rheo::test::kTinyStudyBase;
 
 // A study of the blade friction (2 levels) x 2 replicates: 4 cases, 2 beds (one per replicate).
 std::string study_text(const std::string& extra = "") {
@@ -76,12 +51,7 @@ fs::path write_study(const std::string& name, const std::string& text) {
     return p;
 }
 
-int sh(const std::string& cmd, std::string* log = nullptr) {
-    const fs::path lf = root() / "last.log";
-    const int rc = std::system((cmd + " > " + lf.string() + " 2>&1").c_str());
-    if (log) *log = slurp(lf);
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+int sh(const std::string& cmd, std::string* log = nullptr) { return rheo::test::shell(cmd, root() / "last.log", log); }
 
 std::string exe() { return RHEODEM_EXE; }
 

@@ -30,6 +30,14 @@ inline std::string slurp(const std::filesystem::path& p) {
     return ss.str();
 }
 
+// Runs `cmd` through the shell with stdout and stderr to `log_file` (its text in *log if
+// given); returns the exit code, -1 if the process did not exit normally.
+inline int shell(const std::string& cmd, const std::filesystem::path& log_file, std::string* log = nullptr) {
+    const int rc = std::system((cmd + " > " + log_file.string() + " 2>&1").c_str());
+    if (log) *log = slurp(log_file);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
 #ifdef RHEODEM_EXE
 // Writes DIR/NAME.toml with `text`, runs `rheodem run` on it into DIR/NAME with the `extra`
 // arguments, stdout and stderr to DIR/NAME.log (returned in *log if given); returns the exit

@@ -1,0 +1,36 @@
+// study_case.h: the tiny FT4 base case of the study tests (test_study_runner.cpp,
+// test_study_categorical.cpp): 100 spheres of 2.5 mm, fill, a short settle and one fast
+// downward test (tip 0.3 m/s), about a second per case.
+#pragma once
+
+namespace rheo::test {
+
+inline const char* kTinyStudyBase = R"(
+[run]
+rayleigh_fraction = 0.25
+threads = 1
+[contact]
+cohesion = "sjkr"
+rolling = "epsd2"
+[vessel]
+preset = "ft4-25mm"
+[particles.fill]
+count = 100
+diameter = 0.0025
+settle_min_time = 0.02
+[program]
+preset = "custom"
+stop_height = 0.001
+start_clearance = 0.001
+test_tip_speed = 0.3
+[[program.step]]
+kind = "fill"
+[[program.step]]
+kind = "settle"
+[[program.step]]
+kind = "test"
+test_number = 1
+return_up = false
+)";
+
+}  // namespace rheo::test
