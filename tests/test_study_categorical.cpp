@@ -187,10 +187,13 @@ TEST(StudyCategorical, AnalyzeLeavesCategoricalFactorsOutOfRegressionAndPca) {
 }
 
 TEST(StudyCategorical, StudyRunResultsAnalyzeAndReport) {
-    // contact.rolling is a string key: "none" vs "epsd2", 1 replicate, 2 cases of 100 spheres.
+    // contact.rolling is a string key: "none" vs "epsd2", crossed with the (numeric) blade
+    // friction, 1 replicate: 4 cases of 100 spheres.
     const fs::path s = write_study("run", head("full-factorial") +
                                               "[[factors]]\nkey = \"contact.rolling\"\nlabel = \"rolling\"\n"
-                                              "levels = [\"none\", \"epsd2\"]\n");
+                                              "levels = [\"none\", \"epsd2\"]\n"
+                                              "[[factors]]\nkey = \"pairs.particle-blade.friction\"\n"
+                                              "label = \"mu_blade\"\nlevels = [0.1, 0.5]\n");
     const fs::path dir = root() / "run";
     std::string log;
     ASSERT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --jobs 2 -q", &log), 0) << log;
@@ -201,13 +204,23 @@ TEST(StudyCategorical, StudyRunResultsAnalyzeAndReport) {
     const json r = json::parse(slurp(dir / "results.json"));
     EXPECT_EQ(r["categorical"], json::array({"rolling"}));
     EXPECT_EQ(r["rows"][1]["factors"]["rolling"], "epsd2");
+    EXPECT_EQ(r["rows"][1]["factors"]["mu_blade"], 0.1);
     const json m = json::parse(slurp(dir / "cases" / "p0001_r00" / "manifest.json"));
     EXPECT_NE(m.dump().find("contact.rolling=\\\"epsd2\\\""), std::string::npos);
     ASSERT_EQ(sh(exe() + " analyze " + dir.string(), &log), 0) << log;
     EXPECT_NE(log.find("categorical factor rolling: left out"), std::string::npos) << log;
-    EXPECT_NE(slurp(dir / "analysis" / "level_means.csv").find("flow_energy_mJ,rolling,epsd2,"), std::string::npos);
+    const std::string lm = slurp(dir / "analysis" / "level_means.csv");
+    EXPECT_NE(lm.find("flow_energy_mJ,rolling,epsd2,,,2,"), std::string::npos) << lm;
+    EXPECT_NE(lm.find("flow_energy_mJ,rolling,none,mu_blade,0.5,1,"), std::string::npos) << lm;
+    // The numeric factor is still analysed: its effect is the difference of its level means.
+    const json a = json::parse(slurp(dir / "analysis" / "analysis.json"));
+    ASSERT_EQ(a["effects"][0]["term"], "mu_blade");
+    double lo = 0, hi = 0;
+    for (const auto& row : r["rows"])
+        (row["factors"]["mu_blade"].get<double>() < 0.3 ? lo : hi) += row["responses"]["flow_energy_mJ"].get<double>() / 2;
+    EXPECT_NEAR(a["effects"][0]["effect"].get<double>(), hi - lo, 1e-9 * std::abs(hi));
     if (sh("/usr/bin/python3 -c 'import matplotlib, numpy'") != 0) GTEST_SKIP() << "no matplotlib";
     ASSERT_EQ(sh(exe() + " report " + dir.string(), &log), 0) << log;
-    for (const char* f : {"study_curves", "response_vs_factors", "main_effects"})
+    for (const char* f : {"study_curves", "response_vs_factors", "main_effects", "interactions"})
         EXPECT_TRUE(fs::exists(dir / "report" / (std::string(f) + ".png"))) << f << "\n" << log;
 }
