@@ -29,13 +29,8 @@ const fs::path& root() {
     return d;
 }
 
-const char* kBase = rheo::test::kTinyStudyBase;
-
 fs::path write_study(const std::string& name, const std::string& text) {
-    std::ofstream(root() / "base.toml") << kBase;
-    const fs::path p = root() / (name + ".toml");
-    std::ofstream(p) << text;
-    return p;
+    return rheo::test::write_tiny_study(root(), name, text);
 }
 
 std::string head(const std::string& design) {

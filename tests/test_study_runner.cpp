@@ -45,10 +45,7 @@ std::string study_text(const std::string& extra = "") {
 }
 
 fs::path write_study(const std::string& name, const std::string& text) {
-    std::ofstream(root() / "base.toml") << kBase;
-    const fs::path p = root() / (name + ".toml");
-    std::ofstream(p) << text;
-    return p;
+    return rheo::test::write_tiny_study(root(), name, text);
 }
 
 int sh(const std::string& cmd, std::string* log = nullptr) { return rheo::test::shell(cmd, root() / "last.log", log); }

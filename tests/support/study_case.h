@@ -3,6 +3,10 @@
 // downward test (tip 0.3 m/s), about a second per case.
 #pragma once
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 namespace rheo::test {
 
 inline const char* kTinyStudyBase = R"(
@@ -32,5 +36,14 @@ kind = "test"
 test_number = 1
 return_up = false
 )";
+
+// Writes DIR/base.toml (kTinyStudyBase) and DIR/NAME.toml with `text`; returns the study file.
+inline std::filesystem::path write_tiny_study(const std::filesystem::path& dir, const std::string& name,
+                                              const std::string& text) {
+    std::ofstream(dir / "base.toml") << kTinyStudyBase;
+    const std::filesystem::path p = dir / (name + ".toml");
+    std::ofstream(p) << text;
+    return p;
+}
 
 }  // namespace rheo::test
