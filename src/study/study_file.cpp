@@ -49,6 +49,12 @@ const char* kind_name(Scalar::Kind k) {
     return k == Scalar::Kind::number ? "number" : k == Scalar::Kind::string ? "string" : "boolean";
 }
 
+// The kind of TOML value a factor of type t takes in levels and list values.
+Scalar::Kind scalar_kind(Factor::Type t) {
+    return t == Factor::Type::number ? Scalar::Kind::number
+                                     : t == Factor::Type::string ? Scalar::Kind::string : Scalar::Kind::boolean;
+}
+
 std::string scalar_text(const Scalar& x) {
     return x.kind == Scalar::Kind::number ? fmt::format("{}", x.number)
                                           : x.kind == Scalar::Kind::string ? fmt::format("\"{}\"", x.text) : x.text;
@@ -57,7 +63,7 @@ std::string scalar_text(const Scalar& x) {
 // A string or boolean key: levels are its texts (indices 0, 1, ... in the design), no ranges.
 void read_categorical(Factor& f, const Section& s, const nlohmann::json& v, const std::string& design) {
     f.type = v.is_boolean() ? Factor::Type::boolean : Factor::Type::string;
-    const Scalar::Kind want = v.is_boolean() ? Scalar::Kind::boolean : Scalar::Kind::string;
+    const Scalar::Kind want = scalar_kind(f.type);
     const std::string allowed = "\"list\", \"full-factorial\" or \"one-at-a-time\"";
     if (space_filling(design) || design == "fractional-factorial")
         s.fail("key", fmt::format("= \"{}\": a categorical factor (the base case's value {} is a {}) cannot be "
@@ -137,9 +143,7 @@ std::vector<double> list_point(const Section& p, std::vector<Factor>& factors) {
     std::vector<double> row;
     for (std::size_t j = 0; j < vals.size(); ++j) {
         Factor& f = factors[j];
-        const Scalar::Kind want = f.type == Factor::Type::number   ? Scalar::Kind::number
-                                  : f.type == Factor::Type::string ? Scalar::Kind::string
-                                                                   : Scalar::Kind::boolean;
+        const Scalar::Kind want = scalar_kind(f.type);
         if (vals[j].kind != want)
             p.fail("values", fmt::format("value {} for factor {} (\"{}\"): expected a {}", scalar_text(vals[j]),
                                          j + 1, f.label, kind_name(want)));
