@@ -285,8 +285,8 @@ TEST(EngineProperties, RebuildScheduleDoesNotChangeTrajectory) {
     const scenarios::OmpThreads one_thread(1);  // see scenarios.h
     // The same dense scene with a huge skin (4 R: rare rebuilds) and a tiny skin (0.01 R: many
     // rebuilds), 2000 steps. Tolerance: positions, velocities and spins equal to 1e-12 of their
-    // largest magnitude. Expected to be bit-identical: a listed but non-touching pair adds an
-    // exact 0.0, rows are sorted by partner and the transposed entries by row, so the touching
+    // largest magnitude. Expected to be bit-identical: a listed but non-touching pair is
+    // skipped by the gather, rows are sorted by partner and the transposed entries by row, so the touching
     // contributions are summed in the same order for any list; histories are zeroed when a
     // contact opens, so they do not depend on when a pair leaves the list.
     PackingSpec p = dense_packing(31);

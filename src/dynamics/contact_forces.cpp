@@ -28,9 +28,14 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
             const double r2 = dx * dx + dy * dy + dz * dz;
             const double rsum = ri + s.radius[j];
             const double reach = rsum + range;
+            if (!(r2 < reach * reach && r2 > 0.0)) {  // the common case: out of reach
+                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
+                nl.touching[k] = 0;  // results of this entry are not read (gather skips it)
+                continue;
+            }
             bool touching = false;
             ContactResult res;
-            if (r2 < reach * reach && r2 > 0.0) {
+            {
                 const double r = std::sqrt(r2);
                 ContactGeometry g;
                 g.n = Vec3{dx, dy, dz} / r;
@@ -48,10 +53,9 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
                 const PairParams& p = m.pair(s.material[i], s.material[j]);
                 touching = Law::evaluate(p, g, dt, hist, res);
                 if (g.overlap > 0.0) worst = std::max(worst, g.overlap / std::min(ri, g.r_j));
-            } else {
-                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
             }
             nl.touching[k] = touching ? 1 : 0;
+            if (!touching) continue;
             nl.fx[k] = res.force.x;
             nl.fy[k] = res.force.y;
             nl.fz[k] = res.force.z;
@@ -179,7 +183,10 @@ void gather_forces(const Model& m, State& s) {
         const double mi = s.body[i] < 0 ? s.mass[i] : 0.0;  // a clump gets M g (rigid_body.cpp)
         double fx = mi * m.gravity.x, fy = mi * m.gravity.y, fz = mi * m.gravity.z;
         double tx = 0, ty = 0, tz = 0;
+        // Only touching entries carry results (contact_forces.h); skipping the others leaves
+        // every sum as it would be with their zeros added.
         for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+            if (!nl.touching[k]) continue;
             fx += nl.fx[k];
             fy += nl.fy[k];
             fz += nl.fz[k];
@@ -189,6 +196,7 @@ void gather_forces(const Model& m, State& s) {
         }
         for (std::int64_t r = nl.rev_start[i]; r < nl.rev_start[i + 1]; ++r) {
             const std::int64_t k = nl.rev_entry[r];
+            if (!nl.touching[k]) continue;
             fx -= nl.fx[k];
             fy -= nl.fy[k];
             fz -= nl.fz[k];

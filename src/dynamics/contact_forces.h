@@ -2,7 +2,8 @@
 //
 //   compute_pair_forces  one pass over the neighbour list: geometry, contact law, per-entry
 //                        force and torques written to the entry (parallel over rows, no shared
-//                        writes);
+//                        writes); only entries that interact (touching[k] = 1) get results, the
+//                        others keep stale values that nothing reads;
 //   compute_wall_forces  one pass over particles x analytic walls (parallel over particles);
 //   gather_forces        per particle, in a fixed order: gravity + own row + transposed entries
 //                        + walls. The order never depends on the thread count, so results are

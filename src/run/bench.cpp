@@ -20,6 +20,7 @@
 #include "ft4/program_runner.h"
 #include "io/atomic_file.h"
 #include "io/bed_file.h"
+#include "measure/probes.h"
 #include "run/liggghts_export.h"
 #include "state/state_memory.h"
 #include "step/step.h"
@@ -230,6 +231,8 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     const std::int64_t builds = s.nbr.builds - builds0;
     out << fmt::format("neighbour builds: {} ({:.1f} steps per build)\n", builds,
                        builds > 0 ? ns / static_cast<double>(builds) : ns);
+    out << fmt::format("pair list at the end: {} entries, {} touching; {} wall contacts\n",
+                       s.nbr.start[s.n], pair_contacts(s), wall_contacts(s));
     out << fmt::format("spatial sorts: {} (neighbor.sort_interval = {})\n", s.sort.sorts,
                        m.sort_interval);
     out << fmt::format("memory: {:.0f} bytes per particle at the start, {:.0f} at the end ({})\n",

@@ -22,7 +22,8 @@ struct NeighborList {
     std::vector<int> j;                // (capacity) partner of each entry, j > i
     std::vector<double> hist;          // (capacity x stride) contact history
     std::vector<char> touching;        // (capacity) 1 if the entry interacted this step
-    // Per-entry results of the force pass (force on i; torques on i and j):
+    // Per-entry results of the force pass (force on i; torques on i and j), valid where
+    // touching[k] = 1 (other entries hold stale values):
     std::vector<double> fx, fy, fz;    // [N]   (capacity)
     std::vector<double> ti_x, ti_y, ti_z;  // [N m] (capacity)
     std::vector<double> tj_x, tj_y, tj_z;  // [N m] (capacity)
