@@ -119,6 +119,57 @@ def report_run(d, out):
     return 0
 
 
+def point_label(r):
+    return ", ".join("%s=%s" % (k, v if isinstance(v, str) else "%.3g" % v) for k, v in r["factors"].items())
+
+
+def paper_figure(d, res, rows, points, colour, resp, out):
+    """F(h) and T(h), mean +- SD band per design point, and the response per point (bars)."""
+    curves = {p: [] for p in points}
+    labels = {}
+    for r in rows:
+        cdir = os.path.join(d, "cases", r["case"])
+        with open(os.path.join(cdir, "summary.json")) as f:
+            tests = test_traverses(json.load(f))
+        if tests:
+            curves[r["point"]].append(traverse(cdir, tests[-1]))
+        labels[r["point"]] = point_label(r)
+    hs = [c["height_mm"] for cs in curves.values() for c in cs if len(c["height_mm"]) > 1]
+    if not hs:
+        return
+    lo, hi = max(min(h.min() for h in hs), 0.0), min(h.max() for h in hs)
+    grid = np.linspace(lo, hi, 80)
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4.5), gridspec_kw={"width_ratios": [1, 1, 0.8]})
+    for p in points:
+        if not curves[p]:
+            continue
+        for k, (col, name) in enumerate((("force_N", "axial force F (N)"), ("torque_mNm", "torque T (mN m)"))):
+            ys = []
+            for c in curves[p]:
+                order = np.argsort(c["height_mm"])
+                ys.append(np.interp(grid, c["height_mm"][order], c[col][order]))
+            ys = np.array(ys)
+            mean, sd = ys.mean(axis=0), ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(grid)
+            ax[k].plot(mean, grid, color=colour[p], label="%s (n=%d)" % (labels[p], len(ys)))
+            ax[k].fill_betweenx(grid, mean - sd, mean + sd, color=colour[p], alpha=0.25, lw=0)
+            ax[k].set_xlabel(name)
+    ax[0].set_ylabel("blade tip height (mm)")
+    ax[0].legend(fontsize=7)
+    vals = {p: [r["responses"].get(resp) for r in rows if r["point"] == p and r["responses"].get(resp) is not None]
+            for p in points}
+    xs = np.arange(len(points))
+    means = [np.mean(vals[p]) if vals[p] else np.nan for p in points]
+    sds = [np.std(vals[p], ddof=1) if len(vals[p]) > 1 else 0.0 for p in points]
+    ax[2].bar(xs, means, yerr=sds, capsize=4, color=[colour[p] for p in points])
+    ax[2].set_xticks(xs)
+    ax[2].set_xticklabels([labels[p].replace(", ", "\n") for p in points], fontsize=7)
+    ax[2].set_ylabel("%s (mean ± SD)" % resp)
+    for a in ax:
+        a.grid(alpha=0.3)
+    fig.suptitle("%s: force and torque against blade height (mean ± SD over replicates)" % res.get("study", ""))
+    save(fig, out, "paper_figure")
+
+
 def report_study(d, out):
     with open(os.path.join(d, "results.json")) as f:
         res = json.load(f)
@@ -157,6 +208,11 @@ def report_study(d, out):
         ax[0].legend(fontsize=7)
     fig.suptitle("%s: test traverse of every case" % res.get("study", ""))
     save(fig, out, "study_curves")
+
+    # 1b. Paper style (Figures 1-5 of the reference): F and T against blade height, mean +- SD
+    # over the replicates of each design point on a common height grid, and the flow energy.
+    if len(points) <= 12:
+        paper_figure(d, res, rows, points, colour, resp, out)
 
     # 2. The response against each factor, mean +- SD over the replicates.
     ps = [r for r in read_csv(os.path.join(an, "point_stats.csv")) if r["response"] == resp]
