@@ -16,8 +16,9 @@
 
 namespace rheo {
 
+// The three groups, in the order state/state_fields.h (checkpoints) lists them.
 template <class S, class F>
-void for_each_particle_array(S& s, F&& f) {
+void for_each_particle_core_array(S& s, F&& f) {
     f("id", s.id);
     f("material", s.material);
     f("radius", s.radius);
@@ -40,6 +41,10 @@ void for_each_particle_array(S& s, F&& f) {
     f("tx", s.tx);
     f("ty", s.ty);
     f("tz", s.tz);
+}
+
+template <class S, class F>
+void for_each_particle_wall_array(S& s, F&& f) {
     f("wall_hist", s.wall_hist);
     f("wall_touch", s.wall_touch);
     f("wall_fx", s.wall_fx);
@@ -49,6 +54,10 @@ void for_each_particle_array(S& s, F&& f) {
     f("wall_ty", s.wall_ty);
     f("wall_tz", s.wall_tz);
     f("row_max_overlap", s.row_max_overlap);
+}
+
+template <class S, class F>
+void for_each_particle_mesh_array(S& s, F&& f) {
     f("mesh.count", s.mesh.count);
     f("mesh.body", s.mesh.body);
     f("mesh.triangle", s.mesh.triangle);
@@ -65,6 +74,13 @@ void for_each_particle_array(S& s, F&& f) {
     f("mesh.px", s.mesh.px);
     f("mesh.py", s.mesh.py);
     f("mesh.pz", s.mesh.pz);
+}
+
+template <class S, class F>
+void for_each_particle_array(S& s, F&& f) {
+    for_each_particle_core_array(s, f);
+    for_each_particle_wall_array(s, f);
+    for_each_particle_mesh_array(s, f);
 }
 
 }  // namespace rheo

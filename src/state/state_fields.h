@@ -14,6 +14,7 @@
 // step, is carried, so a resumed run continues bit for bit.
 #pragma once
 
+#include "state/particle_arrays.h"
 #include "state/state.h"
 
 namespace rheo {
@@ -39,28 +40,7 @@ template <class S, class F>
 void for_each_field(S& s, F&& f) {
     f("n", s.n);
     //---- particles
-    f("id", s.id);
-    f("material", s.material);
-    f("radius", s.radius);
-    f("mass", s.mass);
-    f("inv_mass", s.inv_mass);
-    f("inv_inertia", s.inv_inertia);
-    f("body", s.body);
-    f("x", s.x);
-    f("y", s.y);
-    f("z", s.z);
-    f("vx", s.vx);
-    f("vy", s.vy);
-    f("vz", s.vz);
-    f("wx", s.wx);
-    f("wy", s.wy);
-    f("wz", s.wz);
-    f("fx", s.fx);
-    f("fy", s.fy);
-    f("fz", s.fz);
-    f("tx", s.tx);
-    f("ty", s.ty);
-    f("tz", s.tz);
+    for_each_particle_core_array(s, f);
     //---- rigid clumps
     f("clumps.nb", s.clumps.nb);
     f("clumps.id", s.clumps.id);
@@ -135,33 +115,10 @@ void for_each_field(S& s, F&& f) {
     f("grid.max_cells", s.grid.max_cells);
     //---- walls
     f("n_walls", s.n_walls);
-    f("wall_hist", s.wall_hist);
-    f("wall_touch", s.wall_touch);
-    f("wall_fx", s.wall_fx);
-    f("wall_fy", s.wall_fy);
-    f("wall_fz", s.wall_fz);
-    f("wall_tx", s.wall_tx);
-    f("wall_ty", s.wall_ty);
-    f("wall_tz", s.wall_tz);
-    f("row_max_overlap", s.row_max_overlap);
+    for_each_particle_wall_array(s, f);
     //---- mesh contacts and bodies (poses and measurement accumulators)
     f("mesh.slots", s.mesh.slots);
-    f("mesh.count", s.mesh.count);
-    f("mesh.body", s.mesh.body);
-    f("mesh.triangle", s.mesh.triangle);
-    f("mesh.hist", s.mesh.hist);
-    f("mesh.fx", s.mesh.fx);
-    f("mesh.fy", s.mesh.fy);
-    f("mesh.fz", s.mesh.fz);
-    f("mesh.tx", s.mesh.tx);
-    f("mesh.ty", s.mesh.ty);
-    f("mesh.tz", s.mesh.tz);
-    f("mesh.bx", s.mesh.bx);
-    f("mesh.by", s.mesh.by);
-    f("mesh.bz", s.mesh.bz);
-    f("mesh.px", s.mesh.px);
-    f("mesh.py", s.mesh.py);
-    f("mesh.pz", s.mesh.pz);
+    for_each_particle_mesh_array(s, f);
     f("bodies", s.bodies);
     //---- time
     f("time", s.time);
