@@ -460,6 +460,7 @@ DragResult drag_on_plate(bool tangential_reduce, double k_coh, double delta0) {
         step_once(sim);
         EXPECT_FALSE(s.diag.failed) << s.diag.failure;
         if (s.time >= 0.01) {
+            EXPECT_TRUE(s.wall_touch[0]) << "the sphere must stay on the wall";
             r.f_t += -s.wall_fx[0];
             r.f_net += s.wall_fz[0];
             r.delta += kRadius - s.z[0];

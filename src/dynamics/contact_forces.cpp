@@ -102,11 +102,9 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
                     if (candidate) g.n = Vec3{-ex / rho, -ey / rho, 0.0};  // towards the axis
                 }
             }
-            if (!candidate) {  // the common case: out of reach (same zeros as below, fewer stores)
+            if (!candidate) {  // the common case: out of reach; results are not read (gather)
                 for (int h = 0; h < stride; ++h) hist[h] = 0.0;
                 s.wall_touch[slot] = 0;
-                s.wall_fx[slot] = s.wall_fy[slot] = s.wall_fz[slot] = 0.0;
-                s.wall_tx[slot] = s.wall_ty[slot] = s.wall_tz[slot] = 0.0;
                 continue;
             }
             ContactResult res;
@@ -126,6 +124,7 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
                 if (g.overlap > 0.0) worst = std::max(worst, g.overlap / ri);
             }
             s.wall_touch[slot] = touching ? 1 : 0;
+            if (!touching) continue;
             s.wall_fx[slot] = res.force.x;
             s.wall_fy[slot] = res.force.y;
             s.wall_fz[slot] = res.force.z;
@@ -216,6 +215,7 @@ void gather_forces(const Model& m, State& s) {
         }
         for (int w = 0; w < nw; ++w) {
             const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
+            if (!s.wall_touch[slot]) continue;
             fx += s.wall_fx[slot];
             fy += s.wall_fy[slot];
             fz += s.wall_fz[slot];

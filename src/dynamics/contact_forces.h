@@ -5,6 +5,7 @@
 //                        writes); only entries that interact (touching[k] = 1) get results, the
 //                        others keep stale values that nothing reads;
 //   compute_wall_forces  one pass over particles x analytic walls (parallel over particles);
+//                        results only where the wall touches (wall_touch = 1), as above;
 //   gather_forces        per particle, in a fixed order: gravity + own row + transposed entries
 //                        + walls. The order never depends on the thread count, so results are
 //                        bit-identical for any number of threads.

@@ -46,6 +46,7 @@ void wall_loads(const State& s, std::vector<Vec3>& out) {
     for (int i = 0; i < s.n; ++i)
         for (int w = 0; w < s.n_walls; ++w) {
             const std::size_t slot = static_cast<std::size_t>(i) * s.n_walls + w;
+            if (!s.wall_touch[slot]) continue;  // results only where touching
             out[w] -= Vec3{s.wall_fx[slot], s.wall_fy[slot], s.wall_fz[slot]};
         }
 }

@@ -155,6 +155,7 @@ struct State {
     int n_walls = 0;
     std::vector<double> wall_hist;   // (n x n_walls x stride) particle-wall history
     std::vector<char> wall_touch;    // (n x n_walls) 1 if touching this step
+    // Results valid where wall_touch = 1 (others stale):
     std::vector<double> wall_fx, wall_fy, wall_fz;  // [N] (n x n_walls) force of the wall on i
     std::vector<double> wall_tx, wall_ty, wall_tz;  // [N m] (n x n_walls) torque of the wall on i
     std::vector<double> row_max_overlap;            // (n) deepest overlap / smaller radius, this step
