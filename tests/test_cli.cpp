@@ -95,6 +95,18 @@ TEST(Cli, BadInputExitsTwoAndLeavesNoRunDirectory) {
     EXPECT_EQ(run_cli("bogus", &out), 2);
 }
 
+TEST(Cli, BenchRejectsABadWindowOverrideBeforePreparing) {
+    // `rheodem bench --set` is checked before the (minutes long) bed preparation: exit 2, the
+    // key named, nothing prepared in the cache.
+    const fs::path d = temp_dir("bench_set");
+    const std::string bench_case = std::string(RHEO_SOURCE_DIR) + "/bench/ft4-bench.toml";
+    std::string out;
+    EXPECT_EQ(run_cli("bench --case " + bench_case + " --cache " + (d / "cache").string() +
+                      " --steps 1 --set neighbor.sort_interval=-5", &out), 2);
+    EXPECT_NE(out.find("neighbor.sort_interval"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(d / "cache")) << "nothing may be prepared for a bad override";
+}
+
 TEST(Cli, ValidateAndVersion) {
     const fs::path d = temp_dir("val");
     std::ofstream(d / "case.toml") << kCase;

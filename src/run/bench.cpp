@@ -154,6 +154,8 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     const std::string text = read_text(o.case_path);
     const LoadedConfig lc = load_config_file(o.case_path, {});
     const Config& cfg = lc.config;
+    // The window's overrides are checked now, before minutes of preparation.
+    if (!o.window_overrides.empty()) load_config_file(o.case_path, o.window_overrides);
     if (cfg.vessel_diameter <= 0)
         throw InputError(fmt::format("{}: a bench case needs a [vessel] preset", o.case_path));
     const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
