@@ -14,6 +14,7 @@
 
 #include "collide/neighbor_list.h"
 #include "collide/spatial_sort.h"
+#include "io/checkpoint.h"
 #include "support/scenarios.h"
 #include "state/particle_arrays.h"
 #include "state/state_fields.h"
@@ -290,6 +291,31 @@ TEST(SpatialSort, BitIdenticalForOneAndTwoThreadsWithSorting) {
     int differing = 0;
     for (std::size_t k = 0; k < values[0].size(); ++k) differing += values[0][k] != values[1][k];
     EXPECT_EQ(differing, 0);
+}
+
+TEST(SpatialSort, ResumedSortedRunIsBitIdentical) {
+    const scenarios::OmpThreads one_thread(1);
+    // 1000 steps straight through with a sort every 200 steps, against 500 steps, a checkpoint
+    // (encoded, decoded, restored as a new process would) and 500 more: every field of the final
+    // states is identical, and the resumed run went on sorting.
+    Simulation a = scenarios::make_scene(dense_bed(), bed_material(200));
+    ASSERT_TRUE(a.advance(1000)) << a.state.diag.failure;
+    Simulation b = scenarios::make_scene(dense_bed(), bed_material(200));
+    ASSERT_TRUE(b.advance(500));
+    const std::string file = encode_checkpoint(1, "run", b.state, ByteWriter{});
+    Simulation c = scenarios::make_scene(dense_bed(), bed_material(200));
+    c.state = restore_state(c.model(), decode_checkpoint(file, "mem").state, "mem");
+    ASSERT_TRUE(c.advance(500));
+    EXPECT_EQ(c.state.sort.sorts, 2) << "steps 600 and 800";
+    auto bytes_of = [](const State& s) {
+        State t = s;
+        t.profile = Profile{};
+        ByteWriter w;
+        for_each_field(t, w);
+        return w.bytes();
+    };
+    EXPECT_EQ(c.state.step, a.state.step);
+    EXPECT_TRUE(bytes_of(c.state) == bytes_of(a.state));
 }
 
 TEST(SpatialSort, SmallSystemsAndIntervalZeroAreNotSorted) {

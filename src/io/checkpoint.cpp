@@ -278,6 +278,9 @@ State restore_state(const Model& m, State loaded, const std::string& where) {
     loaded.mesh.cache_ref = std::move(fresh.mesh.cache_ref);
     loaded.mesh.cache_count = std::move(fresh.mesh.cache_count);
     loaded.mesh.cache_ids = std::move(fresh.mesh.cache_ids);
+    // The spatial sort's scratch (its schedule is a function of the step, so it carries on).
+    loaded.sort = std::move(fresh.sort);
+    loaded.sort.sorts = 0;
     return loaded;
 }
 

@@ -109,7 +109,7 @@ struct SortScratch {
     std::vector<int> order;           // (n) position after the sort -> index before it
     std::vector<int> inv;             // (n) index before the sort -> position after it
     std::vector<unsigned char> block; // (n x widest block of for_each_particle_array) bytes
-    std::int64_t sorts = 0;           // number of sorts so far
+    std::int64_t sorts = 0;           // number of sorts so far in this process
 };
 
 // Counted numerical anomalies (tier c of the error policy): the run driver decides to stop.
