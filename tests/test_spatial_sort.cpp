@@ -14,7 +14,9 @@
 
 #include "collide/neighbor_list.h"
 #include "collide/spatial_sort.h"
+#include "core/quat.h"
 #include "io/checkpoint.h"
+#include "measure/probes.h"
 #include "support/scenarios.h"
 #include "state/particle_arrays.h"
 #include "state/state_fields.h"
@@ -316,6 +318,70 @@ TEST(SpatialSort, ResumedSortedRunIsBitIdentical) {
     };
     EXPECT_EQ(c.state.step, a.state.step);
     EXPECT_TRUE(bytes_of(c.state) == bytes_of(a.state));
+}
+
+// 24 cube clumps (Table 2: 64 member spheres each, 1536 members) falling onto the FT4 vessel
+// floor, with the sort every `interval` steps.
+Simulation clump_bed(int interval) {
+    const std::string text = R"(
+[run]
+dt = 5e-6
+threads = 1
+[vessel]
+preset = "ft4-25mm"
+[particles]
+initial_velocity = [0, 0, -0.5]
+[particles.random]
+region = "cylinder"
+radius_region = 0.0095
+z_min = 0.002
+z_max = 0.016
+count = 24
+shape = "cube"
+diameter = 0.003
+[neighbor]
+sort_interval = )" + std::to_string(interval) + "\n";
+    return make_simulation_from_toml(text);
+}
+
+TEST(SpatialSort, ClumpMembersFollowTheirBodies) {
+    const scenarios::OmpThreads one_thread(1);
+    // Sorting moves member spheres to other rows: each clump's member list must follow, so the
+    // members stay where the body pose puts them (1e-12 m) and the clumps move as without the
+    // sort (poses by clump id within 1e-9 m after 6000 steps: thrown down at 0.5 m/s, they hit
+    // the floor and each other).
+    Simulation plain = clump_bed(0), sorted = clump_bed(250);
+    ASSERT_GE(sorted.state.n, 1024);
+    ASSERT_TRUE(plain.advance(6000)) << plain.state.diag.failure;
+    std::int64_t contacts = 0;  // summed over the run, every 100 steps
+    for (int k = 0; k < 60; ++k) {
+        ASSERT_TRUE(sorted.advance(100)) << sorted.state.diag.failure;
+        contacts += pair_contacts(sorted.state) + wall_contacts(sorted.state);
+    }
+    EXPECT_EQ(sorted.state.sort.sorts, 24);  // the first build and steps 250, ..., 5750
+    const State& s = sorted.state;
+    const Clumps& c = s.clumps;
+    double worst_member = 0;
+    for (int b = 0; b < c.nb; ++b)
+        for (int k = c.member_start[b]; k < c.member_start[b + 1]; ++k) {
+            const int i = c.member[k];
+            EXPECT_EQ(s.body[i], b);
+            const Vec3 want = Vec3{c.x[b], c.y[b], c.z[b]} +
+                              rotate(Quat{c.qw[b], c.qx[b], c.qy[b], c.qz[b]}, Vec3{c.ox[k], c.oy[k], c.oz[k]});
+            worst_member = std::max(worst_member, norm(want - Vec3{s.x[i], s.y[i], s.z[i]}));
+        }
+    EXPECT_LE(worst_member, 1e-12);
+    const Clumps& p = plain.state.clumps;
+    double worst_pose = 0;
+    for (int b = 0; b < c.nb; ++b) {
+        ASSERT_EQ(c.id[b], p.id[b]);
+        worst_pose = std::max(worst_pose, norm(Vec3{c.x[b] - p.x[b], c.y[b] - p.y[b], c.z[b] - p.z[b]}));
+    }
+    std::printf("  clump poses with/without sort: %.3g m apart at most; members %.3g m off; "
+                "%lld member contacts over 60 samples\n", worst_pose, worst_member,
+                static_cast<long long>(contacts));
+    EXPECT_LE(worst_pose, 1e-9);
+    EXPECT_GT(contacts, 50) << "the clumps must touch the floor and each other";
 }
 
 TEST(SpatialSort, SmallSystemsAndIntervalZeroAreNotSorted) {
