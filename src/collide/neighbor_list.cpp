@@ -8,6 +8,18 @@
 
 namespace rheo {
 
+void particle_bounds(const State& s, double lo[3], double hi[3]) {
+    for (int d = 0; d < 3; ++d) {
+        lo[d] = INFINITY;
+        hi[d] = -INFINITY;
+    }
+    for (int i = 0; i < s.n; ++i) {
+        lo[0] = std::min(lo[0], s.x[i]); hi[0] = std::max(hi[0], s.x[i]);
+        lo[1] = std::min(lo[1], s.y[i]); hi[1] = std::max(hi[1], s.y[i]);
+        lo[2] = std::min(lo[2], s.z[i]); hi[2] = std::max(hi[2], s.z[i]);
+    }
+}
+
 bool neighbor_list_stale(const Model& m, const State& s) {
     if (s.nbr.builds == 0) return true;
     const double lim2 = 0.25 * m.skin * m.skin;
@@ -26,12 +38,8 @@ namespace {
 // is coarsened if the particles spread over more cells than max_cells.
 void bin_particles(State& s, double cell) {
     CellGrid& g = s.grid;
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int i = 0; i < s.n; ++i) {
-        lo[0] = std::min(lo[0], s.x[i]); hi[0] = std::max(hi[0], s.x[i]);
-        lo[1] = std::min(lo[1], s.y[i]); hi[1] = std::max(hi[1], s.y[i]);
-        lo[2] = std::min(lo[2], s.z[i]); hi[2] = std::max(hi[2], s.z[i]);
-    }
+    double lo[3], hi[3];
+    particle_bounds(s, lo, hi);
     auto dims = [&](double c, int d) {
         return std::max(1, static_cast<int>(std::floor((hi[d] - lo[d]) / c)) + 1);
     };

@@ -12,6 +12,9 @@
 
 namespace rheo {
 
+// Axis-aligned bounds of the particle centres (lo = +inf, hi = -inf for no particle).
+void particle_bounds(const State& s, double lo[3], double hi[3]);
+
 // True if some particle has moved more than skin/2 since the last build.
 bool neighbor_list_stale(const Model& m, const State& s);
 

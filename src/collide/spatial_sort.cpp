@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "collide/neighbor_list.h"
 #include "state/particle_arrays.h"
 
 namespace rheo {
@@ -26,12 +27,8 @@ std::uint64_t spread_bits(std::uint64_t v) {
 
 // s.sort.key[i] = Morton code of particle i (cubic cells over the bounding box) << 32 | i.
 void morton_keys(State& s) {
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int i = 0; i < s.n; ++i) {
-        lo[0] = std::min(lo[0], s.x[i]); hi[0] = std::max(hi[0], s.x[i]);
-        lo[1] = std::min(lo[1], s.y[i]); hi[1] = std::max(hi[1], s.y[i]);
-        lo[2] = std::min(lo[2], s.z[i]); hi[2] = std::max(hi[2], s.z[i]);
-    }
+    double lo[3], hi[3];
+    particle_bounds(s, lo, hi);
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
     const double levels = static_cast<double>(1 << kMortonBits);
     const double inv = levels / extent;
