@@ -117,6 +117,8 @@ TEST(Config, OutOfRangeValues) {
     }
     expect_has(error_of("[run]\ndt = 0.0\nsteps = 1\n"), {"run.dt", "> 0"});
     expect_has(error_of("[run]\ndt = -1e-5\nsteps = 1\n"), {"run.dt", "-1e-05"});
+    expect_has(error_of("[run]\ndt = 1e-5\nrayleigh_fraction = 0.17\nsteps = 1\n"),
+               {"run.rayleigh_fraction", "0.17", "run.dt", "give one of them"});
     expect_has(error_of("[run]\ndt = 1e-5\n[[particles.spheres]]\nposition = [0,0,0]\nradius = 0.0\n"),
                {"particles.spheres[0].radius", "x > 0"});
     expect_has(error_of("[run]\ndt = 1e-5\n[[particles.spheres]]\nposition = [0,0,0]\nradius = -1e-3\n"),

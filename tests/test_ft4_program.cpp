@@ -200,6 +200,25 @@ TEST(Ft4Program, OneAndTwoThreadsGiveIdenticalSummary) {
     EXPECT_EQ(slurp(root() / "threads1" / "traverse_01.csv"), slurp(root() / "threads2" / "traverse_01.csv"));
 }
 
+// The four-lane pair kernel (contact/pair_law_x4.h, used where the CPU has AVX2) and the scalar
+// one (run.simd = false) give the same traverse bit for bit: the same summary.json but for the
+// timing fields and the same traverse CSV, from the same settled bed. On a CPU without AVX2 both
+// runs use the scalar kernel (the log says which); tests/test_pair_law_x4.cpp checks the
+// four-lane kernel itself on every machine.
+TEST(Ft4Program, SimdAndScalarPairKernelsGiveIdenticalTraverses) {
+    paper();
+    std::string log;
+    const std::string text = small_case(one_traverse(-5.0));
+    ASSERT_EQ(run("simd_on", text, bed(), &log), 0) << log;
+    ASSERT_EQ(run("simd_off", text, bed() + " --set run.simd=false", &log), 0) << log;
+    json a = summary("simd_on"), b = summary("simd_off");
+    for (json* j : {&a, &b})
+        for (const char* k : {"wall_time_s", "particle_steps_per_s", "profile_s"}) j->erase(k);
+    EXPECT_NE(a["traverses"][0]["work_mJ"].get<double>(), 0.0) << a["traverses"].dump();
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(slurp(root() / "simd_on" / "traverse_01.csv"), slurp(root() / "simd_off" / "traverse_01.csv"));
+}
+
 // Friction mu_s = 0.5 takes clearly more energy than mu_s = 0.05 (same bed, same seed).
 TEST(Ft4Program, HigherFrictionTakesMoreEnergy) {
     paper();

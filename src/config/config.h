@@ -179,6 +179,7 @@ struct RunConfig {
     double duration = 0;            // [s] simulated time to run (run.duration or run.steps)
     std::int64_t steps = 0;         // number of steps (if > 0, overrides duration)
     int threads = 0;                // 0 = all cores
+    bool simd = true;               // four-lane pair kernel where the CPU has AVX2 (same bits)
     Vec3 gravity{0, 0, -9.81};      // [m/s^2]
 };
 

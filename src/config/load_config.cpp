@@ -48,11 +48,17 @@ void read_run(const Section& s, RunConfig& run) {
     if (s.has("dt") && run.dt <= 0.0) s.fail("dt", fmt::format("= {}: must be > 0 (s)", run.dt));
     run.rayleigh_fraction = s.number("rayleigh_fraction", 0.2, Range::open_closed(0.0, 1.0),
                                      "fraction of the Rayleigh time");
+    if (s.has("dt") && s.has("rayleigh_fraction"))
+        s.fail("rayleigh_fraction",
+               fmt::format("= {} conflicts with run.dt = {} s: give one of them (dt fixes the "
+                           "time step, rayleigh_fraction derives it from the Rayleigh time)",
+                           run.rayleigh_fraction, run.dt));
     run.duration = s.number("duration", 0.0, Range::non_negative(), "simulated time in s");
     run.steps = s.integer("steps", 0, Range::non_negative(), "number of steps");
     run.threads = static_cast<int>(s.integer("threads", 0, Range::closed(0, 4096),
                                              "0 = all cores"));
     run.gravity = s.vec3("gravity", {0, 0, -9.81});
+    run.simd = s.boolean("simd", true);
 }
 
 void read_contact(const Section& s, ContactConfig& c) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/pair_law_x4.h"
 #include "contact/registry.h"
 
 namespace rheo {
@@ -68,6 +69,139 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
         }
         s.row_max_overlap[i] = worst;
     }
+}
+
+// Rows [begin, end) of the half list, four contacts at a time (contact/pair_law_x4.h): the
+// reach test as pair_batch, then the in-reach entries are queued across rows and evaluated in
+// groups of four lanes; each entry gets exactly pair_batch's results. Forced inline into the
+// AVX2 entry point below (on plain SSE2 the four lanes are slower than the scalar kernel).
+template <class Law>
+RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end) {
+    using X4 = PairLawX4<Law>;
+    static_assert(X4::kHistorySlots == Law::kHistorySlots);
+    constexpr int stride = Law::kHistorySlots;
+    NeighborList& nl = s.nbr;
+    const double range = m.interaction_range;
+    const double dt = m.dt;
+    std::int64_t lane_k[kLanes];
+    int lane_i[kLanes], lane_j[kLanes];
+    double lane_dx[kLanes], lane_dy[kLanes], lane_dz[kLanes], lane_r2[kLanes];
+    int queued = 0;
+    const PairParams* cached = nullptr;
+    PairParamsX4 cached_params;
+
+    // Evaluates the `count` queued entries (idle lanes repeat lane 0 and are not stored).
+    const auto evaluate_queued = [&](int count) __attribute__((always_inline)) {
+        PairInputX4 in;
+        const PairParams* pp[kLanes];
+        V4 hist_t, hist_r;
+        for (int l = 0; l < kLanes; ++l) {
+            const int q = l < count ? l : 0;
+            const int i = lane_i[q], j = lane_j[q];
+            in.d.x[l] = lane_dx[q];
+            in.d.y[l] = lane_dy[q];
+            in.d.z[l] = lane_dz[q];
+            in.r2[l] = lane_r2[q];
+            in.r_i[l] = s.radius[i];
+            in.r_j[l] = s.radius[j];
+            in.m_i[l] = s.mass[i];
+            in.m_j[l] = s.mass[j];
+            in.v_rel.x[l] = s.vx[i] - s.vx[j];
+            in.v_rel.y[l] = s.vy[i] - s.vy[j];
+            in.v_rel.z[l] = s.vz[i] - s.vz[j];
+            in.w_i.x[l] = s.wx[i];
+            in.w_i.y[l] = s.wy[i];
+            in.w_i.z[l] = s.wz[i];
+            in.w_j.x[l] = s.wx[j];
+            in.w_j.y[l] = s.wy[j];
+            in.w_j.z[l] = s.wz[j];
+            const double* h = nl.hist.data() + lane_k[q] * stride;
+            hist_t.x[l] = h[0];
+            hist_t.y[l] = h[1];
+            hist_t.z[l] = h[2];
+            hist_r.x[l] = h[3];
+            hist_r.y[l] = h[4];
+            hist_r.z[l] = h[5];
+            pp[l] = &m.pair(s.material[i], s.material[j]);
+        }
+        // One material pair in all lanes (the common case): its lane form is kept between calls.
+        const bool uniform = pp[0] == pp[1] && pp[0] == pp[2] && pp[0] == pp[3];
+        PairOutputX4 out;
+        if (uniform) {
+            if (pp[0] != cached) {
+                cached_params = PairParamsX4::from(pp);
+                cached = pp[0];
+            }
+            X4::evaluate(cached_params, in, dt, hist_t, hist_r, out);
+        } else {
+            X4::evaluate(PairParamsX4::from(pp), in, dt, hist_t, hist_r, out);
+        }
+        for (int l = 0; l < count; ++l) {
+            const std::int64_t k = lane_k[l];
+            double* h = nl.hist.data() + k * stride;
+            h[0] = hist_t.x[l];
+            h[1] = hist_t.y[l];
+            h[2] = hist_t.z[l];
+            h[3] = hist_r.x[l];
+            h[4] = hist_r.y[l];
+            h[5] = hist_r.z[l];
+            const bool touching = out.touching[l] != 0;
+            nl.touching[k] = touching ? 1 : 0;
+            if (!touching) continue;
+            const int i = lane_i[l];
+            const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
+            s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
+            nl.fx[k] = out.force.x[l];
+            nl.fy[k] = out.force.y[l];
+            nl.fz[k] = out.force.z[l];
+            nl.ti_x[k] = out.torque_i.x[l];
+            nl.ti_y[k] = out.torque_i.y[l];
+            nl.ti_z[k] = out.torque_i.z[l];
+            nl.tj_x[k] = out.torque_j.x[l];
+            nl.tj_y[k] = out.torque_j.y[l];
+            nl.tj_z[k] = out.torque_j.z[l];
+        }
+    };
+
+    for (int i = begin; i < end; ++i) {
+        const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
+        s.row_max_overlap[i] = 0.0;
+        for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+            const int j = nl.j[k];
+            const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            const double rsum = ri + s.radius[j];
+            const double reach = rsum + range;
+            if (!(r2 < reach * reach && r2 > 0.0)) {  // the common case: out of reach
+                double* hist = nl.hist.data() + k * stride;
+                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
+                nl.touching[k] = 0;
+                continue;
+            }
+            lane_k[queued] = k;
+            lane_i[queued] = i;
+            lane_j[queued] = j;
+            lane_dx[queued] = dx;
+            lane_dy[queued] = dy;
+            lane_dz[queued] = dz;
+            lane_r2[queued] = r2;
+            if (++queued == kLanes) {
+                evaluate_queued(kLanes);
+                queued = 0;
+            }
+        }
+    }
+    if (queued > 0) evaluate_queued(queued);
+}
+
+template <class Law>
+__attribute__((target("avx2"))) void pair_batch_avx2(const Model& m, State& s, int begin, int end) {
+    pair_batch_x4<Law>(m, s, begin, end);
+}
+
+bool cpu_has_avx2() {
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has;
 }
 
 // Analytic walls for particles [begin, end).
@@ -143,11 +277,14 @@ struct KernelPair {
     RowFn wall = nullptr;
 };
 
-KernelPair select(const ContactModels& models) {
+KernelPair select(const Model& m) {
     KernelPair k;
-    dispatch_law(models, [&](auto tag) {
+    dispatch_law(m.models, [&](auto tag) {
         using Law = typename decltype(tag)::type;
         k.pair = &pair_batch<Law>;
+        if constexpr (PairLawX4<Law>::kAvailable) {
+            if (m.simd && cpu_has_avx2()) k.pair = &pair_batch_avx2<Law>;
+        }
         k.wall = &wall_batch<Law>;
     });
     return k;
@@ -160,15 +297,27 @@ constexpr int kChunk = 64;
 }  // namespace
 
 void compute_pair_forces(const Model& m, State& s) {
-    const RowFn fn = select(m.models).pair;
+    const RowFn fn = select(m).pair;
     const int chunks = (s.n + kChunk - 1) / kChunk;
 #pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
 }
 
+const char* pair_kernel_name(const Model& m) {
+    const RowFn fn = select(m).pair;
+    const char* name = "scalar";
+    dispatch_law(m.models, [&](auto tag) {
+        using Law = typename decltype(tag)::type;
+        if constexpr (PairLawX4<Law>::kAvailable) {
+            if (fn == &pair_batch_avx2<Law>) name = "avx2 x4";
+        }
+    });
+    return name;
+}
+
 void compute_wall_forces(const Model& m, State& s) {
     if (s.n_walls == 0) return;
-    const RowFn fn = select(m.models).wall;
+    const RowFn fn = select(m).wall;
     const int chunks = (s.n + kChunk - 1) / kChunk;
 #pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
     for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));

@@ -18,6 +18,9 @@
 namespace rheo {
 
 void compute_pair_forces(const Model& m, State& s);
+// "avx2 x4" when compute_pair_forces uses the four-lane kernel (contact/pair_law_x4.h: the
+// case's law has one, run.simd is on and the CPU has AVX2), else "scalar". Same bits either way.
+const char* pair_kernel_name(const Model& m);
 void compute_wall_forces(const Model& m, State& s);
 void gather_forces(const Model& m, State& s);
 

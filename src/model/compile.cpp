@@ -298,6 +298,7 @@ CompiledCase compile(const Config& config) {
                   : static_cast<std::int64_t>(std::ceil(config.run.duration / m.dt - 1e-9));
     m.gravity = config.run.gravity;
     m.threads = config.run.threads;
+    m.simd = config.run.simd;
     m.seed = config.run.seed;
 
     // ---- neighbour search

@@ -39,6 +39,7 @@ struct Model {
     std::int64_t steps = 0;        // number of steps to run
     Vec3 gravity;                  // [m/s^2]
     int threads = 1;               // OpenMP threads for the step
+    bool simd = true;              // four-lane pair kernel when available (dynamics/contact_forces)
     std::uint64_t seed = 1;
 
     // ---- contact

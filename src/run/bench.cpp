@@ -16,6 +16,7 @@
 
 #include "config/load_config.h"
 #include "core/error.h"
+#include "dynamics/contact_forces.h"
 #include "dynamics/mesh_forces.h"
 #include "ft4/program_runner.h"
 #include "io/atomic_file.h"
@@ -237,6 +238,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
                        s.nbr.start[s.n], pair_contacts(s), wall_contacts(s));
     out << fmt::format("spatial sorts: {} (neighbor.sort_interval = {})\n", s.sort.sorts,
                        m.sort_interval);
+    out << fmt::format("pair kernel: {} (run.simd = {})\n", pair_kernel_name(m), m.simd);
     out << fmt::format("memory: {:.0f} bytes per particle at the start, {:.0f} at the end ({})\n",
                        static_cast<double>(mem0) / s.n, static_cast<double>(mem1) / s.n,
                        mem1 == mem0 ? "no growth" : "GREW");

@@ -1,0 +1,200 @@
+// test_pair_law_x4.cpp: the four-lane pair kernel (contact/pair_law_x4.h) against the scalar
+// contact law, bit for bit, on random contacts that reach every branch: apart but in reach,
+// sticking and sliding springs, rolling spring within and at its limit, limit_force,
+// tangential_damping off, tangential_reduce on, and lanes of different material pairs.
+// Exact equality is the tolerance: the kernel promises the scalar bits (docs/performance.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "contact/cohesion_sjkr2.h"
+#include "contact/pair_law_x4.h"
+
+using namespace rheo;
+
+namespace {
+
+using Law = ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>;
+using X4 = PairLawX4<Law>;
+
+struct Lane {
+    PairParams p;
+    Vec3 d, v_rel, w_i, w_j;
+    double r_i = 0, r_j = 0, m_i = 0, m_j = 0;
+    double hist[6] = {};
+};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A random lane: radii 0.3-1.5 mm, glass-like or soft moduli, centre distance from 0.97 to
+// 1.01 of R_i + R_j (touching or apart), speeds up to 0.5 m/s, spins up to 300 rad/s, stored
+// spring and rolling torque from zero to well past their limits.
+Lane random_lane(std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto sym = [&](double s) { return s * (2.0 * u(rng) - 1.0); };
+    Lane l;
+    l.r_i = 3e-4 + 1.2e-3 * u(rng);
+    l.r_j = 3e-4 + 1.2e-3 * u(rng);
+    l.m_i = 2500.0 * 4.18879 * l.r_i * l.r_i * l.r_i;
+    l.m_j = 2500.0 * 4.18879 * l.r_j * l.r_j * l.r_j;
+    const Vec3 dir = normalized(Vec3{sym(1), sym(1), sym(1)} + Vec3{0, 0, 1e-3});
+    const double dist = (l.r_i + l.r_j) * (0.97 + 0.04 * u(rng));
+    l.d = dist * dir;
+    l.v_rel = Vec3{sym(0.5), sym(0.5), sym(0.5)};
+    l.w_i = Vec3{sym(300), sym(300), sym(300)};
+    l.w_j = Vec3{sym(300), sym(300), sym(300)};
+    const double spring = u(rng) < 0.5 ? 1e-7 : 2e-5;  // small: sticks; large: slides
+    for (int k = 0; k < 3; ++k) l.hist[k] = sym(spring);
+    const double torque = u(rng) < 0.5 ? 1e-9 : 1e-4;
+    for (int k = 3; k < 6; ++k) l.hist[k] = sym(torque);
+    const double young = u(rng) < 0.5 ? 2e7 : 6e10;
+    l.p.y_eff = young / (2.0 * (1.0 - 0.04));
+    l.p.g_eff = young / (4.0 * (2.0 - 0.2) * (1.0 + 0.2));
+    l.p.restitution = 0.3 + 0.65 * u(rng);
+    const double le = std::log(l.p.restitution);
+    l.p.beta = le / std::sqrt(le * le + M_PI * M_PI);
+    l.p.friction = 0.5 * u(rng);
+    l.p.rolling_friction = 0.45 * u(rng);
+    l.p.cohesion_energy_density = u(rng) < 0.5 ? 1e5 : 3e6 * u(rng);
+    l.p.limit_force = u(rng) < 0.3;
+    l.p.tangential_damping = u(rng) < 0.8;
+    l.p.tangential_reduce = u(rng) < 0.3;
+    return l;
+}
+
+// The scalar reference: the geometry exactly as contact_forces.cpp pair_batch builds it.
+bool scalar(const Lane& l, double dt, double* hist, ContactResult& res) {
+    const double r2 = l.d.x * l.d.x + l.d.y * l.d.y + l.d.z * l.d.z;
+    const double r = std::sqrt(r2);
+    const double rsum = l.r_i + l.r_j;
+    ContactGeometry g;
+    g.n = l.d / r;
+    g.overlap = rsum - r;
+    g.r_i = l.r_i;
+    g.r_j = l.r_j;
+    g.r_eff = l.r_i * l.r_j / rsum;
+    g.m_i = l.m_i;
+    g.m_j = l.m_j;
+    g.m_eff = g.m_i * g.m_j / (g.m_i + g.m_j);
+    g.v_rel = l.v_rel;
+    g.w_i = l.w_i;
+    g.w_j = l.w_j;
+    g.wall = false;
+    return Law::evaluate(l.p, g, dt, hist, res);
+}
+
+struct Branches {
+    bool slides = false, rolls_to_limit = false;
+};
+
+Branches branches(const Lane& l, double dt) {
+    const double r = std::sqrt(norm2(l.d));
+    ContactGeometry g;
+    g.n = l.d / r;
+    g.overlap = l.r_i + l.r_j - r;
+    g.r_i = l.r_i;
+    g.r_j = l.r_j;
+    g.r_eff = l.r_i * l.r_j / (l.r_i + l.r_j);
+    g.m_i = l.m_i;
+    g.m_j = l.m_j;
+    g.m_eff = l.m_i * l.m_j / (l.m_i + l.m_j);
+    NormalState ns;
+    CohesionSjkr::normal(l.p, g, dot(l.v_rel, g.n), nullptr, ns);
+    const double f_limit = l.p.tangential_reduce ? ns.f_normal + ns.f_cohesion : ns.f_normal;
+    const double c_i = l.r_i - 0.5 * g.overlap, c_j = l.r_j - 0.5 * g.overlap;
+    const Vec3 v_tr = reject(l.v_rel, g.n) - cross(c_i * l.w_i + c_j * l.w_j, g.n);
+    const Vec3 xi = reject(Vec3{l.hist[0], l.hist[1], l.hist[2]} + dt * v_tr, g.n);
+    const Vec3 m = Vec3{l.hist[3], l.hist[4], l.hist[5]} +
+                   (ns.k_t * g.r_eff * g.r_eff * dt) * reject(l.w_i - l.w_j, g.n);
+    const double f_max = l.p.friction * std::fabs(f_limit);
+    const double m_max = l.p.rolling_friction * g.r_eff * std::fabs(f_limit);
+    return {ns.k_t * norm(xi) > f_max, norm(m) > m_max};
+}
+
+}  // namespace
+
+TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
+    static_assert(X4::kAvailable);
+    static_assert(!PairLawX4<ContactLaw<TangentialHistory, CohesionSjkr2, RollingEpsd2>>::kAvailable);
+    std::mt19937_64 rng(20261217);
+    const double dt = 1e-5;
+    int touching = 0, apart = 0, slid = 0, rolled_to_limit = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        Lane lanes[kLanes];
+        const PairParams* pp[kLanes];
+        const bool shared = trial % 2 == 0;  // half the groups: one material pair in all lanes
+        for (int l = 0; l < kLanes; ++l) {
+            lanes[l] = random_lane(rng);
+            if (shared && l > 0) lanes[l].p = lanes[0].p;
+            pp[l] = &lanes[l].p;
+        }
+        PairInputX4 in;
+        V4 ht, hr;
+        for (int l = 0; l < kLanes; ++l) {
+            const Lane& a = lanes[l];
+            in.d.x[l] = a.d.x;
+            in.d.y[l] = a.d.y;
+            in.d.z[l] = a.d.z;
+            in.r2[l] = a.d.x * a.d.x + a.d.y * a.d.y + a.d.z * a.d.z;
+            in.r_i[l] = a.r_i;
+            in.r_j[l] = a.r_j;
+            in.m_i[l] = a.m_i;
+            in.m_j[l] = a.m_j;
+            in.v_rel.x[l] = a.v_rel.x;
+            in.v_rel.y[l] = a.v_rel.y;
+            in.v_rel.z[l] = a.v_rel.z;
+            in.w_i.x[l] = a.w_i.x;
+            in.w_i.y[l] = a.w_i.y;
+            in.w_i.z[l] = a.w_i.z;
+            in.w_j.x[l] = a.w_j.x;
+            in.w_j.y[l] = a.w_j.y;
+            in.w_j.z[l] = a.w_j.z;
+            ht.x[l] = a.hist[0];
+            ht.y[l] = a.hist[1];
+            ht.z[l] = a.hist[2];
+            hr.x[l] = a.hist[3];
+            hr.y[l] = a.hist[4];
+            hr.z[l] = a.hist[5];
+        }
+        PairOutputX4 out;
+        X4::evaluate(PairParamsX4::from(pp), in, dt, ht, hr, out);
+        for (int l = 0; l < kLanes; ++l) {
+            double hist[6];
+            std::memcpy(hist, lanes[l].hist, sizeof hist);
+            ContactResult res;
+            const bool t = scalar(lanes[l], dt, hist, res);
+            ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
+            const double got_hist[6] = {ht.x[l], ht.y[l], ht.z[l], hr.x[l], hr.y[l], hr.z[l]};
+            for (int k = 0; k < 6; ++k)
+                ASSERT_TRUE(same_bits(got_hist[k], hist[k]))
+                    << "trial " << trial << " lane " << l << " history " << k << ": " << got_hist[k]
+                    << " vs " << hist[k];
+            if (!t) {
+                ++apart;
+                continue;
+            }
+            ++touching;
+            const double want[9] = {res.force.x,    res.force.y,    res.force.z,
+                                    res.torque_i.x, res.torque_i.y, res.torque_i.z,
+                                    res.torque_j.x, res.torque_j.y, res.torque_j.z};
+            const double got[9] = {out.force.x[l],    out.force.y[l],    out.force.z[l],
+                                   out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l],
+                                   out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]};
+            for (int k = 0; k < 9; ++k)
+                ASSERT_TRUE(same_bits(got[k], want[k]))
+                    << "trial " << trial << " lane " << l << " result " << k << ": " << got[k]
+                    << " vs " << want[k];
+            // Which branches this lane took, from the trial values of contact_law.h (counted
+            // so that the test shows it reached them).
+            const Branches br = branches(lanes[l], dt);
+            slid += br.slides;
+            rolled_to_limit += br.rolls_to_limit;
+        }
+    }
+    EXPECT_GT(touching, 10000);
+    EXPECT_GT(apart, 10000);
+    EXPECT_GT(slid, 1000);
+    EXPECT_GT(rolled_to_limit, 1000);
+}
