@@ -4,6 +4,7 @@
 Called by `rheodem report DIR`; needs only Debian's python3-matplotlib and python3-numpy.
 
     report.py DIR --kind run|study -o OUT
+    report.py DIR[:P,P][@LABEL] ... --kind combine -o OUT [--title T]
 
 run:   F, T and dE/dH against blade height for each test traverse (FT4 style), and the
        flow energy per test number.
@@ -12,6 +13,8 @@ study: the test traverse of every case overlaid (coloured by design point), the 
        a Pareto chart of the effects and a PCA biplot (tables from DIR/analysis/).
        A categorical factor (results.json "categorical") is plotted by level: points with
        error bars per level, a bar per level in the main effects.
+combine: the paper-style figure (F and T against height, mean +- SD; flow energy bars) of
+       chosen design points of several studies, e.g. the three studies of Figure 2.
 """
 import argparse
 import csv
@@ -123,17 +126,18 @@ def point_label(r):
     return ", ".join("%s=%s" % (k, v if isinstance(v, str) else "%.3g" % v) for k, v in r["factors"].items())
 
 
-def paper_figure(d, res, rows, points, colour, resp, out):
-    """F(h) and T(h), mean +- SD band per design point, and the response per point (bars)."""
+def paper_figure(d, res, rows, points, colour, resp, out, fig_name="paper_figure"):
+    """F(h) and T(h), mean +- SD band per design point, and the response per point (bars).
+    A row may carry "_dir" (its study directory, instead of d) and "_label" (combine)."""
     curves = {p: [] for p in points}
     labels = {}
     for r in rows:
-        cdir = os.path.join(d, "cases", r["case"])
+        cdir = os.path.join(r.get("_dir", d), "cases", r["case"])
         with open(os.path.join(cdir, "summary.json")) as f:
             tests = test_traverses(json.load(f))
         if tests:
             curves[r["point"]].append(traverse(cdir, tests[-1]))
-        labels[r["point"]] = point_label(r)
+        labels[r["point"]] = r.get("_label") or point_label(r)
     hs = [c["height_mm"] for cs in curves.values() for c in cs if len(c["height_mm"]) > 1]
     if not hs:
         return
@@ -162,12 +166,15 @@ def paper_figure(d, res, rows, points, colour, resp, out):
     sds = [np.std(vals[p], ddof=1) if len(vals[p]) > 1 else 0.0 for p in points]
     ax[2].bar(xs, means, yerr=sds, capsize=4, color=[colour[p] for p in points])
     ax[2].set_xticks(xs)
-    ax[2].set_xticklabels([labels[p].replace(", ", "\n") for p in points], fontsize=7)
+    if len(points) <= 4:
+        ax[2].set_xticklabels([labels[p].replace(", ", "\n") for p in points], fontsize=7)
+    else:  # many points: one line each, slanted
+        ax[2].set_xticklabels([labels[p] for p in points], fontsize=6, rotation=35, ha="right")
     ax[2].set_ylabel("%s (mean ± SD)" % resp)
     for a in ax:
         a.grid(alpha=0.3)
     fig.suptitle("%s: force and torque against blade height (mean ± SD over replicates)" % res.get("study", ""))
-    save(fig, out, "paper_figure")
+    save(fig, out, fig_name)
 
 
 def report_study(d, out):
@@ -294,15 +301,55 @@ def report_study(d, out):
     return 0
 
 
+def combine(specs, out, title):
+    """One paper-style figure of design points taken from several studies. Each spec is
+    DIR[:P,P...][@LABEL]: the study directory, the design points to take (all if none) and
+    text added to their labels (for a factor the study held fixed, e.g. k=1e5)."""
+    rows, points = [], []
+    for si, spec in enumerate(specs):
+        extra = ""
+        if "@" in spec:
+            spec, extra = spec.split("@", 1)
+        sel = None
+        if ":" in spec:
+            spec, pts = spec.rsplit(":", 1)
+            sel = {int(p) for p in pts.split(",") if p}
+        with open(os.path.join(spec, "results.json")) as f:
+            res = json.load(f)
+        for r in res["rows"]:
+            if r["status"] != "complete" or (sel is not None and r["point"] not in sel):
+                continue
+            r2 = dict(r)
+            r2["_dir"] = spec
+            r2["point"] = (si, r["point"])
+            label = point_label(r)
+            r2["_label"] = "%s, %s" % (extra, label) if extra else label
+            rows.append(r2)
+            if r2["point"] not in points:
+                points.append(r2["point"])
+    if not rows:
+        sys.stderr.write("report.py: no complete case in %s\n" % " ".join(specs))
+        return 2
+    cmap = plt.get_cmap("viridis")
+    colour = {p: cmap(i / max(1, len(points) - 1)) for i, p in enumerate(points)}
+    paper_figure(None, {"study": title}, rows, points, colour, "flow_energy_mJ", out)
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("dir")
-    ap.add_argument("--kind", choices=("run", "study"), required=True)
+    ap.add_argument("dir", nargs="+", help="run or study directory; combine: DIR[:P,P][@LABEL] ...")
+    ap.add_argument("--kind", choices=("run", "study", "combine"), required=True)
     ap.add_argument("-o", "--out", required=True)
+    ap.add_argument("--title", default="combined studies", help="combine: the figure title")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     print("report: figures in %s" % a.out)
-    return report_run(a.dir, a.out) if a.kind == "run" else report_study(a.dir, a.out)
+    if a.kind == "combine":
+        return combine(a.dir, a.out, a.title)
+    if len(a.dir) != 1:
+        ap.error("--kind %s takes one directory" % a.kind)
+    return report_run(a.dir[0], a.out) if a.kind == "run" else report_study(a.dir[0], a.out)
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-// test_pair_law_x4.cpp: the four-lane pair kernel (contact/pair_law_x4.h) against the scalar
+// test_pair_law_x4.cpp: the four-lane kernel (contact/pair_law_x4.h, pairs and walls) against the scalar
 // contact law, bit for bit, on random contacts that reach every branch: apart but in reach,
 // sticking and sliding springs, rolling spring within and at its limit, limit_force,
 // tangential_damping off, tangential_reduce on, and lanes of different material pairs.
@@ -197,4 +197,83 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
     EXPECT_GT(apart, 10000);
     EXPECT_GT(slid, 1000);
     EXPECT_GT(rolled_to_limit, 1000);
+}
+
+// The wall form (analytic planes and cylinders): lanes built as contact_forces.cpp wall_batch
+// builds ContactGeometry (r_j = 0, R* = R_i, m* = m_i, w_j = 0), against the scalar law.
+TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
+    std::mt19937_64 rng(17122026);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double dt = 1e-5;
+    int touching = 0, apart = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        Lane lanes[kLanes];
+        ContactGeometry geo[kLanes];
+        const PairParams* pp[kLanes];
+        LawInputX4 g;
+        V4 ht, hr;
+        for (int l = 0; l < kLanes; ++l) {
+            lanes[l] = random_lane(rng);
+            const Lane& a = lanes[l];
+            pp[l] = &a.p;
+            ContactGeometry& c = geo[l];
+            c.n = normalized(a.d);
+            c.overlap = a.r_i * (0.04 * u(rng) - 0.02);
+            c.r_i = a.r_i;
+            c.r_eff = a.r_i;
+            c.m_i = a.m_i;
+            c.m_eff = a.m_i;
+            c.v_rel = a.v_rel;
+            c.w_i = a.w_i;
+            c.wall = true;
+            g.n.x[l] = c.n.x;
+            g.n.y[l] = c.n.y;
+            g.n.z[l] = c.n.z;
+            g.overlap[l] = c.overlap;
+            g.r_i[l] = c.r_i;
+            g.r_j[l] = 0.0;
+            g.r_eff[l] = c.r_eff;
+            g.m_eff[l] = c.m_eff;
+            g.v_rel.x[l] = c.v_rel.x;
+            g.v_rel.y[l] = c.v_rel.y;
+            g.v_rel.z[l] = c.v_rel.z;
+            g.w_i.x[l] = c.w_i.x;
+            g.w_i.y[l] = c.w_i.y;
+            g.w_i.z[l] = c.w_i.z;
+            g.w_j.x[l] = g.w_j.y[l] = g.w_j.z[l] = 0.0;
+            ht.x[l] = a.hist[0];
+            ht.y[l] = a.hist[1];
+            ht.z[l] = a.hist[2];
+            hr.x[l] = a.hist[3];
+            hr.y[l] = a.hist[4];
+            hr.z[l] = a.hist[5];
+        }
+        PairOutputX4 out;
+        X4::evaluate_wall(PairParamsX4::from(pp), g, dt, ht, hr, out);
+        for (int l = 0; l < kLanes; ++l) {
+            double hist[6];
+            std::memcpy(hist, lanes[l].hist, sizeof hist);
+            ContactResult res;
+            const bool t = Law::evaluate(lanes[l].p, geo[l], dt, hist, res);
+            ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
+            const double got_hist[6] = {ht.x[l], ht.y[l], ht.z[l], hr.x[l], hr.y[l], hr.z[l]};
+            for (int k = 0; k < 6; ++k)
+                ASSERT_TRUE(same_bits(got_hist[k], hist[k])) << "trial " << trial << " lane " << l;
+            if (!t) {
+                ++apart;
+                continue;
+            }
+            ++touching;
+            const double want[6] = {res.force.x, res.force.y, res.force.z,
+                                    res.torque_i.x, res.torque_i.y, res.torque_i.z};
+            const double got[6] = {out.force.x[l], out.force.y[l], out.force.z[l],
+                                   out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l]};
+            for (int k = 0; k < 6; ++k)
+                ASSERT_TRUE(same_bits(got[k], want[k]))
+                    << "trial " << trial << " lane " << l << " result " << k << ": " << got[k]
+                    << " vs " << want[k];
+        }
+    }
+    EXPECT_GT(touching, 20000);
+    EXPECT_GT(apart, 20000);
 }

@@ -1,9 +1,10 @@
-// pair_law_x4.h: four particle-particle contacts at once for the paper's contact law.
+// pair_law_x4.h: four contacts at once for the paper's contact law (particle pairs and walls).
 //
 // PairLawX4<Law>::kAvailable says whether a four-lane form of ContactLaw `Law` exists; the pair
 // stage (dynamics/contact_forces.cpp) uses it when it does and the scalar Law::evaluate
 // otherwise. The one specialisation is ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>
-// (Hertz + Mindlin history + SJKR + EPSD2: the paper's and the bench's law), particle pairs only.
+// (Hertz + Mindlin history + SJKR + EPSD2: the paper's and the bench's law), for particle pairs
+// (evaluate) and analytic walls (evaluate_wall; mesh contacts stay scalar).
 // It is the scalar code of contact_law.h, hertz.h, cohesion_sjkr.h, tangential_history.h and
 // rolling_epsd.h (spring_limit_dashpot with c_r = 0) written with D4 (core/simd4.h) in the same
 // operation order, branches turned into selects, so each lane gives the scalar result bit for
@@ -64,29 +65,59 @@ struct PairLawX4 {
     static constexpr bool kAvailable = false;
 };
 
+// The law's inputs per lane once the geometry is known (ContactGeometry's fields; for a wall
+// r_j = 0, r_eff = r_i, m_eff = m_i and w_j = 0, as the scalar wall stage sets them).
+struct LawInputX4 {
+    V4 n;
+    D4 overlap, r_i, r_j, r_eff, m_eff;
+    V4 v_rel, w_i, w_j;
+};
+
 template <>
 struct PairLawX4<ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>> {
     static constexpr bool kAvailable = true;
     static constexpr int kHistorySlots = 6;  // [tangential xi (3) | rolling M (3)]
 
-    RHEO_SIMD_INLINE static void evaluate(const PairParamsX4& p, const PairInputX4& in, double dt_s, V4& hist_t,
-                         V4& hist_r, PairOutputX4& out) noexcept {
+    // Particle pairs: the geometry of contact_forces.cpp pair_batch, then the law.
+    RHEO_SIMD_INLINE static void evaluate(const PairParamsX4& p, const PairInputX4& in, double dt,
+                                          V4& hist_t, V4& hist_r, PairOutputX4& out) noexcept {
+        LawInputX4 g;
+        const D4 r = sqrt4(in.r2);
+        g.n = V4{in.d.x / r, in.d.y / r, in.d.z / r};
+        const D4 rsum = in.r_i + in.r_j;
+        g.overlap = rsum - r;
+        g.r_i = in.r_i;
+        g.r_j = in.r_j;
+        g.r_eff = in.r_i * in.r_j / rsum;
+        g.m_eff = in.m_i * in.m_j / (in.m_i + in.m_j);
+        g.v_rel = in.v_rel;
+        g.w_i = in.w_i;
+        g.w_j = in.w_j;
+        law<false>(p, g, dt, hist_t, hist_r, out);
+    }
+
+    // Particle-wall contacts (analytic planes and cylinders): g as the scalar wall stage builds it.
+    RHEO_SIMD_INLINE static void evaluate_wall(const PairParamsX4& p, const LawInputX4& g,
+                                               double dt, V4& hist_t, V4& hist_r,
+                                               PairOutputX4& out) noexcept {
+        law<true>(p, g, dt, hist_t, hist_r, out);
+    }
+
+    template <bool Wall>
+    RHEO_SIMD_INLINE static void law(const PairParamsX4& p, const LawInputX4& g, double dt_s,
+                                     V4& hist_t, V4& hist_r, PairOutputX4& out) noexcept {
         const D4 zero = splat(0.0);
         const D4 dt = splat(dt_s);
-        // Geometry (contact_forces.cpp pair_batch)
-        const D4 r = sqrt4(in.r2);
-        const V4 n{in.d.x / r, in.d.y / r, in.d.z / r};
-        const D4 rsum = in.r_i + in.r_j;
-        const D4 overlap = rsum - r;
-        const D4 r_eff = in.r_i * in.r_j / rsum;
-        const D4 m_eff = in.m_i * in.m_j / (in.m_i + in.m_j);
+        const V4& n = g.n;
+        const D4 overlap = g.overlap;
+        const D4 r_eff = g.r_eff;
         out.overlap = overlap;
         out.r_eff = r_eff;
         const M4 touching = overlap > zero;  // CohesionByArea::in_contact
         out.touching = touching;
 
         // Hertz (hertz.h); delta = overlap where touching, and only those lanes are used.
-        const D4 v_n = dot(in.v_rel, n);
+        const D4 v_n = dot(g.v_rel, n);
         const D4 delta = overlap;
         const D4 a = sqrt4(r_eff * delta);
         const D4 s_n = 2.0 * p.y_eff * a;
@@ -94,25 +125,30 @@ struct PairLawX4<ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>> {
         const D4 s_t = 8.0 * p.g_eff * a;
         const D4 k_t = s_t;
         const D4 f_elastic = k_n * delta;
-        const D4 gamma_n = -2.0 * HertzNormal::kSqrt5over6 * p.beta * sqrt4(s_n * m_eff);
+        const D4 gamma_n = -2.0 * HertzNormal::kSqrt5over6 * p.beta * sqrt4(s_n * g.m_eff);
         D4 f_normal = f_elastic - gamma_n * v_n;
         f_normal = select(p.limit_force & (f_normal < zero), zero, f_normal);
 
-        // SJKR area (cohesion_sjkr.h), pair form
+        // SJKR area (cohesion_sjkr.h)
         constexpr double pi = std::numbers::pi;
-        const D4 rr = in.r_i + in.r_j - delta;
-        D4 area = 0.25 * pi * delta * (2.0 * in.r_i - delta) * (2.0 * in.r_j - delta) *
-                  (2.0 * (in.r_i + in.r_j) - delta) / (rr * rr);
-        area = select(area > zero, area, zero);
+        D4 area;
+        if constexpr (Wall) {
+            area = pi * delta * (2.0 * g.r_i - delta);
+        } else {
+            const D4 rr = g.r_i + g.r_j - delta;
+            area = 0.25 * pi * delta * (2.0 * g.r_i - delta) * (2.0 * g.r_j - delta) *
+                   (2.0 * (g.r_i + g.r_j) - delta) / (rr * rr);
+            area = select(area > zero, area, zero);
+        }
         const D4 f_cohesion = -p.cohesion * area;
         const D4 f_limit = select(p.tangential_reduce, f_normal + f_cohesion, f_normal);
 
         // Contact-point velocity (contact_law.h)
         const D4 half = 0.5 * overlap;
-        const D4 c_i = in.r_i - half;
-        const D4 c_j = in.r_j - half;
-        const V4 v_t = in.v_rel - v_n * n;
-        const V4 v_tr = v_t - cross(c_i * in.w_i + c_j * in.w_j, n);
+        const D4 c_i = g.r_i - half;
+        const D4 c_j = Wall ? zero : g.r_j - half;
+        const V4 v_t = g.v_rel - v_n * n;
+        const V4 v_tr = v_t - cross(c_i * g.w_i + c_j * g.w_j, n);
 
         // Tangential history (tangential_history.h)
         V4 xi{hist_t.x + v_tr.x * dt, hist_t.y + v_tr.y * dt, hist_t.z + v_tr.z * dt};
@@ -123,14 +159,14 @@ struct PairLawX4<ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>> {
         const M4 slide = f_el2 > f_max * f_max;
         const V4 f_slide = (f_max / sqrt4(f_el2)) * f_t;
         const V4 xi_slide = select(k_t > zero, (-1.0 / k_t) * f_slide, V4{zero, zero, zero});
-        const D4 gamma_t = -2.0 * HertzNormal::kSqrt5over6 * p.beta * sqrt4(s_t * m_eff);
+        const D4 gamma_t = -2.0 * HertzNormal::kSqrt5over6 * p.beta * sqrt4(s_t * g.m_eff);
         const V4 f_damped = f_t - gamma_t * v_tr;
         f_t = select(slide, f_slide, select(p.tangential_damping, f_damped, f_t));
         xi = select(slide, xi_slide, xi);
 
         // EPSD2 rolling (rolling_epsd2.h: spring_limit_dashpot with k_r = k_t R*^2, c_r = 0)
         const D4 k_r = k_t * r_eff * r_eff;
-        const V4 dw_t = reject(in.w_i - in.w_j, n);
+        const V4 dw_t = reject(g.w_i - g.w_j, n);
         V4 m = hist_r + (k_r * dt) * dw_t;
         const D4 m_max = p.rolling_friction * r_eff * abs4(f_limit);
         const D4 m2 = dot(m, m);

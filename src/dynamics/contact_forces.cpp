@@ -71,6 +71,105 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
     }
 }
 
+// Reach test of particle (x, r) against analytic wall `wall`: false when out of reach (the
+// common case), else the normal, the overlap and the wall velocity at the contact.
+inline bool wall_reach(const Model& m, const Wall& wall, const Vec3& x, double ri, Vec3& n,
+                       double& overlap, Vec3& v_wall) {
+    if (wall.kind == WallKind::plane) {
+        const double d = dot(x - wall.point, wall.normal);
+        n = wall.normal;
+        overlap = ri - d;
+        v_wall = wall.velocity;
+        return overlap > -m.interaction_range;
+    }
+    if (!(x.z >= wall.z_min && x.z <= wall.z_max)) return false;
+    const double ex = x.x - wall.center_x, ey = x.y - wall.center_y;
+    const double q = ex * ex + ey * ey;
+    // Far inside the cylinder (rho below the reach `inner` by a millionth of it, and inner not
+    // tiny, so the margin dwarfs any rounding of the test below): out of reach without the
+    // square root; near the reach the test below decides exactly.
+    const double inner = wall.radius - ri - m.interaction_range;
+    if (inner > 1e-6 * wall.radius && q < 0.999998 * (inner * inner)) return false;
+    const double rho = std::sqrt(q);
+    if (!(rho > 0.0)) return false;
+    overlap = ri + rho - wall.radius;
+    if (!(overlap > -m.interaction_range)) return false;
+    n = Vec3{-ex / rho, -ey / rho, 0.0};  // towards the axis
+    v_wall = Vec3{};
+    return true;
+}
+
+// Analytic walls for particles [begin, end).
+template <class Law>
+void wall_batch(const Model& m, State& s, int begin, int end) {
+    const int stride = Law::kHistorySlots;
+    const int nw = s.n_walls;
+    const double dt = m.dt;
+    for (int i = begin; i < end; ++i) {
+        const Vec3 x{s.x[i], s.y[i], s.z[i]};
+        const double ri = s.radius[i];
+        double worst = s.row_max_overlap[i];
+        for (int w = 0; w < nw; ++w) {
+            const Wall& wall = m.walls[w];
+            const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
+            double* hist = s.wall_hist.data() + slot * stride;
+            Vec3 n, v_wall;
+            double overlap = 0.0;
+            if (!wall_reach(m, wall, x, ri, n, overlap, v_wall)) {
+                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
+                s.wall_touch[slot] = 0;  // results are not read (gather)
+                continue;
+            }
+            ContactGeometry g;
+            g.n = n;
+            g.overlap = overlap;
+            g.r_i = ri;
+            g.r_j = 0.0;
+            g.r_eff = ri;
+            g.m_i = s.mass[i];
+            g.m_j = 0.0;
+            g.m_eff = g.m_i;
+            g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - v_wall;
+            g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
+            g.w_j = {};
+            g.wall = true;
+            ContactResult res;
+            const bool touching =
+                Law::evaluate(m.pair(s.material[i], wall.material), g, dt, hist, res);
+            if (g.overlap > 0.0) worst = std::max(worst, g.overlap / ri);
+            s.wall_touch[slot] = touching ? 1 : 0;
+            if (!touching) continue;
+            s.wall_fx[slot] = res.force.x;
+            s.wall_fy[slot] = res.force.y;
+            s.wall_fz[slot] = res.force.z;
+            s.wall_tx[slot] = res.torque_i.x;
+            s.wall_ty[slot] = res.torque_i.y;
+            s.wall_tz[slot] = res.torque_i.z;
+        }
+        s.row_max_overlap[i] = worst;
+    }
+}
+
+// The material-pair parameters of four lanes. All four lanes share one material pair in the
+// common case: its lane form is then kept between calls.
+struct ParamsCache {
+    const PairParams* cached = nullptr;
+    PairParamsX4 cached_lanes;
+    PairParamsX4 mixed;
+
+    RHEO_SIMD_INLINE const PairParamsX4& lanes(const PairParams* const pp[kLanes]) {
+        if (pp[0] == pp[1] && pp[0] == pp[2] && pp[0] == pp[3]) {
+            if (pp[0] != cached) {
+                cached_lanes = PairParamsX4::from(pp);
+                cached = pp[0];
+            }
+            return cached_lanes;
+        }
+        mixed = PairParamsX4::from(pp);
+        return mixed;
+    }
+};
+
 // Rows [begin, end) of the half list, four contacts at a time (contact/pair_law_x4.h): the
 // reach test as pair_batch, then the in-reach entries are queued across rows and evaluated in
 // groups of four lanes; each entry gets exactly pair_batch's results. Forced inline into the
@@ -87,8 +186,7 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
     int lane_i[kLanes], lane_j[kLanes];
     double lane_dx[kLanes], lane_dy[kLanes], lane_dz[kLanes], lane_r2[kLanes];
     int queued = 0;
-    const PairParams* cached = nullptr;
-    PairParamsX4 cached_params;
+    ParamsCache params;
 
     // Evaluates the `count` queued entries (idle lanes repeat lane 0 and are not stored).
     const auto evaluate_queued = [&](int count) __attribute__((always_inline)) {
@@ -124,18 +222,8 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
             hist_r.z[l] = h[5];
             pp[l] = &m.pair(s.material[i], s.material[j]);
         }
-        // One material pair in all lanes (the common case): its lane form is kept between calls.
-        const bool uniform = pp[0] == pp[1] && pp[0] == pp[2] && pp[0] == pp[3];
         PairOutputX4 out;
-        if (uniform) {
-            if (pp[0] != cached) {
-                cached_params = PairParamsX4::from(pp);
-                cached = pp[0];
-            }
-            X4::evaluate(cached_params, in, dt, hist_t, hist_r, out);
-        } else {
-            X4::evaluate(PairParamsX4::from(pp), in, dt, hist_t, hist_r, out);
-        }
+        X4::evaluate(params.lanes(pp), in, dt, hist_t, hist_r, out);
         for (int l = 0; l < count; ++l) {
             const std::int64_t k = lane_k[l];
             double* h = nl.hist.data() + k * stride;
@@ -194,80 +282,122 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
     if (queued > 0) evaluate_queued(queued);
 }
 
+// Analytic walls for particles [begin, end), four contacts at a time (contact/pair_law_x4.h):
+// the reach test as wall_batch, the candidates queued and evaluated in groups of four lanes;
+// each (particle, wall) slot gets exactly wall_batch's results.
+template <class Law>
+RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end) {
+    using X4 = PairLawX4<Law>;
+    constexpr int stride = Law::kHistorySlots;
+    const int nw = s.n_walls;
+    const double dt = m.dt;
+    std::int64_t lane_slot[kLanes];
+    int lane_i[kLanes], lane_w[kLanes];
+    Vec3 lane_n[kLanes], lane_v_wall[kLanes];
+    double lane_overlap[kLanes];
+    int queued = 0;
+    ParamsCache params;
+
+    const auto evaluate_queued = [&](int count) __attribute__((always_inline)) {
+        LawInputX4 g;
+        const PairParams* pp[kLanes];
+        V4 hist_t, hist_r;
+        for (int l = 0; l < kLanes; ++l) {
+            const int q = l < count ? l : 0;  // idle lanes repeat lane 0 and are not stored
+            const int i = lane_i[q];
+            g.n.x[l] = lane_n[q].x;
+            g.n.y[l] = lane_n[q].y;
+            g.n.z[l] = lane_n[q].z;
+            g.overlap[l] = lane_overlap[q];
+            g.r_i[l] = s.radius[i];
+            g.r_j[l] = 0.0;
+            g.r_eff[l] = s.radius[i];
+            g.m_eff[l] = s.mass[i];
+            g.v_rel.x[l] = s.vx[i] - lane_v_wall[q].x;
+            g.v_rel.y[l] = s.vy[i] - lane_v_wall[q].y;
+            g.v_rel.z[l] = s.vz[i] - lane_v_wall[q].z;
+            g.w_i.x[l] = s.wx[i];
+            g.w_i.y[l] = s.wy[i];
+            g.w_i.z[l] = s.wz[i];
+            g.w_j.x[l] = 0.0;
+            g.w_j.y[l] = 0.0;
+            g.w_j.z[l] = 0.0;
+            const double* h = s.wall_hist.data() + lane_slot[q] * stride;
+            hist_t.x[l] = h[0];
+            hist_t.y[l] = h[1];
+            hist_t.z[l] = h[2];
+            hist_r.x[l] = h[3];
+            hist_r.y[l] = h[4];
+            hist_r.z[l] = h[5];
+            pp[l] = &m.pair(s.material[i], m.walls[lane_w[q]].material);
+        }
+        PairOutputX4 out;
+        X4::evaluate_wall(params.lanes(pp), g, dt, hist_t, hist_r, out);
+        for (int l = 0; l < count; ++l) {
+            const std::int64_t slot = lane_slot[l];
+            double* h = s.wall_hist.data() + slot * stride;
+            h[0] = hist_t.x[l];
+            h[1] = hist_t.y[l];
+            h[2] = hist_t.z[l];
+            h[3] = hist_r.x[l];
+            h[4] = hist_r.y[l];
+            h[5] = hist_r.z[l];
+            const bool touching = out.touching[l] != 0;
+            s.wall_touch[slot] = touching ? 1 : 0;
+            if (!touching) continue;
+            const int i = lane_i[l];
+            s.row_max_overlap[i] = std::max(s.row_max_overlap[i], out.overlap[l] / g.r_i[l]);
+            s.wall_fx[slot] = out.force.x[l];
+            s.wall_fy[slot] = out.force.y[l];
+            s.wall_fz[slot] = out.force.z[l];
+            s.wall_tx[slot] = out.torque_i.x[l];
+            s.wall_ty[slot] = out.torque_i.y[l];
+            s.wall_tz[slot] = out.torque_i.z[l];
+        }
+    };
+
+    for (int i = begin; i < end; ++i) {
+        const Vec3 x{s.x[i], s.y[i], s.z[i]};
+        const double ri = s.radius[i];
+        for (int w = 0; w < nw; ++w) {
+            const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
+            Vec3 n, v_wall;
+            double overlap = 0.0;
+            if (!wall_reach(m, m.walls[w], x, ri, n, overlap, v_wall)) {
+                double* hist = s.wall_hist.data() + slot * stride;
+                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
+                s.wall_touch[slot] = 0;
+                continue;
+            }
+            lane_slot[queued] = slot;
+            lane_i[queued] = i;
+            lane_w[queued] = w;
+            lane_n[queued] = n;
+            lane_v_wall[queued] = v_wall;
+            lane_overlap[queued] = overlap;
+            if (++queued == kLanes) {
+                evaluate_queued(kLanes);
+                queued = 0;
+            }
+        }
+    }
+    if (queued > 0) evaluate_queued(queued);
+}
+
+// The AVX2 entry points: the four-lane batches compiled for AVX2, chosen at run time.
 template <class Law>
 __attribute__((target("avx2"))) void pair_batch_avx2(const Model& m, State& s, int begin, int end) {
     pair_batch_x4<Law>(m, s, begin, end);
 }
 
+template <class Law>
+__attribute__((target("avx2"))) void wall_batch_avx2(const Model& m, State& s, int begin, int end) {
+    wall_batch_x4<Law>(m, s, begin, end);
+}
+
 bool cpu_has_avx2() {
     static const bool has = __builtin_cpu_supports("avx2");
     return has;
-}
-
-// Analytic walls for particles [begin, end).
-template <class Law>
-void wall_batch(const Model& m, State& s, int begin, int end) {
-    const int stride = Law::kHistorySlots;
-    const int nw = s.n_walls;
-    const double dt = m.dt;
-    for (int i = begin; i < end; ++i) {
-        const Vec3 x{s.x[i], s.y[i], s.z[i]};
-        const double ri = s.radius[i];
-        double worst = s.row_max_overlap[i];
-        for (int w = 0; w < nw; ++w) {
-            const Wall& wall = m.walls[w];
-            const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
-            double* hist = s.wall_hist.data() + slot * stride;
-            ContactGeometry g;
-            Vec3 v_wall;
-            bool candidate = false;
-            if (wall.kind == WallKind::plane) {
-                const double d = dot(x - wall.point, wall.normal);
-                g.n = wall.normal;
-                g.overlap = ri - d;
-                v_wall = wall.velocity;
-                candidate = g.overlap > -m.interaction_range;
-            } else if (x.z >= wall.z_min && x.z <= wall.z_max) {
-                const double ex = x.x - wall.center_x, ey = x.y - wall.center_y;
-                const double rho = std::sqrt(ex * ex + ey * ey);
-                if (rho > 0.0) {
-                    g.overlap = ri + rho - wall.radius;
-                    candidate = g.overlap > -m.interaction_range;
-                    if (candidate) g.n = Vec3{-ex / rho, -ey / rho, 0.0};  // towards the axis
-                }
-            }
-            if (!candidate) {  // the common case: out of reach; results are not read (gather)
-                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-                s.wall_touch[slot] = 0;
-                continue;
-            }
-            ContactResult res;
-            bool touching = false;
-            {
-                g.r_i = ri;
-                g.r_j = 0.0;
-                g.r_eff = ri;
-                g.m_i = s.mass[i];
-                g.m_j = 0.0;
-                g.m_eff = g.m_i;
-                g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - v_wall;
-                g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
-                g.w_j = {};
-                g.wall = true;
-                touching = Law::evaluate(m.pair(s.material[i], wall.material), g, dt, hist, res);
-                if (g.overlap > 0.0) worst = std::max(worst, g.overlap / ri);
-            }
-            s.wall_touch[slot] = touching ? 1 : 0;
-            if (!touching) continue;
-            s.wall_fx[slot] = res.force.x;
-            s.wall_fy[slot] = res.force.y;
-            s.wall_fz[slot] = res.force.z;
-            s.wall_tx[slot] = res.torque_i.x;
-            s.wall_ty[slot] = res.torque_i.y;
-            s.wall_tz[slot] = res.torque_i.z;
-        }
-        s.row_max_overlap[i] = worst;
-    }
 }
 
 using RowFn = void (*)(const Model&, State&, int, int);
@@ -282,10 +412,13 @@ KernelPair select(const Model& m) {
     dispatch_law(m.models, [&](auto tag) {
         using Law = typename decltype(tag)::type;
         k.pair = &pair_batch<Law>;
-        if constexpr (PairLawX4<Law>::kAvailable) {
-            if (m.simd && cpu_has_avx2()) k.pair = &pair_batch_avx2<Law>;
-        }
         k.wall = &wall_batch<Law>;
+        if constexpr (PairLawX4<Law>::kAvailable) {
+            if (m.simd && cpu_has_avx2()) {
+                k.pair = &pair_batch_avx2<Law>;
+                k.wall = &wall_batch_avx2<Law>;
+            }
+        }
     });
     return k;
 }
