@@ -3,7 +3,8 @@
 // case and every design point through the case reader; nothing runs), so the paper's study
 // files cannot rot; the paper's figure studies (examples/paper/*.toml) have >= 3 replicates
 // (issue 10), and every base case is checked by `rheodem validate`; and the direction check of
-// `make validate-quick` (scripts/check_validate_quick.py) passes and fails as it should.
+// `make validate-quick` (scripts/check_validate_quick.py) passes and fails as it should; and
+// `scripts/report.py --kind combine` draws one figure from several archived studies.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -98,4 +99,29 @@ TEST(PaperStudies, ValidateQuickCheckPassesAndFails) {
     EXPECT_EQ(check_quick("failed", quick_results(3.0, 0.5, true), &log), 1) << log;
     EXPECT_NE(log.find("status failed"), std::string::npos) << log;
     EXPECT_EQ(check_quick("bad", "not json", &log), 2) << log;
+}
+
+// `scripts/report.py --kind combine` (the Figure 2 figure of docs/validation.md) draws one
+// paper-style figure from design points of several archived studies, and exits 2 when the
+// selection holds no complete case.
+TEST(PaperStudies, CombinedFigureFromArchivedStudies) {
+    if (sh("/usr/bin/python3 -c 'import matplotlib, numpy'", nullptr) != 0) GTEST_SKIP() << "no matplotlib";
+    const fs::path script = kPaper.parent_path().parent_path() / "scripts" / "report.py";
+    const fs::path results = kPaper / "results";
+    const fs::path out = rheo::test::temp_dir("paper_combine");
+    std::string log;
+    ASSERT_EQ(sh("/usr/bin/python3 " + script.string() + " --kind combine -o " + out.string() +
+                     " --title t " + (results / "fig2-low-friction").string() + " '" +
+                     (results / "fig1").string() + ":0@k=1e5'",
+                 &log),
+              0)
+        << log;
+    ASSERT_TRUE(fs::exists(out / "paper_figure.png")) << log;
+    EXPECT_GT(fs::file_size(out / "paper_figure.png"), 10000u);
+    EXPECT_NE(sh("/usr/bin/python3 " + script.string() + " --kind combine -o " + out.string() +
+                     " '" + (results / "fig1").string() + ":99'",
+                 &log),
+              0)
+        << log;
+    EXPECT_NE(log.find("no complete case"), std::string::npos) << log;
 }
