@@ -13,6 +13,7 @@
 #include "run/simulation.h"
 #include "state/state_fields.h"
 #include "support/files.h"
+#include "support/state_bytes.h"
 
 using namespace rheo;
 
@@ -64,13 +65,7 @@ duration = 0.03
 
 // Every field of the state as bytes, for bit-for-bit comparison (stage timings left out: they
 // are wall-clock measurements).
-std::string bytes_of(const State& s) {
-    State t = s;
-    t.profile = Profile{};
-    ByteWriter w;
-    for_each_field(t, w);
-    return w.bytes();
-}
+std::string bytes_of(const State& s) { return rheo::test::state_bytes(s); }
 
 Simulation make() { return make_simulation_from_toml(case_text()); }
 

@@ -17,9 +17,10 @@
 #include "core/quat.h"
 #include "io/checkpoint.h"
 #include "measure/probes.h"
-#include "support/scenarios.h"
 #include "state/particle_arrays.h"
 #include "state/state_fields.h"
+#include "support/scenarios.h"
+#include "support/state_bytes.h"
 
 namespace rheo {
 namespace {
@@ -309,15 +310,8 @@ TEST(SpatialSort, ResumedSortedRunIsBitIdentical) {
     c.state = restore_state(c.model(), decode_checkpoint(file, "mem").state, "mem");
     ASSERT_TRUE(c.advance(500));
     EXPECT_EQ(c.state.sort.sorts, 2) << "steps 600 and 800";
-    auto bytes_of = [](const State& s) {
-        State t = s;
-        t.profile = Profile{};
-        ByteWriter w;
-        for_each_field(t, w);
-        return w.bytes();
-    };
     EXPECT_EQ(c.state.step, a.state.step);
-    EXPECT_TRUE(bytes_of(c.state) == bytes_of(a.state));
+    EXPECT_TRUE(rheo::test::state_bytes(c.state) == rheo::test::state_bytes(a.state));
 }
 
 // 24 cube clumps (Table 2: 64 member spheres each, 1536 members) falling onto the FT4 vessel
