@@ -134,29 +134,17 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
         V4 ht, hr;
         for (int l = 0; l < kLanes; ++l) {
             const Lane& a = lanes[l];
-            in.d.x[l] = a.d.x;
-            in.d.y[l] = a.d.y;
-            in.d.z[l] = a.d.z;
+            set_lane(in.d, l, a.d.x, a.d.y, a.d.z);
             in.r2[l] = a.d.x * a.d.x + a.d.y * a.d.y + a.d.z * a.d.z;
             in.r_i[l] = a.r_i;
             in.r_j[l] = a.r_j;
             in.m_i[l] = a.m_i;
             in.m_j[l] = a.m_j;
-            in.v_rel.x[l] = a.v_rel.x;
-            in.v_rel.y[l] = a.v_rel.y;
-            in.v_rel.z[l] = a.v_rel.z;
-            in.w_i.x[l] = a.w_i.x;
-            in.w_i.y[l] = a.w_i.y;
-            in.w_i.z[l] = a.w_i.z;
-            in.w_j.x[l] = a.w_j.x;
-            in.w_j.y[l] = a.w_j.y;
-            in.w_j.z[l] = a.w_j.z;
-            ht.x[l] = a.hist[0];
-            ht.y[l] = a.hist[1];
-            ht.z[l] = a.hist[2];
-            hr.x[l] = a.hist[3];
-            hr.y[l] = a.hist[4];
-            hr.z[l] = a.hist[5];
+            set_lane(in.v_rel, l, a.v_rel.x, a.v_rel.y, a.v_rel.z);
+            set_lane(in.w_i, l, a.w_i.x, a.w_i.y, a.w_i.z);
+            set_lane(in.w_j, l, a.w_j.x, a.w_j.y, a.w_j.z);
+            set_lane(ht, l, a.hist[0], a.hist[1], a.hist[2]);
+            set_lane(hr, l, a.hist[3], a.hist[4], a.hist[5]);
         }
         PairOutputX4 out;
         X4::evaluate(PairParamsX4::from(pp), in, dt, ht, hr, out);
@@ -166,7 +154,9 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
             ContactResult res;
             const bool t = scalar(lanes[l], dt, hist, res);
             ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
-            const double got_hist[6] = {ht.x[l], ht.y[l], ht.z[l], hr.x[l], hr.y[l], hr.z[l]};
+            double got_hist[6];
+            get_lane(ht, l, got_hist);
+            get_lane(hr, l, got_hist + 3);
             for (int k = 0; k < 6; ++k)
                 ASSERT_TRUE(same_bits(got_hist[k], hist[k]))
                     << "trial " << trial << " lane " << l << " history " << k << ": " << got_hist[k]
@@ -226,27 +216,17 @@ TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
             c.v_rel = a.v_rel;
             c.w_i = a.w_i;
             c.wall = true;
-            g.n.x[l] = c.n.x;
-            g.n.y[l] = c.n.y;
-            g.n.z[l] = c.n.z;
+            set_lane(g.n, l, c.n.x, c.n.y, c.n.z);
             g.overlap[l] = c.overlap;
             g.r_i[l] = c.r_i;
             g.r_j[l] = 0.0;
             g.r_eff[l] = c.r_eff;
             g.m_eff[l] = c.m_eff;
-            g.v_rel.x[l] = c.v_rel.x;
-            g.v_rel.y[l] = c.v_rel.y;
-            g.v_rel.z[l] = c.v_rel.z;
-            g.w_i.x[l] = c.w_i.x;
-            g.w_i.y[l] = c.w_i.y;
-            g.w_i.z[l] = c.w_i.z;
-            g.w_j.x[l] = g.w_j.y[l] = g.w_j.z[l] = 0.0;
-            ht.x[l] = a.hist[0];
-            ht.y[l] = a.hist[1];
-            ht.z[l] = a.hist[2];
-            hr.x[l] = a.hist[3];
-            hr.y[l] = a.hist[4];
-            hr.z[l] = a.hist[5];
+            set_lane(g.v_rel, l, c.v_rel.x, c.v_rel.y, c.v_rel.z);
+            set_lane(g.w_i, l, c.w_i.x, c.w_i.y, c.w_i.z);
+            set_lane(g.w_j, l, 0.0, 0.0, 0.0);
+            set_lane(ht, l, a.hist[0], a.hist[1], a.hist[2]);
+            set_lane(hr, l, a.hist[3], a.hist[4], a.hist[5]);
         }
         PairOutputX4 out;
         X4::evaluate_wall(PairParamsX4::from(pp), g, dt, ht, hr, out);
@@ -256,7 +236,9 @@ TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
             ContactResult res;
             const bool t = Law::evaluate(lanes[l].p, geo[l], dt, hist, res);
             ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
-            const double got_hist[6] = {ht.x[l], ht.y[l], ht.z[l], hr.x[l], hr.y[l], hr.z[l]};
+            double got_hist[6];
+            get_lane(ht, l, got_hist);
+            get_lane(hr, l, got_hist + 3);
             for (int k = 0; k < 6; ++k)
                 ASSERT_TRUE(same_bits(got_hist[k], hist[k])) << "trial " << trial << " lane " << l;
             if (!t) {

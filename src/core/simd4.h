@@ -70,6 +70,17 @@ RHEO_SIMD_INLINE V4 cross(const V4& a, const V4& b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 RHEO_SIMD_INLINE V4 reject(const V4& a, const V4& n) noexcept { return a - dot(a, n) * n; }
+// Lane l of v set to (x, y, z), and read back.
+RHEO_SIMD_INLINE void set_lane(V4& v, int l, double x, double y, double z) noexcept {
+    v.x[l] = x;
+    v.y[l] = y;
+    v.z[l] = z;
+}
+RHEO_SIMD_INLINE void get_lane(const V4& v, int l, double* xyz) noexcept {
+    xyz[0] = v.x[l];
+    xyz[1] = v.y[l];
+    xyz[2] = v.z[l];
+}
 RHEO_SIMD_INLINE V4 select(M4 m, const V4& a, const V4& b) noexcept {
     return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }

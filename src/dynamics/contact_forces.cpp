@@ -196,30 +196,18 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
         for (int l = 0; l < kLanes; ++l) {
             const int q = l < count ? l : 0;
             const int i = lane_i[q], j = lane_j[q];
-            in.d.x[l] = lane_dx[q];
-            in.d.y[l] = lane_dy[q];
-            in.d.z[l] = lane_dz[q];
+            set_lane(in.d, l, lane_dx[q], lane_dy[q], lane_dz[q]);
             in.r2[l] = lane_r2[q];
             in.r_i[l] = s.radius[i];
             in.r_j[l] = s.radius[j];
             in.m_i[l] = s.mass[i];
             in.m_j[l] = s.mass[j];
-            in.v_rel.x[l] = s.vx[i] - s.vx[j];
-            in.v_rel.y[l] = s.vy[i] - s.vy[j];
-            in.v_rel.z[l] = s.vz[i] - s.vz[j];
-            in.w_i.x[l] = s.wx[i];
-            in.w_i.y[l] = s.wy[i];
-            in.w_i.z[l] = s.wz[i];
-            in.w_j.x[l] = s.wx[j];
-            in.w_j.y[l] = s.wy[j];
-            in.w_j.z[l] = s.wz[j];
+            set_lane(in.v_rel, l, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]);
+            set_lane(in.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
+            set_lane(in.w_j, l, s.wx[j], s.wy[j], s.wz[j]);
             const double* h = nl.hist.data() + lane_k[q] * stride;
-            hist_t.x[l] = h[0];
-            hist_t.y[l] = h[1];
-            hist_t.z[l] = h[2];
-            hist_r.x[l] = h[3];
-            hist_r.y[l] = h[4];
-            hist_r.z[l] = h[5];
+            set_lane(hist_t, l, h[0], h[1], h[2]);
+            set_lane(hist_r, l, h[3], h[4], h[5]);
             pp[l] = &m.pair(s.material[i], s.material[j]);
         }
         PairOutputX4 out;
@@ -227,12 +215,8 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
         for (int l = 0; l < count; ++l) {
             const std::int64_t k = lane_k[l];
             double* h = nl.hist.data() + k * stride;
-            h[0] = hist_t.x[l];
-            h[1] = hist_t.y[l];
-            h[2] = hist_t.z[l];
-            h[3] = hist_r.x[l];
-            h[4] = hist_r.y[l];
-            h[5] = hist_r.z[l];
+            get_lane(hist_t, l, h);
+            get_lane(hist_r, l, h + 3);
             const bool touching = out.touching[l] != 0;
             nl.touching[k] = touching ? 1 : 0;
             if (!touching) continue;
@@ -305,30 +289,19 @@ RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end
         for (int l = 0; l < kLanes; ++l) {
             const int q = l < count ? l : 0;  // idle lanes repeat lane 0 and are not stored
             const int i = lane_i[q];
-            g.n.x[l] = lane_n[q].x;
-            g.n.y[l] = lane_n[q].y;
-            g.n.z[l] = lane_n[q].z;
+            set_lane(g.n, l, lane_n[q].x, lane_n[q].y, lane_n[q].z);
             g.overlap[l] = lane_overlap[q];
             g.r_i[l] = s.radius[i];
             g.r_j[l] = 0.0;
             g.r_eff[l] = s.radius[i];
             g.m_eff[l] = s.mass[i];
-            g.v_rel.x[l] = s.vx[i] - lane_v_wall[q].x;
-            g.v_rel.y[l] = s.vy[i] - lane_v_wall[q].y;
-            g.v_rel.z[l] = s.vz[i] - lane_v_wall[q].z;
-            g.w_i.x[l] = s.wx[i];
-            g.w_i.y[l] = s.wy[i];
-            g.w_i.z[l] = s.wz[i];
-            g.w_j.x[l] = 0.0;
-            g.w_j.y[l] = 0.0;
-            g.w_j.z[l] = 0.0;
+            const Vec3& vw = lane_v_wall[q];
+            set_lane(g.v_rel, l, s.vx[i] - vw.x, s.vy[i] - vw.y, s.vz[i] - vw.z);
+            set_lane(g.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
+            set_lane(g.w_j, l, 0.0, 0.0, 0.0);
             const double* h = s.wall_hist.data() + lane_slot[q] * stride;
-            hist_t.x[l] = h[0];
-            hist_t.y[l] = h[1];
-            hist_t.z[l] = h[2];
-            hist_r.x[l] = h[3];
-            hist_r.y[l] = h[4];
-            hist_r.z[l] = h[5];
+            set_lane(hist_t, l, h[0], h[1], h[2]);
+            set_lane(hist_r, l, h[3], h[4], h[5]);
             pp[l] = &m.pair(s.material[i], m.walls[lane_w[q]].material);
         }
         PairOutputX4 out;
@@ -336,12 +309,8 @@ RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end
         for (int l = 0; l < count; ++l) {
             const std::int64_t slot = lane_slot[l];
             double* h = s.wall_hist.data() + slot * stride;
-            h[0] = hist_t.x[l];
-            h[1] = hist_t.y[l];
-            h[2] = hist_t.z[l];
-            h[3] = hist_r.x[l];
-            h[4] = hist_r.y[l];
-            h[5] = hist_r.z[l];
+            get_lane(hist_t, l, h);
+            get_lane(hist_r, l, h + 3);
             const bool touching = out.touching[l] != 0;
             s.wall_touch[slot] = touching ? 1 : 0;
             if (!touching) continue;
