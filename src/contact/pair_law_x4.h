@@ -56,7 +56,7 @@ struct PairInputX4 {
 // the rolling torque, read on entry and written on return (zero where not touching).
 struct PairOutputX4 {
     M4 touching;
-    D4 overlap, r_eff;
+    D4 overlap;
     V4 force, torque_i, torque_j;
 };
 
@@ -112,7 +112,6 @@ struct PairLawX4<ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>> {
         const D4 overlap = g.overlap;
         const D4 r_eff = g.r_eff;
         out.overlap = overlap;
-        out.r_eff = r_eff;
         const M4 touching = overlap > zero;  // CohesionByArea::in_contact
         out.touching = touching;
 
