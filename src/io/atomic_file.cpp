@@ -1,8 +1,11 @@
 // atomic_file.cpp: see atomic_file.h.
 #include "io/atomic_file.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -11,10 +14,26 @@
 
 namespace rheo {
 
+// The temporary name carries the process id: several processes may write the same whole file
+// at once (the shards of a study all write its study.json, with the same content), and each
+// must rename its own complete copy; the last rename wins. (AtomicOutput keeps "<path>.tmp":
+// its streams are resumed from that name and have one writer.)
 void write_file_atomic(const std::string& path, const std::string& content) {
-    AtomicOutput out(path);
-    out.stream() << content;
-    out.commit();
+    const std::string tmp = fmt::format("{}.tmp.{}", path, static_cast<long>(::getpid()));
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error("cannot write " + tmp);
+        out << content;
+        out.flush();
+        if (!out) {
+            std::remove(tmp.c_str());
+            throw std::runtime_error("write failed: " + tmp);
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        throw std::runtime_error("cannot rename " + tmp + " to " + path);
+    }
 }
 
 AtomicOutput::AtomicOutput(std::string path, long long resume_offset)

@@ -1,5 +1,6 @@
-// atomic_file.h: files that exist only when complete. Every output is written to
-// "<name>.tmp" and renamed into place, so a reader (or a resumed study) never sees half a file.
+// atomic_file.h: files that exist only when complete. Every output is written to a temporary
+// ("<name>.tmp", or "<name>.tmp.<pid>" for write_file_atomic) and renamed into place, so a
+// reader (or a resumed study) never sees half a file.
 #pragma once
 
 #include <fstream>
@@ -7,7 +8,8 @@
 
 namespace rheo {
 
-// Writes `content` to `path` atomically. Throws std::runtime_error on an I/O failure.
+// Writes `content` to `path` atomically (via "<path>.tmp.<pid>", so concurrent writers of the
+// same file do not collide). Throws std::runtime_error on an I/O failure.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 // A stream into "<path>.tmp" that commit() renames to `path`. Without commit() (an exception,
