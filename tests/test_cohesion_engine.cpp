@@ -242,7 +242,7 @@ TEST(CohesionEngine, SjkrPairQuasiStaticPullOff) {
         delta = 2.0 * kRadius - (s.x[1] - s.x[0]);
         const std::int64_t k = pair_entry(s, 0, 1);
         ASSERT_GE(k, 0) << "the pair left the neighbour list";
-        const double f_n = s.nbr.touching[k] ? -s.nbr.fx[k] : 0.0;  // F.n on 0, n = -x; < 0 attracts
+        const double f_n = s.nbr.touching[k] ? -s.nbr.result_of(k)[0] : 0.0;  // F.n on 0, n = -x; < 0 attracts
         if (delta > 0.0) {
             if (-f_n > f_max) {
                 f_max = -f_n;
@@ -383,7 +383,7 @@ TEST(CohesionEngine, JkrPullOffAndBreakAtCriticalSeparation) {
             ASSERT_GE(k, 0) << "the pair left the list at delta = " << delta;
         }
         const bool touching = k >= 0 && s.nbr.touching[k] != 0;
-        const double f_n = touching ? -s.nbr.fx[k] : 0.0;  // F.n on 0 (n = -x), < 0 attracts
+        const double f_n = touching ? -s.nbr.result_of(k)[0] : 0.0;  // F.n on 0 (n = -x), < 0 attracts
         EXPECT_EQ(f_n, -s.fx[0]) << "the pair is the only contact";
         if (delta <= 0.0 && delta_prev > 0.0) {  // F(delta = 0), interpolated
             f_at_zero = f_prev + (f_n - f_prev) * delta_prev / (delta_prev - delta);

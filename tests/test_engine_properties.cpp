@@ -383,9 +383,8 @@ Snapshot snapshot(const State& s) {
     const auto used = static_cast<std::size_t>(s.nbr.start[s.n]);
     const auto stride = s.nbr.hist.size() / static_cast<std::size_t>(s.nbr.capacity);
     out.d.emplace_back(s.nbr.hist.begin(), s.nbr.hist.begin() + used * stride);
-    for (const auto* v : {&s.nbr.fx, &s.nbr.fy, &s.nbr.fz, &s.nbr.ti_x, &s.nbr.ti_y, &s.nbr.ti_z,
-                          &s.nbr.tj_x, &s.nbr.tj_y, &s.nbr.tj_z})
-        out.d.emplace_back(v->begin(), v->begin() + used);
+    out.d.emplace_back(s.nbr.result.begin(),
+                       s.nbr.result.begin() + static_cast<std::ptrdiff_t>(used * NeighborList::kResultSize));
     out.c = {s.wall_touch, std::vector<char>(s.nbr.touching.begin(), s.nbr.touching.begin() + used)};
     out.start = s.nbr.start;
     out.j.assign(s.nbr.j.begin(), s.nbr.j.begin() + used);

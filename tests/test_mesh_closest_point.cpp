@@ -5,6 +5,7 @@
 // that the reported feature is consistent with the point.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -132,6 +133,49 @@ TEST(MeshClosestPoint, RandomAgainstBruteForce) {
             EXPECT_GE(r.min_bary(), 0.0);
         }
     }
+}
+
+// The bounding-ball cull never rules out a triangle that is within r of the point (random
+// triangles of size ~0.2 mm around spheres of 1 mm, as on the blade; the distance from the closest
+// point, exact), and it does rule out most triangles whose plane is in reach but whose area is
+// not (what it is for). Also at the edge of the contact disc: a triangle 1e-7 r inside the
+// disc's rim is kept, one 1e-3 r outside its bounding ball's reach is dropped.
+TEST(MeshClosestPoint, BallCullIsConservative) {
+    std::mt19937_64 rng(77);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double r = 1e-3;
+    int plane_in_reach = 0, culled = 0;
+    for (int iter = 0; iter < 200000; ++iter) {
+        const Vec3 g0{1.2e-3 * u(rng), 1.2e-3 * u(rng), 1.2e-3 * u(rng)};
+        const Vec3 v[3] = {g0 + 2e-4 * Vec3{u(rng), u(rng), u(rng)},
+                           g0 + 2e-4 * Vec3{u(rng), u(rng), u(rng)},
+                           g0 + 2e-4 * Vec3{u(rng), u(rng), u(rng)}};
+        const Vec3 p{0, 0, 0};
+        const Vec3 nn = cross(v[1] - v[0], v[2] - v[0]);
+        if (!(norm(nn) > 0.0)) continue;
+        const Vec3 n = nn / norm(nn);
+        const double d = dot(p - v[0], n);
+        if (!(std::fabs(d) < r)) continue;
+        ++plane_in_reach;
+        const Vec3 g = (v[0] + v[1] + v[2]) / 3.0;
+        const double rho = std::sqrt(std::max({norm2(v[0] - g), norm2(v[1] - g), norm2(v[2] - g)}));
+        const double dist = norm(p - closest_point_on_triangle(p, v[0], v[1], v[2]).point);
+        if (ball_clear_of_sphere(p, r, d, g, rho)) {
+            ++culled;
+            ASSERT_GE(dist, r) << "iteration " << iter;
+        }
+    }
+    EXPECT_GT(culled, plane_in_reach / 4) << culled << " of " << plane_in_reach;
+
+    // In the plane z = 0, the point at height d: the disc radius a = sqrt(r^2 - d^2).
+    const double d = 0.6e-3, a = std::sqrt(r * r - d * d), rho = 1e-4;
+    const Vec3 above{0, 0, d};
+    const auto at = [&](double l) { return Vec3{l, 0, 0}; };  // a ball centre at distance l
+    EXPECT_FALSE(ball_clear_of_sphere(above, r, d, at(a + rho - 1e-7 * r), rho));
+    EXPECT_TRUE(ball_clear_of_sphere(above, r, d, at(a + rho + 1e-3 * r), rho));
+    EXPECT_FALSE(ball_clear_of_sphere(above, r, r, at(rho), rho));   // touching at one point
+    EXPECT_FALSE(ball_clear_of_sphere(Vec3{0, 0, 0}, r, 0.0, at(r + rho - 1e-7 * r), rho));
+    EXPECT_TRUE(ball_clear_of_sphere(Vec3{0, 0, 0}, r, 0.0, at(r + rho + 1e-3 * r), rho));
 }
 
 }  // namespace

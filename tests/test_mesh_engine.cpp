@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/files.h"
+#include "support/state_bytes.h"
 
 #include "mesh/stl.h"
 #include "run/simulation.h"
@@ -331,6 +332,52 @@ preset = "ft4-23.5mm"
     ss << log.rdbuf();
     EXPECT_NE(ss.str().find("bad.stl"), std::string::npos) << ss.str();
     EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+// The per-particle cache of mesh candidate triangles (mesh_forces.cpp, candidates_near) is a
+// cache: a bed falling onto the turning 23.5 mm blade gives the same bits with it as with every
+// query made directly (cache_slots = 0 makes every list overflow), contacts on the blade included.
+TEST(MeshEngine, CandidateCacheGivesTheBitsOfDirectQueries) {
+    // No gravity: the blade screws down into a loose cloud of spheres (solid fraction 0.24) and
+    // sweeps it, touching spheres in most steps.
+    const std::string text = R"(
+[run]
+dt = 1e-5
+steps = 1
+gravity = [0, 0, 0]
+[vessel]
+preset = "ft4-25mm"
+[[meshes]]
+name = "blade"
+preset = "ft4-23.5mm"
+position = [0, 0, 0.031]
+[[meshes.motion]]
+kind = "move"
+velocity = [0, 0, -0.25]
+angular_velocity = 8.5
+duration = 1.0
+[particles.random]
+region = "cylinder"
+radius_region = 0.0115
+z_min = 0.001
+z_max = 0.030
+count = 700
+diameter = 0.002
+)";
+    Simulation cached = make_simulation_from_toml(text);
+    Simulation direct = make_simulation_from_toml(text);
+    direct.state.mesh.cache_slots = 0;
+    int contact_steps = 0, max_contacts = 0;
+    for (int k = 0; k < 4000; ++k) {  // the blade's lowest point from 31 to 21 mm
+        step(cached.model(), cached.state);
+        step(direct.model(), direct.state);
+        contact_steps += cached.state.bodies[0].contacts > 0;
+        max_contacts = std::max(max_contacts, cached.state.bodies[0].contacts);
+    }
+    EXPECT_GT(contact_steps, 1000);  // 1751 of 4000 when written
+    EXPECT_GE(max_contacts, 3);       // 4: the blade throws the spheres clear
+    ASSERT_FALSE(cached.state.diag.failed) << cached.state.diag.failure;
+    EXPECT_EQ(rheo::test::state_bytes(cached.state), rheo::test::state_bytes(direct.state));
 }
 
 // The FT4 vessel as a mesh ([vessel] mesh = true): a settled bed rests on the mesh floor with its

@@ -633,9 +633,10 @@ void expect_torque_pair_balances(const std::string& model) {
         const Vec3 n = d / r;
         const double delta = 2.0 * kRadius - r;
         const double c = kRadius - 0.5 * delta;
-        const Vec3 f{s.nbr.fx[k], s.nbr.fy[k], s.nbr.fz[k]};
-        const Vec3 t0{s.nbr.ti_x[k], s.nbr.ti_y[k], s.nbr.ti_z[k]};
-        const Vec3 t1{s.nbr.tj_x[k], s.nbr.tj_y[k], s.nbr.tj_z[k]};
+        const double* rec = s.nbr.result_of(k);
+        const Vec3 f{rec[0], rec[1], rec[2]};
+        const Vec3 t0{rec[3], rec[4], rec[5]};
+        const Vec3 t1{rec[6], rec[7], rec[8]};
         const double scale = norm(t0) + norm(t1);
         worst_balance = std::max(worst_balance, norm(t0 + t1 + cross(d, f)) / scale);
         const Vec3 roll0 = t0 + c * cross(n, f);  // -M_r

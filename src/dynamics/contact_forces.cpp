@@ -57,15 +57,16 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
             }
             nl.touching[k] = touching ? 1 : 0;
             if (!touching) continue;
-            nl.fx[k] = res.force.x;
-            nl.fy[k] = res.force.y;
-            nl.fz[k] = res.force.z;
-            nl.ti_x[k] = res.torque_i.x;
-            nl.ti_y[k] = res.torque_i.y;
-            nl.ti_z[k] = res.torque_i.z;
-            nl.tj_x[k] = res.torque_j.x;
-            nl.tj_y[k] = res.torque_j.y;
-            nl.tj_z[k] = res.torque_j.z;
+            double* rec = nl.result_of(k);
+            rec[0] = res.force.x;
+            rec[1] = res.force.y;
+            rec[2] = res.force.z;
+            rec[3] = res.torque_i.x;
+            rec[4] = res.torque_i.y;
+            rec[5] = res.torque_i.z;
+            rec[6] = res.torque_j.x;
+            rec[7] = res.torque_j.y;
+            rec[8] = res.torque_j.z;
         }
         s.row_max_overlap[i] = worst;
     }
@@ -223,15 +224,16 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
             const int i = lane_i[l];
             const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
             s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
-            nl.fx[k] = out.force.x[l];
-            nl.fy[k] = out.force.y[l];
-            nl.fz[k] = out.force.z[l];
-            nl.ti_x[k] = out.torque_i.x[l];
-            nl.ti_y[k] = out.torque_i.y[l];
-            nl.ti_z[k] = out.torque_i.z[l];
-            nl.tj_x[k] = out.torque_j.x[l];
-            nl.tj_y[k] = out.torque_j.y[l];
-            nl.tj_z[k] = out.torque_j.z[l];
+            double* rec = nl.result_of(k);
+            rec[0] = out.force.x[l];
+            rec[1] = out.force.y[l];
+            rec[2] = out.force.z[l];
+            rec[3] = out.torque_i.x[l];
+            rec[4] = out.torque_i.y[l];
+            rec[5] = out.torque_i.z[l];
+            rec[6] = out.torque_j.x[l];
+            rec[7] = out.torque_j.y[l];
+            rec[8] = out.torque_j.z[l];
         }
     };
 
@@ -437,22 +439,24 @@ void gather_forces(const Model& m, State& s) {
         // every sum as it would be with their zeros added.
         for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
             if (!nl.touching[k]) continue;
-            fx += nl.fx[k];
-            fy += nl.fy[k];
-            fz += nl.fz[k];
-            tx += nl.ti_x[k];
-            ty += nl.ti_y[k];
-            tz += nl.ti_z[k];
+            const double* rec = nl.result_of(k);
+            fx += rec[0];
+            fy += rec[1];
+            fz += rec[2];
+            tx += rec[3];
+            ty += rec[4];
+            tz += rec[5];
         }
         for (std::int64_t r = nl.rev_start[i]; r < nl.rev_start[i + 1]; ++r) {
             const std::int64_t k = nl.rev_entry[r];
             if (!nl.touching[k]) continue;
-            fx -= nl.fx[k];
-            fy -= nl.fy[k];
-            fz -= nl.fz[k];
-            tx += nl.tj_x[k];
-            ty += nl.tj_y[k];
-            tz += nl.tj_z[k];
+            const double* rec = nl.result_of(k);
+            fx -= rec[0];
+            fy -= rec[1];
+            fz -= rec[2];
+            tx += rec[6];
+            ty += rec[7];
+            tz += rec[8];
         }
         const MeshContacts& mc = s.mesh;
         for (int c = 0; c < mc.count[i]; ++c) {

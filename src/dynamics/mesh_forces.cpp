@@ -57,19 +57,27 @@ void keep_boxes_within(const MeshGrid& grid, const Vec3& c, double r, std::vecto
 }
 
 // The triangles whose box is within r of the body-frame centre p, ascending: from the particle's
-// cached list (list = query at c_ref with reach r + margin, so it holds every triangle whose box
-// meets the cube of half-width r around any p within margin of c_ref per axis), refreshed when p
-// has left that range; a list that would not fit falls back to the direct query. Either way the
-// result is exactly that of query_sphere(p, r) filtered by keep_boxes_within.
+// cached list, refreshed when p has moved more than the margin h from the list's centre c_ref.
+// The list holds the triangles whose box is within r + h of c_ref (the grid query's cube, then
+// the same box-distance filter), so by the triangle inequality every triangle whose box is within
+// r of any p with |p - c_ref| <= h; the reach is scaled by 1 + 1e-9 so rounding in either
+// distance cannot lose one. A ball rather than the query's cube: near the blade's faceted
+// surfaces the cube of half-width r + h held about 88 triangles of which 11 were within r of p,
+// the ball about a quarter as many (docs/performance.md). A list that would not fit falls back
+// to the direct query. Either way the result is exactly that of query_sphere(p, r) filtered by
+// keep_boxes_within.
 void candidates_near(const MeshGrid& grid, const Vec3& p, double r, MeshContacts& mc, std::size_t list,
                      std::vector<int>& cand) {
     int& count = mc.cache_count[list];
     double* ref = mc.cache_ref.data() + 3 * list;
     int* ids = mc.cache_ids.data() + list * static_cast<std::size_t>(mc.cache_slots);
     const double h = mc.cache_margin;
+    const double dx = p.x - ref[0], dy = p.y - ref[1], dz = p.z - ref[2];
     // (written so that a NaN centre counts as having moved: the direct query then returns nothing)
-    if (count < 0 || !(std::fabs(p.x - ref[0]) <= h && std::fabs(p.y - ref[1]) <= h && std::fabs(p.z - ref[2]) <= h)) {
-        grid.query_sphere(p, r + h, cand);
+    if (count < 0 || !(dx * dx + dy * dy + dz * dz <= h * h)) {
+        const double reach = (r + h) * (1.0 + 1e-9);
+        grid.query_sphere(p, reach, cand);
+        keep_boxes_within(grid, p, reach, cand);
         if (cand.size() > static_cast<std::size_t>(mc.cache_slots)) {
             count = -1;
             grid.query_sphere(p, r, cand);

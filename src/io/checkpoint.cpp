@@ -111,8 +111,7 @@ void check_shape(const Model& m, const State& s, const std::string& where) {
     for (const auto* v : {&nl.j, &nl.j_old}) c.size("nbr.j", *v, cap);
     c.size("nbr.rev_entry", nl.rev_entry, cap);
     c.size("nbr.touching", nl.touching, cap);
-    for (const auto* v : {&nl.fx, &nl.fy, &nl.fz, &nl.ti_x, &nl.ti_y, &nl.ti_z, &nl.tj_x, &nl.tj_y, &nl.tj_z})
-        c.size("nbr force", *v, cap);
+    c.size("nbr.result", nl.result, cap * NeighborList::kResultSize);
     c.size("nbr.hist", nl.hist, cap * stride);
     c.size("nbr.hist_old", nl.hist_old, cap * stride);
     const std::size_t used = n ? static_cast<std::size_t>(nl.start[n]) : 0;

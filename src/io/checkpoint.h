@@ -25,7 +25,7 @@
 
 namespace rheo {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+inline constexpr std::uint32_t kCheckpointFormat = 2;  // 2: nbr.result records
 
 struct Checkpoint {
     std::string rheodem_version;

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "core/vec3.h"
@@ -126,6 +127,19 @@ constexpr TriangleClosest closest_point_on_triangle(const Vec3& p, const Vec3& a
         }
     }
     return out;
+}
+
+// True if no point of a triangle lying in a plane at signed distance d from p, inside the ball of
+// centre g (in that plane) and radius rho, is within r of p: the sphere meets the plane in a disc
+// of radius a = sqrt(r^2 - d^2) around p's projection q, which lies L = sqrt(|p - g|^2 - d^2)
+// from g, so the triangle cannot reach the disc when L > rho + a. A cheap cull before the
+// closest point (sphere_mesh_contact.cpp). The slack 1e-9 r, far above the rounding of g, d and
+// the plane (~1e-16 relative), only ever keeps a triangle: false means "maybe within r".
+inline bool ball_clear_of_sphere(const Vec3& p, double r, double d, const Vec3& g,
+                                 double rho) noexcept {
+    const double l2 = norm2(p - g) - d * d;
+    const double lim = rho + std::sqrt(std::max(r * r - d * d, 0.0)) + 1e-9 * r;
+    return l2 > lim * lim;
 }
 
 }  // namespace rheo

@@ -6,6 +6,9 @@
 #include "mesh/mesh_topology.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include <algorithm>
 #include <tuple>
 
 namespace rheo {
@@ -32,8 +35,17 @@ MeshTopology build_mesh_topology(const TriangleMesh& mesh) {
     topo.neighbours.assign(nt, {-1, -1, -1});
     topo.coplanar.assign(nt, {false, false, false});
     topo.edge_ids.assign(nt, {-1, -1, -1});
+    topo.centroids.resize(nt);
+    topo.bound_radii.resize(nt);
     for (std::size_t t = 0; t < nt; ++t) {
         topo.normals[t] = triangle_normal(mesh, static_cast<int>(t));
+        const auto& tri = mesh.triangles[t];
+        const Vec3& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
+        const Vec3& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
+        const Vec3& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+        const Vec3 g = (a + b + c) / 3.0;
+        topo.centroids[t] = g;
+        topo.bound_radii[t] = std::sqrt(std::max({norm2(a - g), norm2(b - g), norm2(c - g)}));
     }
 
     std::vector<EdgeRecord> records;

@@ -31,6 +31,8 @@ inline bool normals_coplanar(const Vec3& n1, const Vec3& n2) noexcept {
 
 struct MeshTopology {
     std::vector<Vec3> normals;                     // unit normal per triangle
+    std::vector<Vec3> centroids;                   // (v0 + v1 + v2) / 3 per triangle
+    std::vector<double> bound_radii;               // largest vertex distance from the centroid
     std::vector<std::array<int, 3>> neighbours;    // triangle across edge k, or -1
     std::vector<std::array<bool, 3>> coplanar;     // edge k shared with a coplanar neighbour
     std::vector<std::array<int, 3>> edge_ids;      // global edge id of edge k

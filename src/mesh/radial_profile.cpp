@@ -21,6 +21,7 @@ RadialProfile::RadialProfile(const TriangleMesh& mesh, const Vec3& axis, double 
     const int n = std::clamp(static_cast<int>(std::ceil((hi - lo) / slab)), 1, 4096);
     h0_ = lo;
     dh_ = std::max((hi - lo) / n, 1e-12);
+    h1_ = hi;
     rmax_.assign(static_cast<std::size_t>(n), -1.0);
     for (const auto& tri : mesh.triangles) {
         double tlo = INFINITY, thi = -INFINITY, tr = 0;
@@ -41,11 +42,15 @@ bool RadialProfile::may_touch(const Vec3& d, double r) const noexcept {
     if (rmax_.empty()) return false;
     const double h = dot(d, axis_);
     const double reach = r + kSlack;
-    const double flo = std::floor((h - reach - h0_) / dh_), fhi = std::floor((h + reach - h0_) / dh_);
-    const double last = static_cast<double>(rmax_.size() - 1);
-    if (std::isnan(flo) || std::isnan(fhi)) return true;  // let the caller's own checks decide
-    if (fhi < 0.0 || flo > last) return false;
-    const int a = static_cast<int>(std::max(flo, 0.0)), b = static_cast<int>(std::min(fhi, last));
+    // Most spheres of a bed are above or below the blade: rule them out before the divisions.
+    if (h + reach < h0_ || h - reach > h1_) return false;
+    const double xlo = (h - reach - h0_) / dh_, xhi = (h + reach - h0_) / dh_;
+    if (std::isnan(xlo) || std::isnan(xhi)) return true;  // let the caller's own checks decide
+    // xhi >= 0 and xlo <= about the slab count here, so truncation is the floor where it matters
+    // (a negative xlo clamps to slab 0 either way).
+    const int last = static_cast<int>(rmax_.size()) - 1;
+    const int a = std::min(static_cast<int>(std::max(xlo, 0.0)), last);
+    const int b = std::min(static_cast<int>(std::min(xhi, static_cast<double>(last))), last);
     double rm = -1.0;
     for (int s = a; s <= b; ++s) rm = std::max(rm, rmax_[static_cast<std::size_t>(s)]);
     if (rm < 0.0) return false;

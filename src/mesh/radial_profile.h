@@ -31,6 +31,7 @@ public:
 private:
     Vec3 axis_{0, 0, 1};
     double h0_ = 0, dh_ = 1;        // [m] first slab start and slab height
+    double h1_ = 0;                 // [m] last slab end (the mesh's largest axial coordinate)
     std::vector<double> rmax_;      // [m] per slab; -1 for an empty slab
 };
 

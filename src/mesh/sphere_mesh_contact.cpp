@@ -39,6 +39,12 @@ public:
         if ((!two_sided_ && d < 0.0) || !(std::abs(d) < r_)) {
             return p;  // behind a one-sided triangle, or the whole plane is out of reach
         }
+        // Near a faceted surface most candidates are coplanar neighbours of the touched facet:
+        // their plane is in reach, their area is not (closest_point.h, ball_clear_of_sphere).
+        if (ball_clear_of_sphere(c_, r_, d, topo_.centroids[static_cast<std::size_t>(t)],
+                                 topo_.bound_radii[static_cast<std::size_t>(t)])) {
+            return p;
+        }
         const TriangleClosest cp = closest_point_on_triangle(c_, a, vertex(tri[1]), vertex(tri[2]),
                                                              kFaceBarycentricTolerance);
         p.feature = cp.feature;

@@ -147,9 +147,7 @@ State make_state(const Model& m, const ParticleSet& ps) {
     nl.hist.assign(cap * stride, 0.0);
     nl.hist_old.assign(cap * stride, 0.0);
     nl.touching.assign(cap, 0);
-    for (auto* v : {&nl.fx, &nl.fy, &nl.fz, &nl.ti_x, &nl.ti_y, &nl.ti_z, &nl.tj_x, &nl.tj_y,
-                    &nl.tj_z})
-        v->assign(cap, 0.0);
+    nl.result.assign(cap * NeighborList::kResultSize, 0.0);
     nl.rev_start.assign(n + 1, 0);
     nl.rev_entry.assign(cap, 0);
     nl.row_count.assign(n, 0);

@@ -22,11 +22,16 @@ struct NeighborList {
     std::vector<int> j;                // (capacity) partner of each entry, j > i
     std::vector<double> hist;          // (capacity x stride) contact history
     std::vector<char> touching;        // (capacity) 1 if the entry interacted this step
-    // Per-entry results of the force pass (force on i; torques on i and j), valid where
-    // touching[k] = 1 (other entries hold stale values):
-    std::vector<double> fx, fy, fz;    // [N]   (capacity)
-    std::vector<double> ti_x, ti_y, ti_z;  // [N m] (capacity)
-    std::vector<double> tj_x, tj_y, tj_z;  // [N m] (capacity)
+    // Per-entry results of the force pass, valid where touching[k] = 1 (other entries hold
+    // stale values): one record of kResultSize doubles per entry, result[kResultSize k + ...]:
+    // force on i [N] at kForce (x, y, z), torque on i [N m] at kTorqueI, torque on j at kTorqueJ.
+    // A record rather than nine arrays: the force gather reads entries through the transposed
+    // index (rev_entry) in no order, and one record is two cache lines where nine arrays were
+    // six (docs/performance.md, "Result records").
+    static constexpr int kResultSize = 9, kForce = 0, kTorqueI = 3, kTorqueJ = 6;
+    std::vector<double> result;        // (capacity x kResultSize)
+    double* result_of(std::int64_t k) noexcept { return result.data() + kResultSize * k; }
+    const double* result_of(std::int64_t k) const noexcept { return result.data() + kResultSize * k; }
     // Transposed index: for particle j, the entries (of rows i < j) whose partner is j.
     std::vector<std::int64_t> rev_start;   // (n+1)
     std::vector<std::int64_t> rev_entry;   // (capacity)

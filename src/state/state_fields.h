@@ -83,15 +83,7 @@ void for_each_field(S& s, F&& f) {
     f("nbr.j", s.nbr.j);
     f("nbr.hist", s.nbr.hist);
     f("nbr.touching", s.nbr.touching);
-    f("nbr.fx", s.nbr.fx);
-    f("nbr.fy", s.nbr.fy);
-    f("nbr.fz", s.nbr.fz);
-    f("nbr.ti_x", s.nbr.ti_x);
-    f("nbr.ti_y", s.nbr.ti_y);
-    f("nbr.ti_z", s.nbr.ti_z);
-    f("nbr.tj_x", s.nbr.tj_x);
-    f("nbr.tj_y", s.nbr.tj_y);
-    f("nbr.tj_z", s.nbr.tj_z);
+    f("nbr.result", s.nbr.result);
     f("nbr.rev_start", s.nbr.rev_start);
     f("nbr.rev_entry", s.nbr.rev_entry);
     f("nbr.start_old", s.nbr.start_old);

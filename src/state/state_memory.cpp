@@ -34,8 +34,7 @@ std::size_t state_bytes(const State& s) {
                c.i1, c.i2, c.i3, c.x, c.y, c.z, c.vx, c.vy, c.vz, c.qw, c.qx, c.qy, c.qz);
     b += bytes(c.lx, c.ly, c.lz, c.wx, c.wy, c.wz, c.fx, c.fy, c.fz, c.tx, c.ty, c.tz);
     b += bytes(s.x, s.y, s.z, s.vx, s.vy, s.vz, s.wx, s.wy, s.wz, s.fx, s.fy, s.fz, s.tx, s.ty, s.tz);
-    b += bytes(nl.start, nl.j, nl.hist, nl.touching, nl.fx, nl.fy, nl.fz, nl.ti_x, nl.ti_y, nl.ti_z,
-               nl.tj_x, nl.tj_y, nl.tj_z, nl.rev_start, nl.rev_entry, nl.start_old, nl.j_old,
+    b += bytes(nl.start, nl.j, nl.hist, nl.touching, nl.result, nl.rev_start, nl.rev_entry, nl.start_old, nl.j_old,
                nl.hist_old, nl.row_count, nl.x0, nl.y0, nl.z0);
     b += bytes(g.cell_start, g.cell_particles, g.particle_cell);
     b += bytes(s.wall_hist, s.wall_touch, s.wall_fx, s.wall_fy, s.wall_fz, s.wall_tx, s.wall_ty,
