@@ -2,6 +2,8 @@
 // a table built from contact/registry.h picks the instantiation for the case's models.
 #include "dynamics/contact_forces.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -400,11 +402,33 @@ constexpr int kChunk = 64;
 
 }  // namespace
 
+namespace {
+
+// First row of thread t's share when nt threads split the half list's entries evenly: the rows
+// stay contiguous per thread, only the split point moves. In a half list the early rows hold
+// more entries than the late ones (a row keeps its partners of higher index), so equal row
+// counts left the first thread about 1.8 times the second's pair work on the FT4 bench
+// (docs/performance.md).
+int first_row_of_share(const NeighborList& nl, int n, int t, int nt) {
+    if (t <= 0) return 0;
+    if (t >= nt) return n;
+    const std::int64_t target = nl.start[static_cast<std::size_t>(n)] * t / nt;
+    const auto first = nl.start.begin();
+    return static_cast<int>(std::lower_bound(first, first + n, target) - first);
+}
+
+}  // namespace
+
 void compute_pair_forces(const Model& m, State& s) {
     const RowFn fn = select(m).pair;
-    const int chunks = (s.n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
-    for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
+    // Each row is evaluated by one thread, whatever the split: the same bits for any thread count.
+#pragma omp parallel if (s.n >= kParallelMinParticles)
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        const int begin = first_row_of_share(s.nbr, s.n, t, nt);
+        const int end = first_row_of_share(s.nbr, s.n, t + 1, nt);
+        for (int c = begin; c < end; c += kChunk) fn(m, s, c, std::min(end, c + kChunk));
+    }
 }
 
 const char* pair_kernel_name(const Model& m) {
