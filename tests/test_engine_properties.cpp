@@ -392,13 +392,13 @@ Snapshot snapshot(const State& s) {
 }
 
 TEST(EngineProperties, BitIdenticalForOneAndTwoThreads) {
-    // A settling bed: 10 x 10 x 6 = 600 spheres (more than the 256-row chunks of the force
-    // passes), 2 % gaps, random velocities 0.1 m/s, gravity, e = 0.5, mu = 0.3, in a box of six
+    // A settling bed: 12 x 12 x 8 = 1152 spheres (more than kParallelMinParticles = 1024, below
+    // which the passes run on one thread, and more than the 64-row chunks), 2 % gaps, random velocities 0.1 m/s, gravity, e = 0.5, mu = 0.3, in a box of six
     // walls, dt = 1e-5 s, 3000 steps. Every state array (positions, velocities, spins, forces,
     // torques, per-entry and wall forces and histories, flags, list layout) must be exactly equal.
     PackingSpec p;
-    p.nx = p.ny = 10;
-    p.nz = 6;
+    p.nx = p.ny = 12;
+    p.nz = 8;
     p.spacing = 2.04e-3;
     p.origin = {1.1e-3, 1.1e-3, 1.1e-3};
     p.r_mean = 1e-3;
@@ -406,13 +406,14 @@ TEST(EngineProperties, BitIdenticalForOneAndTwoThreads) {
     p.v_rms = 0.1;
     p.seed = 51;
     Scene scene = scenarios::random_packing(p);
-    scene.walls = scenarios::box_walls({0, 0, 0}, {20.6e-3, 20.6e-3, 40e-3});
+    scene.walls = scenarios::box_walls({0, 0, 0}, {24.7e-3, 24.7e-3, 40e-3});
     scene.gravity = {0, 0, -9.81};
     SceneMaterial mat;
     mat.dt = 1e-5;
     Snapshot snaps[2];
     double secs[2];
     std::int64_t contacts = 0;
+    int sim_particles = 0;
     for (int t = 0; t < 2; ++t) {
         const scenarios::OmpThreads threads(t + 1);
         ASSERT_EQ(omp_get_max_threads(), t + 1);
@@ -422,12 +423,14 @@ TEST(EngineProperties, BitIdenticalForOneAndTwoThreads) {
         secs[t] = seconds_since(t0);
         snaps[t] = snapshot(sim.state);
         contacts = pair_contacts(sim.state) + wall_contacts(sim.state);
+        sim_particles = sim.state.n;
     }
     std::printf("BENCH | Threads | 1 vs 2 OpenMP threads, all state arrays | identical | %s | - | exact\n"
                 "  (%lld contacts at the end; %.2f s with 1 thread, %.2f s with 2)\n",
                 (snaps[0].d == snaps[1].d && snaps[0].c == snaps[1].c) ? "identical" : "DIFFERENT",
                 static_cast<long long>(contacts), secs[0], secs[1]);
-    EXPECT_GT(contacts, 600);
+    ASSERT_GE(sim_particles, kParallelMinParticles);
+    EXPECT_GT(contacts, 1152);
     ASSERT_EQ(snaps[0].start, snaps[1].start);
     ASSERT_EQ(snaps[0].j, snaps[1].j);
     ASSERT_EQ(snaps[0].d.size(), snaps[1].d.size());
