@@ -98,8 +98,8 @@ struct MeshContacts {
     std::vector<std::vector<double>> scratch_hist;
     std::vector<std::vector<int>> scratch_ids;
     // Candidate triangles per (particle, body), cached in the body frame (docs/performance.md):
-    // the grid query at centre c_ref with reach r + cache_margin, valid while the body-frame
-    // centre stays within cache_margin of c_ref per axis. A cache, not state: any entry may be
+    // the triangles whose box is within r + cache_margin of centre c_ref, valid while the
+    // body-frame centre stays within cache_margin of c_ref (Euclidean; mesh_forces.cpp). A cache, not state: any entry may be
     // dropped (count -1) at any time without changing a result.
     int cache_slots = 0;                 // triangles per list
     double cache_margin = 0;             // [m]
