@@ -59,16 +59,7 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
             }
             nl.touching[k] = touching ? 1 : 0;
             if (!touching) continue;
-            double* rec = nl.result_of(k);
-            rec[0] = res.force.x;
-            rec[1] = res.force.y;
-            rec[2] = res.force.z;
-            rec[3] = res.torque_i.x;
-            rec[4] = res.torque_i.y;
-            rec[5] = res.torque_i.z;
-            rec[6] = res.torque_j.x;
-            rec[7] = res.torque_j.y;
-            rec[8] = res.torque_j.z;
+            nl.set_result(k, res.force, res.torque_i, res.torque_j);
         }
         s.row_max_overlap[i] = worst;
     }
@@ -226,16 +217,9 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
             const int i = lane_i[l];
             const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
             s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
-            double* rec = nl.result_of(k);
-            rec[0] = out.force.x[l];
-            rec[1] = out.force.y[l];
-            rec[2] = out.force.z[l];
-            rec[3] = out.torque_i.x[l];
-            rec[4] = out.torque_i.y[l];
-            rec[5] = out.torque_i.z[l];
-            rec[6] = out.torque_j.x[l];
-            rec[7] = out.torque_j.y[l];
-            rec[8] = out.torque_j.z[l];
+            nl.set_result(k, {out.force.x[l], out.force.y[l], out.force.z[l]},
+                          {out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l]},
+                          {out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]});
         }
     };
 
@@ -400,10 +384,6 @@ KernelPair select(const Model& m) {
 // independent anyway) and threads get cache-friendly contiguous rows.
 constexpr int kChunk = 64;
 
-}  // namespace
-
-namespace {
-
 // First row of thread t's share when nt threads split the half list's entries evenly: the rows
 // stay contiguous per thread, only the split point moves. In a half list the early rows hold
 // more entries than the late ones (a row keeps its partners of higher index), so equal row
@@ -463,24 +443,26 @@ void gather_forces(const Model& m, State& s) {
         // every sum as it would be with their zeros added.
         for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
             if (!nl.touching[k]) continue;
-            const double* rec = nl.result_of(k);
-            fx += rec[0];
-            fy += rec[1];
-            fz += rec[2];
-            tx += rec[3];
-            ty += rec[4];
-            tz += rec[5];
+            const double* f = nl.result_of(k) + NeighborList::kForce;
+            const double* t = nl.result_of(k) + NeighborList::kTorqueI;
+            fx += f[0];
+            fy += f[1];
+            fz += f[2];
+            tx += t[0];
+            ty += t[1];
+            tz += t[2];
         }
         for (std::int64_t r = nl.rev_start[i]; r < nl.rev_start[i + 1]; ++r) {
             const std::int64_t k = nl.rev_entry[r];
             if (!nl.touching[k]) continue;
-            const double* rec = nl.result_of(k);
-            fx -= rec[0];
-            fy -= rec[1];
-            fz -= rec[2];
-            tx += rec[6];
-            ty += rec[7];
-            tz += rec[8];
+            const double* f = nl.result_of(k) + NeighborList::kForce;
+            const double* t = nl.result_of(k) + NeighborList::kTorqueJ;
+            fx -= f[0];
+            fy -= f[1];
+            fz -= f[2];
+            tx += t[0];
+            ty += t[1];
+            tz += t[2];
         }
         const MeshContacts& mc = s.mesh;
         for (int c = 0; c < mc.count[i]; ++c) {

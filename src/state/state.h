@@ -32,6 +32,18 @@ struct NeighborList {
     std::vector<double> result;        // (capacity x kResultSize)
     double* result_of(std::int64_t k) noexcept { return result.data() + kResultSize * k; }
     const double* result_of(std::int64_t k) const noexcept { return result.data() + kResultSize * k; }
+    void set_result(std::int64_t k, const Vec3& force, const Vec3& torque_i, const Vec3& torque_j) noexcept {
+        double* rec = result_of(k);
+        rec[kForce] = force.x;
+        rec[kForce + 1] = force.y;
+        rec[kForce + 2] = force.z;
+        rec[kTorqueI] = torque_i.x;
+        rec[kTorqueI + 1] = torque_i.y;
+        rec[kTorqueI + 2] = torque_i.z;
+        rec[kTorqueJ] = torque_j.x;
+        rec[kTorqueJ + 1] = torque_j.y;
+        rec[kTorqueJ + 2] = torque_j.z;
+    }
     // Transposed index: for particle j, the entries (of rows i < j) whose partner is j.
     std::vector<std::int64_t> rev_start;   // (n+1)
     std::vector<std::int64_t> rev_entry;   // (capacity)
