@@ -86,3 +86,20 @@ TEST(Ft4Clumps, CubeClumpBedRunsEndToEndAndReloadsBitIdentically) {
               rheo::test::slurp(root() / "reload" / "traverse_01.csv"));
     EXPECT_EQ(summary("reload")["flow_energy_mJ"].get<double>(), e);
 }
+
+// The clump stages (member loads reduced to the bodies, the bodies' two half steps) run inside
+// the step's parallel region with barriers around them (step/step.cpp): 1920 member spheres are
+// above kParallelMinParticles, so with two threads the rows really split, and the traverse from
+// the settled bed must give the same bits as with one.
+TEST(Ft4Clumps, OneAndTwoThreadsGiveTheSameBits) {
+    const fs::path bed = root() / "full" / "bed_settled.csv";
+    if (!fs::exists(bed)) {
+        ASSERT_EQ(run("full", ""), 0) << rheo::test::slurp(root() / "full.log");
+    }
+    ASSERT_EQ(run("t1", "--threads 1 --from-bed " + bed.string()), 0) << rheo::test::slurp(root() / "t1.log");
+    ASSERT_EQ(run("t2", "--threads 2 --from-bed " + bed.string()), 0) << rheo::test::slurp(root() / "t2.log");
+    EXPECT_EQ(summary("t2")["particles"], 30 * 64);
+    EXPECT_EQ(rheo::test::slurp(root() / "t1" / "traverse_01.csv"), rheo::test::slurp(root() / "t2" / "traverse_01.csv"));
+    EXPECT_EQ(summary("t1")["flow_energy_mJ"].get<double>(), summary("t2")["flow_energy_mJ"].get<double>());
+    EXPECT_GT(summary("t2")["flow_energy_mJ"].get<double>(), 0.0);
+}

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "state/team_rows.h"
+
 namespace rheo {
 
 void particle_bounds(const State& s, double lo[3], double hi[3]) {
@@ -20,16 +22,18 @@ void particle_bounds(const State& s, double lo[3], double hi[3]) {
     }
 }
 
-bool neighbor_list_stale(const Model& m, const State& s) {
-    if (s.nbr.builds == 0) return true;
+void flag_stale_neighbor_list(const Model& m, const State& s, int& stale) {
+    bool moved = s.nbr.builds == 0;
     const double lim2 = 0.25 * m.skin * m.skin;
-    bool stale = false;
-#pragma omp parallel for reduction(|| : stale) schedule(static) if (s.n >= kParallelMinParticles)
-    for (int i = 0; i < s.n; ++i) {
+    const Rows rows = team_rows(s);
+    for (int i = rows.begin; i < rows.end; ++i) {
         const double dx = s.x[i] - s.nbr.x0[i], dy = s.y[i] - s.nbr.y0[i], dz = s.z[i] - s.nbr.z0[i];
-        if (dx * dx + dy * dy + dz * dz > lim2) stale = true;
+        if (dx * dx + dy * dy + dz * dz > lim2) moved = true;
     }
-    return stale;
+    if (moved) {
+#pragma omp atomic write
+        stale = 1;
+    }
 }
 
 namespace {
@@ -100,38 +104,45 @@ void build_neighbor_list(const Model& m, State& s) {
     const int stride = m.history_stride;
     const double reach = m.skin + m.interaction_range;
 
-    // Keep the old list for the history carry-over.
-    std::swap(nl.start, nl.start_old);
-    std::swap(nl.j, nl.j_old);
-    std::swap(nl.hist, nl.hist_old);
     const bool have_old = nl.builds > 0;
+#pragma omp single
+    {
+        nl.overflowed = false;
+        // Keep the old list for the history carry-over.
+        std::swap(nl.start, nl.start_old);
+        std::swap(nl.j, nl.j_old);
+        std::swap(nl.hist, nl.hist_old);
+        double r_max = 0;
+        for (int i = 0; i < n; ++i) r_max = std::max(r_max, s.radius[i]);
+        bin_particles(s, std::max(2.0 * r_max + reach, 1e-12));
+    }
 
-    double r_max = 0;
-    for (int i = 0; i < n; ++i) r_max = std::max(r_max, s.radius[i]);
-    bin_particles(s, std::max(2.0 * r_max + reach, 1e-12));
-
-#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
+#pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
         std::int64_t count = 0;
         for_each_near(s, i, reach, [&](int) { ++count; });
         nl.row_count[i] = count;
     }
-    nl.start[0] = 0;
-    for (int i = 0; i < n; ++i) nl.start[i + 1] = nl.start[i] + nl.row_count[i];
-    if (nl.start[n] > nl.capacity) {
-        s.diag.failed = true;
-        s.diag.fail_step = s.step;
-        s.diag.failure = fmt::format(
-            "the neighbour list needs {} entries but has capacity {} ({} per particle): raise "
-            "neighbor.capacity_per_particle (the bed is denser or more polydisperse than the "
-            "capacity assumes)", nl.start[n], nl.capacity, m.capacity_per_particle);
-        std::swap(nl.start, nl.start_old);  // leave the previous list in place
-        std::swap(nl.j, nl.j_old);
-        std::swap(nl.hist, nl.hist_old);
-        return;
+#pragma omp single
+    {
+        nl.start[0] = 0;
+        for (int i = 0; i < n; ++i) nl.start[i + 1] = nl.start[i] + nl.row_count[i];
+        if (nl.start[n] > nl.capacity) {
+            s.diag.failed = true;
+            s.diag.fail_step = s.step;
+            s.diag.failure = fmt::format(
+                "the neighbour list needs {} entries but has capacity {} ({} per particle): raise "
+                "neighbor.capacity_per_particle (the bed is denser or more polydisperse than the "
+                "capacity assumes)", nl.start[n], nl.capacity, m.capacity_per_particle);
+            std::swap(nl.start, nl.start_old);  // leave the previous list in place
+            std::swap(nl.j, nl.j_old);
+            std::swap(nl.hist, nl.hist_old);
+            nl.overflowed = true;
+        }
     }
+    if (nl.overflowed) return;  // every thread sees it after the single's barrier
 
-#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
+#pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
         std::int64_t k = nl.start[i];
         for_each_near(s, i, reach, [&](int j) { nl.j[k++] = j; });
@@ -154,13 +165,16 @@ void build_neighbor_list(const Model& m, State& s) {
     }
 
     // Transposed index, filled in entry order (deterministic).
-    std::fill(nl.rev_start.begin(), nl.rev_start.begin() + n + 1, 0);
-    const std::int64_t total = nl.start[n];
-    for (std::int64_t k = 0; k < total; ++k) ++nl.rev_start[nl.j[k] + 1];
-    for (int i = 0; i < n; ++i) nl.rev_start[i + 1] += nl.rev_start[i];
-    for (int i = 0; i < n; ++i) nl.row_count[i] = nl.rev_start[i];
-    for (std::int64_t k = 0; k < total; ++k) nl.rev_entry[nl.row_count[nl.j[k]]++] = k;
-    ++nl.builds;
+#pragma omp single
+    {
+        std::fill(nl.rev_start.begin(), nl.rev_start.begin() + n + 1, 0);
+        const std::int64_t total = nl.start[n];
+        for (std::int64_t k = 0; k < total; ++k) ++nl.rev_start[nl.j[k] + 1];
+        for (int i = 0; i < n; ++i) nl.rev_start[i + 1] += nl.rev_start[i];
+        for (int i = 0; i < n; ++i) nl.row_count[i] = nl.rev_start[i];
+        for (std::int64_t k = 0; k < total; ++k) nl.rev_entry[nl.row_count[nl.j[k]]++] = k;
+        ++nl.builds;
+    }
 }
 
 }  // namespace rheo

@@ -9,6 +9,7 @@
 
 #include "contact/pair_law_x4.h"
 #include "contact/registry.h"
+#include "state/team_rows.h"
 
 namespace rheo {
 
@@ -102,7 +103,7 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
     for (int i = begin; i < end; ++i) {
         const Vec3 x{s.x[i], s.y[i], s.z[i]};
         const double ri = s.radius[i];
-        double worst = s.row_max_overlap[i];
+        double worst = s.boundary_max_overlap[i];
         for (int w = 0; w < nw; ++w) {
             const Wall& wall = m.walls[w];
             const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
@@ -140,7 +141,7 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
             s.wall_ty[slot] = res.torque_i.y;
             s.wall_tz[slot] = res.torque_i.z;
         }
-        s.row_max_overlap[i] = worst;
+        s.boundary_max_overlap[i] = worst;
     }
 }
 
@@ -303,7 +304,7 @@ RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end
             s.wall_touch[slot] = touching ? 1 : 0;
             if (!touching) continue;
             const int i = lane_i[l];
-            s.row_max_overlap[i] = std::max(s.row_max_overlap[i], out.overlap[l] / g.r_i[l]);
+            s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], out.overlap[l] / g.r_i[l]);
             s.wall_fx[slot] = out.force.x[l];
             s.wall_fy[slot] = out.force.y[l];
             s.wall_fz[slot] = out.force.z[l];
@@ -380,35 +381,12 @@ KernelPair select(const Model& m) {
     return k;
 }
 
-// Rows per parallel chunk: fixed, so the work split never changes a result (each row is
-// independent anyway) and threads get cache-friendly contiguous rows.
-constexpr int kChunk = 64;
-
-// First row of thread t's share when nt threads split the half list's entries evenly: the rows
-// stay contiguous per thread, only the split point moves. In a half list the early rows hold
-// more entries than the late ones (a row keeps its partners of higher index), so equal row
-// counts left the first thread about 1.8 times the second's pair work on the FT4 bench
-// (docs/performance.md).
-int first_row_of_share(const NeighborList& nl, int n, int t, int nt) {
-    if (t <= 0) return 0;
-    if (t >= nt) return n;
-    const std::int64_t target = nl.start[static_cast<std::size_t>(n)] * t / nt;
-    const auto first = nl.start.begin();
-    return static_cast<int>(std::lower_bound(first, first + n, target) - first);
-}
 
 }  // namespace
 
-void compute_pair_forces(const Model& m, State& s) {
-    const RowFn fn = select(m).pair;
+void compute_pair_forces(const Model& m, State& s, int begin, int end) {
     // Each row is evaluated by one thread, whatever the split: the same bits for any thread count.
-#pragma omp parallel if (s.n >= kParallelMinParticles)
-    {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        const int begin = first_row_of_share(s.nbr, s.n, t, nt);
-        const int end = first_row_of_share(s.nbr, s.n, t + 1, nt);
-        for (int c = begin; c < end; c += kChunk) fn(m, s, c, std::min(end, c + kChunk));
-    }
+    select(m).pair(m, s, begin, end);
 }
 
 const char* pair_kernel_name(const Model& m) {
@@ -423,19 +401,17 @@ const char* pair_kernel_name(const Model& m) {
     return name;
 }
 
-void compute_wall_forces(const Model& m, State& s) {
+void compute_wall_forces(const Model& m, State& s, int begin, int end) {
+    std::fill(s.boundary_max_overlap.begin() + begin, s.boundary_max_overlap.begin() + end, 0.0);
     if (s.n_walls == 0) return;
-    const RowFn fn = select(m).wall;
-    const int chunks = (s.n + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
-    for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
+    select(m).wall(m, s, begin, end);
 }
 
 void gather_forces(const Model& m, State& s) {
     const NeighborList& nl = s.nbr;
     const int nw = s.n_walls;
-#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
-    for (int i = 0; i < s.n; ++i) {
+    const Rows rows = team_rows(s);
+    for (int i = rows.begin; i < rows.end; ++i) {
         const double mi = s.body[i] < 0 ? s.mass[i] : 0.0;  // a clump gets M g (rigid_body.cpp)
         double fx = mi * m.gravity.x, fy = mi * m.gravity.y, fz = mi * m.gravity.z;
         double tx = 0, ty = 0, tz = 0;

@@ -1,14 +1,16 @@
-// integrate.cpp: see integrate.h. Each particle is independent: parallel, deterministic.
+// integrate.cpp: see integrate.h. Each particle is independent: shared by the team (orphaned
+// work-sharing loops, step/step.h), deterministic.
 #include "dynamics/integrate.h"
 
 #include "dynamics/rigid_body.h"
+#include "state/team_rows.h"
 
 namespace rheo {
 
 void integrate_first_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt, dt = m.dt;
-#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
-    for (int i = 0; i < s.n; ++i) {
+    const Rows rows = team_rows(s);
+    for (int i = rows.begin; i < rows.end; ++i) {
         if (s.body[i] >= 0) continue;  // clump members: dynamics/rigid_body.cpp
         const double im = s.inv_mass[i], ii = s.inv_inertia[i];
         s.vx[i] += h * s.fx[i] * im;
@@ -26,8 +28,8 @@ void integrate_first_half(const Model& m, State& s) {
 
 void integrate_second_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt;
-#pragma omp parallel for schedule(static) if (s.n >= kParallelMinParticles)
-    for (int i = 0; i < s.n; ++i) {
+    const Rows rows = team_rows(s);
+    for (int i = rows.begin; i < rows.end; ++i) {
         if (s.body[i] >= 0) continue;  // clump members: dynamics/rigid_body.cpp
         const double im = s.inv_mass[i], ii = s.inv_inertia[i];
         s.vx[i] += h * s.fx[i] * im;

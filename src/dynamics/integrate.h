@@ -11,6 +11,9 @@
 
 namespace rheo {
 
+// Team functions (step/step.h): called by every thread of a parallel region, or outside one.
+// Neither ends on a barrier; the particle loop is schedule(static) over [0, n), so a later
+// static loop over [0, n) in the same region gives each thread the same particles.
 void integrate_first_half(const Model& m, State& s);
 void integrate_second_half(const Model& m, State& s);
 

@@ -100,10 +100,11 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
     const int stride = Law::kHistorySlots;
     const int slots = mc.slots;
     const int tid = omp_get_thread_num();
-    std::vector<int>& cand = mc.scratch_candidates[tid];
-    std::span<MeshContact> raw(mc.scratch_contacts[tid]);
-    double* old_hist = mc.scratch_hist[tid].data();
-    int* old_ids = mc.scratch_ids[tid].data();  // (body, triangle) pairs
+    MeshThreadScratch& scratch = mc.scratch[static_cast<std::size_t>(tid)];
+    std::vector<int>& cand = scratch.candidates;
+    std::span<MeshContact> raw(scratch.contacts);
+    double* old_hist = scratch.hist.data();
+    int* old_ids = scratch.ids.data();  // (body, triangle) pairs
     for (int i = begin; i < end; ++i) {
         const std::size_t base = static_cast<std::size_t>(i) * slots;
         const int old_n = mc.count[i];
@@ -114,7 +115,7 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
         }
         const Vec3 x{s.x[i], s.y[i], s.z[i]};
         const double r = s.radius[i];
-        double worst = s.row_max_overlap[i];
+        double worst = s.boundary_max_overlap[i];
         int nn = 0;
         for (std::size_t b = 0; b < m.meshes.size(); ++b) {
             const MeshBody& mb = m.meshes[b];
@@ -190,28 +191,19 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
             }
         }
         mc.count[i] = nn;
-        s.row_max_overlap[i] = worst;
+        s.boundary_max_overlap[i] = worst;
     }
 }
 
 using RowFn = void (*)(const Model&, State&, int, int);
 
-constexpr int kChunk = 64;
-
 }  // namespace
 
-void compute_mesh_forces(const Model& m, State& s) {
+void compute_mesh_forces(const Model& m, State& s, int begin, int end) {
     if (m.meshes.empty()) return;
     RowFn fn = nullptr;
     dispatch_law(m.models, [&](auto tag) { fn = &mesh_batch<typename decltype(tag)::type>; });
-    const int chunks = (s.n + kChunk - 1) / kChunk;
-    // One scratch set per thread was allocated in make_state; never use more threads than that.
-    const int threads = std::min<int>(omp_get_max_threads(),
-                                      static_cast<int>(s.mesh.scratch_candidates.size()));
-    // Dynamic: the work is where the blade is (one end of a spatially sorted bed), so equal
-    // halves would leave one thread idle. Each chunk writes only its own rows: same bits.
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (s.n >= kParallelMinParticles)
-    for (int c = 0; c < chunks; ++c) fn(m, s, c * kChunk, std::min(s.n, (c + 1) * kChunk));
+    fn(m, s, begin, end);
 }
 
 void sum_body_loads(const Model& m, State& s, bool accumulate) {

@@ -9,6 +9,8 @@
 //                       force; results go to the particle's own contact slots;
 //   sum_body_loads      force and torque (about the body origin) of the particles on each body,
 //                       summed serially in particle order (deterministic).
+// compute_mesh_forces is a team function (step/step.h) that does not end on a barrier; the
+// other two are called by one thread.
 // The velocity of the mesh at a contact point p is V + omega a x (p - O), exact for rigid motion.
 #pragma once
 
@@ -18,7 +20,9 @@
 namespace rheo {
 
 void update_kinematics(const Model& m, State& s, double t);
-void compute_mesh_forces(const Model& m, State& s);
+// Rows [begin, end), after compute_wall_forces of the same rows (it raises their
+// boundary_max_overlap).
+void compute_mesh_forces(const Model& m, State& s, int begin, int end);
 // With `accumulate`, also integrates the power and the FT4 energy over this step (dt).
 void sum_body_loads(const Model& m, State& s, bool accumulate);
 

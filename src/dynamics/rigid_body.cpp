@@ -8,8 +8,6 @@ namespace rheo {
 
 namespace {
 
-constexpr int kParallelMinClumps = 256;
-
 Quat pose(const Clumps& c, int b) { return {c.qw[b], c.qx[b], c.qy[b], c.qz[b]}; }
 
 // Rotation about body axis k by angle phi = dt pi_k / I_k: the body turns by +phi about its own
@@ -91,7 +89,7 @@ void place_clump_members(State& s, int b) { set_members<true>(s, b); }
 
 void reduce_clump_loads(const Model& m, State& s) {
     Clumps& c = s.clumps;
-#pragma omp parallel for schedule(static) if (c.nb >= kParallelMinClumps)
+#pragma omp for schedule(static)
     for (int b = 0; b < c.nb; ++b) {
         const Vec3 X{c.x[b], c.y[b], c.z[b]};
         Vec3 f = c.mass[b] * m.gravity, t;
@@ -134,7 +132,7 @@ void set_angular_velocity(State& s, int b) {
 void integrate_clumps_first_half(const Model& m, State& s) {
     Clumps& c = s.clumps;
     const double h = 0.5 * m.dt, dt = m.dt;
-#pragma omp parallel for schedule(static) if (c.nb >= kParallelMinClumps)
+#pragma omp for schedule(static) nowait
     for (int b = 0; b < c.nb; ++b) {
         kick(c, b, h);
         c.x[b] += dt * c.vx[b];
@@ -154,7 +152,7 @@ void integrate_clumps_first_half(const Model& m, State& s) {
 void integrate_clumps_second_half(const Model& m, State& s) {
     Clumps& c = s.clumps;
     const double h = 0.5 * m.dt;
-#pragma omp parallel for schedule(static) if (c.nb >= kParallelMinClumps)
+#pragma omp for schedule(static) nowait
     for (int b = 0; b < c.nb; ++b) {
         kick(c, b, h);
         set_angular_velocity(s, b);

@@ -16,6 +16,9 @@
 
 namespace rheo {
 
+// The three stages below are team functions (step/step.h). reduce_clump_loads ends on the
+// team's barrier (its results feed every thread's second half); the two halves do not.
+
 // After the force gather: clump force = sum of member forces + M g; torque about the centre of
 // mass = sum of (x_i - X) x f_i + t_i. Members' own forces exclude gravity (gather_forces).
 void reduce_clump_loads(const Model& m, State& s);

@@ -66,7 +66,7 @@ void check_shape(const Model& m, const State& s, const std::string& where) {
     c.range("material", s.material, n, 0, m.n_materials);
     for (const auto* v : {&s.radius, &s.mass, &s.inv_mass, &s.inv_inertia, &s.x, &s.y, &s.z, &s.vx,
                           &s.vy, &s.vz, &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz, &s.tx, &s.ty,
-                          &s.tz, &s.row_max_overlap, &s.nbr.x0, &s.nbr.y0, &s.nbr.z0})
+                          &s.tz, &s.row_max_overlap, &s.boundary_max_overlap, &s.nbr.x0, &s.nbr.y0, &s.nbr.z0})
         c.size("per-particle array", *v, n);
     for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(s.x[i] + s.y[i] + s.z[i] + s.vx[i] + s.vy[i] + s.vz[i]) || !(s.radius[i] > 0) ||
@@ -267,10 +267,8 @@ State restore_state(const Model& m, State loaded, const std::string& where) {
     check_shape(m, loaded, where);
     // Per-thread scratch for this process's thread count (holds nothing between steps).
     State fresh = make_state(m, particles_of(loaded));
-    loaded.mesh.scratch_candidates = std::move(fresh.mesh.scratch_candidates);
-    loaded.mesh.scratch_contacts = std::move(fresh.mesh.scratch_contacts);
-    loaded.mesh.scratch_hist = std::move(fresh.mesh.scratch_hist);
-    loaded.mesh.scratch_ids = std::move(fresh.mesh.scratch_ids);
+    loaded.mesh.scratch = std::move(fresh.mesh.scratch);
+    loaded.team = std::move(fresh.team);
     // The mesh candidate cache starts empty (any entry may be dropped without changing results).
     loaded.mesh.cache_slots = fresh.mesh.cache_slots;
     loaded.mesh.cache_margin = fresh.mesh.cache_margin;

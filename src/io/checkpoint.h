@@ -25,7 +25,7 @@
 
 namespace rheo {
 
-inline constexpr std::uint32_t kCheckpointFormat = 2;  // 2: nbr.result records
+inline constexpr std::uint32_t kCheckpointFormat = 3;  // 2: nbr.result records; 3: boundary_max_overlap
 
 struct Checkpoint {
     std::string rheodem_version;

@@ -239,6 +239,21 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     out << fmt::format("spatial sorts: {} (neighbor.sort_interval = {})\n", s.sort.sorts,
                        m.sort_interval);
     out << fmt::format("pair kernel: {} (run.simd = {})\n", pair_kernel_name(m), m.simd);
+    if (s.team.threads > 1 && s.team.since_made > 0) {
+        // The force-to-checks part of the step, per thread, over the steps since the split
+        // was last made (step/team_balance.h).
+        const TeamSplit& ts = s.team;
+        const double k = 1e6 / static_cast<double>(ts.since_made);
+        out << fmt::format("threads (us/step over the last {} steps: own rows / other threads' rows / "
+                           "waiting; rows owned):", ts.since_made);
+        for (int t = 0; t < ts.threads; ++t) {
+            const double* v = ts.busy.data() + static_cast<std::size_t>(t) * TeamSplit::kStride;
+            out << fmt::format(" {}: {:.1f} / {:.1f} / {:.1f}; {}", t, k * v[TeamSplit::kOwnTotal],
+                               k * v[TeamSplit::kHelpTotal], k * v[TeamSplit::kWaitTotal],
+                               ts.first[static_cast<std::size_t>(t) + 1] - ts.first[static_cast<std::size_t>(t)]);
+        }
+        out << "\n";
+    }
     out << fmt::format("memory: {:.0f} bytes per particle at the start, {:.0f} at the end ({})\n",
                        static_cast<double>(mem0) / s.n, static_cast<double>(mem1) / s.n,
                        mem1 == mem0 ? "no growth" : "GREW");

@@ -115,7 +115,7 @@ State make_state(const Model& m, const ParticleSet& ps) {
     auto arr = [n](std::vector<double>& v) { v.assign(n, 0.0); };
     for (auto* v : {&s.mass, &s.inv_mass, &s.inv_inertia, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz,
                     &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz,
-                    &s.row_max_overlap})
+                    &s.row_max_overlap, &s.boundary_max_overlap})
         arr(*v);
     for (int i = 0; i < n_free; ++i) {
         const double r = ps.radius[i];
@@ -182,15 +182,17 @@ State make_state(const Model& m, const ParticleSet& ps) {
     std::size_t max_tris = 0;
     for (const auto& b : m.meshes) max_tris = std::max(max_tris, b.mesh.triangles.size());
     const int threads = std::max(1, omp_get_max_threads());
-    mc.scratch_candidates.assign(threads, {});
-    mc.scratch_contacts.assign(threads, {});
-    mc.scratch_hist.assign(threads, {});
-    mc.scratch_ids.assign(threads, {});
-    for (int t = 0; t < threads; ++t) {
-        mc.scratch_candidates[t].reserve(max_tris);
-        mc.scratch_contacts[t].assign(64, MeshContact{});
-        mc.scratch_hist[t].assign(static_cast<std::size_t>(mc.slots) * std::max(stride, 1), 0.0);
-        mc.scratch_ids[t].assign(2 * static_cast<std::size_t>(mc.slots), 0);
+    mc.scratch.assign(static_cast<std::size_t>(threads), {});
+    s.team.first.assign(static_cast<std::size_t>(threads) + 1, 0);
+    s.team.next.assign(static_cast<std::size_t>(threads) + 1, 0);
+    s.team.busy.assign(static_cast<std::size_t>(threads) * TeamSplit::kStride, 0.0);
+    s.team.queue.assign(static_cast<std::size_t>(TeamSplit::kQueues) * threads * TeamSplit::kStride, 0);
+    s.team.capacity = threads;
+    for (MeshThreadScratch& t : mc.scratch) {
+        t.candidates.reserve(max_tris);
+        t.contacts.assign(64, MeshContact{});
+        t.hist.assign(static_cast<std::size_t>(mc.slots) * std::max(stride, 1), 0.0);
+        t.ids.assign(2 * static_cast<std::size_t>(mc.slots), 0);
     }
     const std::size_t lists = static_cast<std::size_t>(n) * m.meshes.size();
     mc.cache_slots = kMeshCandidateSlots;

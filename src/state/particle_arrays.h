@@ -54,6 +54,7 @@ void for_each_particle_wall_array(S& s, F&& f) {
     f("wall_ty", s.wall_ty);
     f("wall_tz", s.wall_tz);
     f("row_max_overlap", s.row_max_overlap);
+    f("boundary_max_overlap", s.boundary_max_overlap);
 }
 
 template <class S, class F>

@@ -56,6 +56,7 @@ struct NeighborList {
     // Reference positions at the last build, for the skin criterion.
     std::vector<double> x0, y0, z0;        // [m] (n)
     std::int64_t builds = 0;               // number of builds so far
+    bool overflowed = false;               // the last build ran out of capacity (and was undone)
 };
 
 // Cell grid for the broad phase, rebuilt with the neighbour list (counting sort, deterministic).
@@ -92,6 +93,16 @@ struct MeshBodyState {
 // Length of a particle's cached candidate-triangle list per mesh body (MeshContacts::cache_*).
 inline constexpr int kMeshCandidateSlots = 384;
 
+// One thread's scratch for the mesh pass (allocated once): candidate triangles, raw contacts,
+// saved old slots. Aligned to a cache line: the vectors' headers change as the pass runs, and
+// two threads' headers in one line made it ping-pong between the cores (docs/performance.md).
+struct alignas(64) MeshThreadScratch {
+    std::vector<int> candidates;
+    std::vector<MeshContact> contacts;
+    std::vector<double> hist;
+    std::vector<int> ids;  // (body, triangle) pairs
+};
+
 // Mesh contacts of each particle: up to Model::mesh_slots (body, triangle) partners with their
 // history, rebuilt every step (a partner not seen this step is dropped; its history is copied to
 // a coplanar neighbour triangle that takes over the contact).
@@ -104,11 +115,7 @@ struct MeshContacts {
     std::vector<double> tx, ty, tz;      // [N m] (n x slots) torque on the particle
     std::vector<double> bx, by, bz;      // [N m] (n x slots) couple on the body (rolling), world
     std::vector<double> px, py, pz;      // [m] (n x slots) contact point on the triangle, world
-    // Per-thread scratch (allocated once): candidate triangles, raw contacts, saved old slots.
-    std::vector<std::vector<int>> scratch_candidates;
-    std::vector<std::vector<MeshContact>> scratch_contacts;
-    std::vector<std::vector<double>> scratch_hist;
-    std::vector<std::vector<int>> scratch_ids;
+    std::vector<MeshThreadScratch> scratch;  // one per thread
     // Candidate triangles per (particle, body), cached in the body frame (docs/performance.md):
     // the triangles whose box is within r + cache_margin of centre c_ref, valid while the
     // body-frame centre stays within cache_margin of c_ref (Euclidean; mesh_forces.cpp). A cache, not state: any entry may be
@@ -139,10 +146,34 @@ struct Diagnostics {
 };
 
 // Time per stage [s], accumulated over the run (Box2D b2Profile).
-struct Profile {
+struct alignas(64) Profile {  // own cache lines: thread 0 writes it at every stage
     double neighbor = 0, pair_forces = 0, wall_forces = 0, mesh_forces = 0, gather = 0;
     double integrate = 0, checks = 0, kinematics = 0;
     double total = 0;
+};
+
+// How the step's team splits the rows (state/team_rows.h): each thread's first row, and the
+// busy time each thread measured in the step's second region, fed back to even them out
+// (step/team_balance.h). Never changes a result; not part of a checkpoint.
+struct alignas(64) TeamSplit {
+    static constexpr int kStride = 8;  // busy[] doubles per thread: one cache line each
+    // busy[t * kStride + k]: k = 0 the cost of t's rows since the last rebalance (its own time on
+    // them plus the time others spent on them); k = 1, 2, 3 since the split was made, for
+    // `rheodem bench`: t's time on its own rows, on other threads' rows, and at barriers.
+    static constexpr int kBusy = 0, kOwnTotal = 1, kHelpTotal = 2, kWaitTotal = 3;
+    int threads = 0;                   // team size `first` is for (0: none yet)
+    std::int64_t sorts = -1;           // spatial sorts done when it was made (a sort re-orders rows)
+    std::vector<int> first;            // (threads + 1) first row of each thread, then n
+    std::vector<int> next;             // (capacity + 1) scratch for the rebalance
+    std::vector<double> busy;          // (capacity x kStride) [s] since the last rebalance
+    // Work queues of the step's second region (state/team_rows.h): per queue and thread, one
+    // word every kStride words: the thread's next chunk (low 32 bits) and its end (high 32).
+    static constexpr int kQueues = 1;  // 0: the force pass (pair, walls, mesh bodies)
+    std::vector<std::uint64_t> queue;  // (kQueues x capacity x kStride)
+    int capacity = 0;                  // threads the arrays are sized for
+    int steps = 0;                     // steps since the last rebalance
+    std::int64_t since_made = 0;       // steps since the split was made
+    std::int64_t rebalances = 0;
 };
 
 struct State {
@@ -175,7 +206,11 @@ struct State {
     // Results valid where wall_touch = 1 (others stale):
     std::vector<double> wall_fx, wall_fy, wall_fz;  // [N] (n x n_walls) force of the wall on i
     std::vector<double> wall_tx, wall_ty, wall_tz;  // [N m] (n x n_walls) torque of the wall on i
-    std::vector<double> row_max_overlap;            // (n) deepest overlap / smaller radius, this step
+    std::vector<double> row_max_overlap;            // (n) deepest overlap / smaller radius, this step,
+                                                    // of the pair entries in i's row (pair pass)
+    std::vector<double> boundary_max_overlap;       // (n) the same of i's walls and mesh contacts
+                                                    // (their pass; a second array so the two
+                                                    // passes run at once, step/step.cpp)
     MeshContacts mesh;
     std::vector<MeshBodyState> bodies;              // (meshes)
     SortScratch sort;                               // spatial re-ordering scratch
@@ -190,6 +225,7 @@ struct State {
     //---- diagnostics
     Diagnostics diag;
     Profile profile;
+    TeamSplit team;
 };
 
 // Allocates every array for the model and the initial particles; computes initial forces.

@@ -15,10 +15,9 @@ std::size_t bytes(const std::vector<T>& v, const More&... more) {
     return bytes(v) + bytes(more...);
 }
 
-template <class T>
-std::size_t nested(const std::vector<std::vector<T>>& vv) {
+std::size_t scratch_bytes(const std::vector<MeshThreadScratch>& vv) {
     std::size_t b = bytes(vv);
-    for (const auto& v : vv) b += bytes(v);
+    for (const auto& t : vv) b += bytes(t.candidates, t.contacts, t.hist, t.ids);
     return b;
 }
 
@@ -38,11 +37,10 @@ std::size_t state_bytes(const State& s) {
                nl.hist_old, nl.row_count, nl.x0, nl.y0, nl.z0);
     b += bytes(g.cell_start, g.cell_particles, g.particle_cell);
     b += bytes(s.wall_hist, s.wall_touch, s.wall_fx, s.wall_fy, s.wall_fz, s.wall_tx, s.wall_ty,
-               s.wall_tz, s.row_max_overlap, s.bodies);
+               s.wall_tz, s.row_max_overlap, s.boundary_max_overlap, s.bodies);
     b += bytes(mc.count, mc.body, mc.triangle, mc.hist, mc.fx, mc.fy, mc.fz, mc.tx, mc.ty, mc.tz,
                mc.bx, mc.by, mc.bz, mc.px, mc.py, mc.pz, mc.cache_ref, mc.cache_count, mc.cache_ids);
-    b += nested(mc.scratch_candidates) + nested(mc.scratch_contacts) + nested(mc.scratch_hist) +
-         nested(mc.scratch_ids);
+    b += scratch_bytes(mc.scratch);
     return b;
 }
 

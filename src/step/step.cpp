@@ -1,6 +1,10 @@
-// step.cpp: the pipeline. Each stage is timed into s.profile.
+// step.cpp: the pipeline, one parallel region per step (docs/step.md). Each stage is timed into
+// s.profile by the team's first thread.
 #include "step/step.h"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <chrono>
 
 #include "collide/neighbor_list.h"
@@ -9,86 +13,188 @@
 #include "dynamics/integrate.h"
 #include "dynamics/mesh_forces.h"
 #include "dynamics/rigid_body.h"
+#include "state/team_rows.h"
+#include "step/team_balance.h"
 
 namespace rheo {
 
 namespace {
 
-class StageTimer {
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Stage times as seen by the team's first thread (outside a region: the calling thread): each
+// lap adds the time since its previous lap to a stage's slot, so a stage that a barrier closes
+// also carries that thread's wait at the barrier, and the stages add up to the step. The other
+// threads' laps are no-ops.
+class Laps {
 public:
-    explicit StageTimer(double& slot) : slot_(slot), t0_(std::chrono::steady_clock::now()) {}
-    ~StageTimer() {
-        slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    Laps() : last_(Clock::now()) {}
+    void lap(double& slot) {
+        if (omp_get_thread_num() != 0) return;
+        const Clock::time_point now = Clock::now();
+        slot += std::chrono::duration<double>(now - last_).count();
+        last_ = now;
     }
 
 private:
-    double& slot_;
-    std::chrono::steady_clock::time_point t0_;
+    Clock::time_point last_;
 };
 
-}  // namespace
-
-namespace {
-void compute_forces_impl(const Model& m, State& s, bool accumulate);
+// Threads for the step's region: one below kParallelMinParticles (a region costs microseconds),
+// and never more than the per-thread scratch that make_state allocated.
+int team_size(const State& s) {
+    if (s.n < kParallelMinParticles) return 1;
+    const int nt = std::min(omp_get_max_threads(), s.team.capacity);
+    return std::max(1, std::min(nt, static_cast<int>(s.mesh.scratch.size())));
 }
 
-void compute_forces(const Model& m, State& s) { compute_forces_impl(m, s, false); }
+// The split of the rows (remade after a sort, which re-orders them) and the work queues of the
+// force passes. One thread.
+void prepare_rows(State& s, int nt) {
+    prepare_team_split(s, nt);
+    for (int q = 0; q < TeamSplit::kQueues; ++q) fill_team_queue(s, q, nt);
+}
 
-namespace {
-void compute_forces_impl(const Model& m, State& s, bool accumulate) {
+// Team code: sorts and rebuilds when due, else rebuilds if `stale`.
+void refresh_neighbor_list(const Model& m, State& s, bool sort, bool stale) {
+    if (sort) {
+#pragma omp single
+        spatial_sort(m, s);
+    }
+    if (sort || stale) build_neighbor_list(m, s);
+}
+
+// The pair entries, walls and mesh bodies of each chunk of rows from the team's queue
+// (state/team_rows.h): the work of a row is its pair entries, and where the blade is, its mesh
+// contacts; a thread that finished its own chunks early takes chunks another has not reached.
+// Each chunk writes only its rows' entries and slots (walls before mesh, as in one thread): the
+// same bits for any split. Returns the seconds spent on other threads' rows.
+double force_pass(const Model& m, State& s, Laps& laps) {
+    return for_each_team_chunk(s, 0, [&](int begin, int end) {
+        compute_pair_forces(m, s, begin, end);
+        laps.lap(s.profile.pair_forces);
+        compute_wall_forces(m, s, begin, end);
+        laps.lap(s.profile.wall_forces);
+        compute_mesh_forces(m, s, begin, end);
+        laps.lap(s.profile.mesh_forces);
+    });
+}
+
+// Team code: the force stages for a current neighbour list: the force pass, one barrier, then
+// the body loads (one thread) beside
+// the gather. Ends without a barrier unless there are clumps (their loads need every gathered
+// member force). Adds to `helped` this thread's time on other threads' rows (their cost,
+// credited to them by for_each_team_chunk) and to `waited` its time at barriers.
+void force_stages(const Model& m, State& s, bool accumulate, Laps& laps, double& helped,
+                  double& waited) {
+    helped += force_pass(m, s, laps);
+    Clock::time_point at = Clock::now();
+#pragma omp barrier
+    waited += seconds_since(at);
+    laps.lap(s.profile.mesh_forces);
+#pragma omp single nowait
+    sum_body_loads(m, s, accumulate);
+    gather_forces(m, s);
+    if (s.clumps.nb > 0) {
+        at = Clock::now();
+#pragma omp barrier
+        waited += seconds_since(at);
+        reduce_clump_loads(m, s);
+    }
+    laps.lap(s.profile.gather);
+}
+
+}  // namespace
+
+void compute_forces(const Model& m, State& s) {
+    const int nt = team_size(s);
+    prepare_rows(s, nt);
+    int stale = 0;
+    bool sort = false;
+    Laps laps;
+#pragma omp parallel num_threads(nt)
     {
-        StageTimer t(s.profile.neighbor);
-        if (spatial_sort_due(m, s)) {
-            spatial_sort(m, s);
-            build_neighbor_list(m, s);
-        } else if (neighbor_list_stale(m, s)) {
-            build_neighbor_list(m, s);
+        flag_stale_neighbor_list(m, s, stale);
+#pragma omp single
+        sort = spatial_sort_due(m, s);
+        refresh_neighbor_list(m, s, sort, stale != 0);
+        if (sort) {
+#pragma omp single
+            prepare_rows(s, nt);
         }
+        laps.lap(s.profile.neighbor);
+        double helped = 0, waited = 0;
+        force_stages(m, s, false, laps, helped, waited);
     }
-    {
-        StageTimer t(s.profile.pair_forces);
-        compute_pair_forces(m, s);
-    }
-    {
-        StageTimer t(s.profile.wall_forces);
-        compute_wall_forces(m, s);
-    }
-    {
-        StageTimer t(s.profile.mesh_forces);
-        compute_mesh_forces(m, s);
-        sum_body_loads(m, s, accumulate);
-    }
-    {
-        StageTimer t(s.profile.gather);
-        gather_forces(m, s);
-        if (s.clumps.nb > 0) reduce_clump_loads(m, s);
-    }
+    laps.lap(s.profile.gather);
 }
-}  // namespace
 
 void step(const Model& m, State& s) {
-    StageTimer total(s.profile.total);
-    {
-        StageTimer t(s.profile.integrate);
-        integrate_first_half(m, s);       // kick + drift with last step's forces
-    }
-    {
-        StageTimer t(s.profile.kinematics);
-        update_kinematics(m, s, s.time + m.dt);  // mesh bodies at the new time
-    }
-    // Forces at the new positions and time. The body loads' power is integrated with the time
-    // of the new state, so the step's segment is the one containing t_{n+1}.
+    const Clock::time_point t0 = Clock::now();
+    const int nt = team_size(s);
+    prepare_rows(s, nt);
+    alignas(64) Laps outside;
+    // The mesh bodies at the new time (their motion is prescribed: nothing below changes it).
+    // The forces are for the new positions and time; the body loads' power is integrated with
+    // the time of the new state, so the step's segment is the one containing t_{n+1}.
+    update_kinematics(m, s, s.time + m.dt);
     s.time += m.dt;
-    compute_forces_impl(m, s, true);      // neighbour list, pair, wall, mesh, gather
+    const bool sort = spatial_sort_due(m, s);
+    outside.lap(s.profile.kinematics);
+    // Shared by the team: each on its own cache line, away from the first thread's stack.
+    alignas(64) int stale = 0;
+    alignas(64) StateScan scan;
+    scan.bad = s.n;
+#pragma omp parallel num_threads(nt)
     {
-        StageTimer t(s.profile.integrate);
-        integrate_second_half(m, s);      // kick with the new forces
+        Laps laps = outside;  // own copy: the team's first thread writes it at every stage
+        // Kick + drift with last step's forces; has any particle left its skin?
+        integrate_first_half(m, s);
+        if (s.clumps.nb > 0) {
+#pragma omp barrier
+        }
+        laps.lap(s.profile.integrate);
+        flag_stale_neighbor_list(m, s, stale);
+#pragma omp barrier
+        laps.lap(s.profile.neighbor);
+        refresh_neighbor_list(m, s, sort, stale != 0);
+        if (sort) {
+#pragma omp single
+            prepare_rows(s, nt);
+        }
+        laps.lap(s.profile.neighbor);
+        // Forces, the kick with them and the checks of each thread's own rows (the gather, the
+        // kick and the scan run the same rows: state/team_rows.h).
+        const Clock::time_point begin = Clock::now();
+        double helped = 0, waited = 0;
+        force_stages(m, s, true, laps, helped, waited);
+        integrate_second_half(m, s);
+        if (s.clumps.nb > 0) {
+            const Clock::time_point at = Clock::now();
+#pragma omp barrier
+            waited += seconds_since(at);
+        }
+        laps.lap(s.profile.integrate);
+        scan_state(m, s, scan);
+        const double own = seconds_since(begin) - helped - waited;
+        if (s.team.threads == nt) {
+            double* mine = s.team.busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * TeamSplit::kStride;
+            mine[TeamSplit::kBusy] += own;
+            mine[TeamSplit::kOwnTotal] += own;
+            mine[TeamSplit::kHelpTotal] += helped;
+            mine[TeamSplit::kWaitTotal] += waited;
+        }
+        if (omp_get_thread_num() == 0) outside = laps;
     }
+    rebalance_team_split(s);
     ++s.step;
-    {
-        StageTimer t(s.profile.checks);
-        check_state(m, s);
-    }
+    report_state(m, s, scan);
+    outside.lap(s.profile.checks);
+    s.profile.total += seconds_since(t0);
 }
 
 }  // namespace rheo
