@@ -26,9 +26,11 @@ void flag_stale_neighbor_list(const Model& m, const State& s, int& stale) {
     bool moved = s.nbr.builds == 0;
     const double lim2 = 0.25 * m.skin * m.skin;
     const Rows rows = team_rows(s);
+    const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
+    const double *x0 = s.nbr.x0.data(), *y0 = s.nbr.y0.data(), *z0 = s.nbr.z0.data();
     for (int i = rows.begin; i < rows.end; ++i) {
-        const double dx = s.x[i] - s.nbr.x0[i], dy = s.y[i] - s.nbr.y0[i], dz = s.z[i] - s.nbr.z0[i];
-        if (dx * dx + dy * dy + dz * dz > lim2) moved = true;
+        const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+        moved |= dx * dx + dy * dy + dz * dz > lim2;
     }
     if (moved) {
 #pragma omp atomic write

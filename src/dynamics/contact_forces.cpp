@@ -16,6 +16,28 @@ namespace rheo {
 namespace {
 
 // Rows [begin, end) of the half list.
+// Starts particle i's row sum (State::pair_sum): its weight, as the gather would start it (a
+// clump member's weight goes to its clump, rigid_body.cpp), and no torque.
+inline double* start_row_sum(const Model& m, State& s, int i) {
+    const double mi = s.body[i] < 0 ? s.mass[i] : 0.0;
+    double* sum = s.pair_sum.data() + 6 * static_cast<std::size_t>(i);
+    sum[0] = mi * m.gravity.x;
+    sum[1] = mi * m.gravity.y;
+    sum[2] = mi * m.gravity.z;
+    sum[3] = sum[4] = sum[5] = 0.0;
+    return sum;
+}
+
+// Adds a touching entry of i's row to i's row sum (in entry order: the gather's order).
+inline void add_to_row_sum(double* sum, const Vec3& force, const Vec3& torque_i) {
+    sum[0] += force.x;
+    sum[1] += force.y;
+    sum[2] += force.z;
+    sum[3] += torque_i.x;
+    sum[4] += torque_i.y;
+    sum[5] += torque_i.z;
+}
+
 template <class Law>
 void pair_batch(const Model& m, State& s, int begin, int end) {
     NeighborList& nl = s.nbr;
@@ -25,6 +47,7 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
     for (int i = begin; i < end; ++i) {
         const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
         double worst = 0.0;
+        double* sum = start_row_sum(m, s, i);
         for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
             const int j = nl.j[k];
             double* hist = nl.hist.data() + k * stride;
@@ -61,6 +84,7 @@ void pair_batch(const Model& m, State& s, int begin, int end) {
             nl.touching[k] = touching ? 1 : 0;
             if (!touching) continue;
             nl.set_result(k, res.force, res.torque_i, res.torque_j);
+            add_to_row_sum(sum, res.force, res.torque_i);
         }
         s.row_max_overlap[i] = worst;
     }
@@ -101,6 +125,7 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
     const int nw = s.n_walls;
     const double dt = m.dt;
     for (int i = begin; i < end; ++i) {
+        if (!s.wall_near[i]) continue;  // every slot clear, every wall out of reach
         const Vec3 x{s.x[i], s.y[i], s.z[i]};
         const double ri = s.radius[i];
         double worst = s.boundary_max_overlap[i];
@@ -218,15 +243,18 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
             const int i = lane_i[l];
             const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
             s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
-            nl.set_result(k, {out.force.x[l], out.force.y[l], out.force.z[l]},
-                          {out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l]},
-                          {out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]});
+            const Vec3 force{out.force.x[l], out.force.y[l], out.force.z[l]};
+            const Vec3 torque_i{out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l]};
+            nl.set_result(k, force, torque_i, {out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]});
+            // Queued in entry order, evaluated in lane order: row i's sum in entry order.
+            add_to_row_sum(s.pair_sum.data() + 6 * static_cast<std::size_t>(i), force, torque_i);
         }
     };
 
     for (int i = begin; i < end; ++i) {
         const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
         s.row_max_overlap[i] = 0.0;
+        start_row_sum(m, s, i);
         for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
             const int j = nl.j[k];
             const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
@@ -315,6 +343,7 @@ RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end
     };
 
     for (int i = begin; i < end; ++i) {
+        if (!s.wall_near[i]) continue;  // every slot clear, every wall out of reach
         const Vec3 x{s.x[i], s.y[i], s.z[i]};
         const double ri = s.radius[i];
         for (int w = 0; w < nw; ++w) {
@@ -407,27 +436,47 @@ void compute_wall_forces(const Model& m, State& s, int begin, int end) {
     select(m).wall(m, s, begin, end);
 }
 
-void gather_forces(const Model& m, State& s) {
+void mark_particles_near_walls(const Model& m, State& s) {
+    const int nw = s.n_walls;
+    const int stride = m.history_stride;
+    // A particle moves at most skin/2 between builds (flag_stale_neighbor_list), and the walls
+    // do not move: beyond reach + skin now, a wall stays out of reach until the next build.
+    const double margin = m.interaction_range + m.skin;
+#pragma omp for schedule(static)
+    for (int i = 0; i < s.n; ++i) {
+        const Vec3 x{s.x[i], s.y[i], s.z[i]};
+        const double r = s.radius[i] + margin;
+        bool near = false;
+        for (int w = 0; w < nw && !near; ++w) {
+            const Wall& wall = m.walls[w];
+            if (wall.kind == WallKind::plane) {
+                near = dot(x - wall.point, wall.normal) < r;
+            } else {
+                const double ex = x.x - wall.center_x, ey = x.y - wall.center_y;
+                const double inner = wall.radius - r;
+                near = x.z >= wall.z_min - margin && x.z <= wall.z_max + margin &&
+                       (inner <= 0.0 || ex * ex + ey * ey > inner * inner);
+            }
+        }
+        if (!near && s.wall_near[i]) {  // clear its slots, as the wall pass would each step
+            const std::size_t first = static_cast<std::size_t>(i) * nw;
+            std::fill_n(s.wall_hist.begin() + static_cast<std::ptrdiff_t>(first * stride), nw * stride, 0.0);
+            std::fill_n(s.wall_touch.begin() + static_cast<std::ptrdiff_t>(first), nw, 0);
+        }
+        s.wall_near[i] = near ? 1 : 0;
+    }
+}
+
+void gather_forces(State& s, int begin, int end) {
     const NeighborList& nl = s.nbr;
     const int nw = s.n_walls;
-    const Rows rows = team_rows(s);
-    for (int i = rows.begin; i < rows.end; ++i) {
-        const double mi = s.body[i] < 0 ? s.mass[i] : 0.0;  // a clump gets M g (rigid_body.cpp)
-        double fx = mi * m.gravity.x, fy = mi * m.gravity.y, fz = mi * m.gravity.z;
-        double tx = 0, ty = 0, tz = 0;
-        // Only touching entries carry results (contact_forces.h); skipping the others leaves
-        // every sum as it would be with their zeros added.
-        for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-            if (!nl.touching[k]) continue;
-            const double* f = nl.result_of(k) + NeighborList::kForce;
-            const double* t = nl.result_of(k) + NeighborList::kTorqueI;
-            fx += f[0];
-            fy += f[1];
-            fz += f[2];
-            tx += t[0];
-            ty += t[1];
-            tz += t[2];
-        }
+    for (int i = begin; i < end; ++i) {
+        // Weight and own row, summed by the pair pass in entry order (only touching entries
+        // carry results: skipping the others leaves every sum as it would be with their zeros
+        // added), then the transposed entries, mesh contacts and walls.
+        const double* own = s.pair_sum.data() + 6 * static_cast<std::size_t>(i);
+        double fx = own[0], fy = own[1], fz = own[2];
+        double tx = own[3], ty = own[4], tz = own[5];
         for (std::int64_t r = nl.rev_start[i]; r < nl.rev_start[i + 1]; ++r) {
             const std::int64_t k = nl.rev_entry[r];
             if (!nl.touching[k]) continue;
@@ -450,7 +499,7 @@ void gather_forces(const Model& m, State& s) {
             ty += mc.ty[slot];
             tz += mc.tz[slot];
         }
-        for (int w = 0; w < nw; ++w) {
+        for (int w = 0; w < nw && s.wall_near[i]; ++w) {
             const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
             if (!s.wall_touch[slot]) continue;
             fx += s.wall_fx[slot];

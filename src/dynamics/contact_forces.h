@@ -1,19 +1,20 @@
 // contact_forces.h: the contact force stages.
 //
-//   compute_pair_forces  one pass over the neighbour list: geometry, contact law, per-entry
-//                        force and torques written to the entry (parallel over rows, no shared
-//                        writes); only entries that interact (touching[k] = 1) get results, the
-//                        others keep stale values that nothing reads;
-//   compute_wall_forces  one pass over particles x analytic walls (parallel over particles);
-//                        results only where the wall touches (wall_touch = 1), as above;
-//   gather_forces        per particle, in a fixed order: gravity + own row + transposed entries
-//                        + walls. The order never depends on the thread count, so results are
-//                        bit-identical for any number of threads.
-// All three are team functions (step/step.h) and none ends on a barrier: the pair pass splits
-// the rows by entry count (contiguous per thread), the wall pass and the gather are
-// schedule(static) loops (the gather over [0, n), so a later static loop over [0, n) in the same
-// region gives each thread the particles it gathered).
-// The contact law is chosen once per call from the model's enums (one indirect call per batch).
+//   compute_pair_forces  rows of the neighbour list: geometry, contact law, per-entry force and
+//                        torques written to the entry, and each row's weight + own touching
+//                        entries summed in entry order into State::pair_sum (each row and
+//                        entry written by the one thread that runs the row); only entries that
+//                        interact (touching[k] = 1) get results, the others keep stale values
+//                        that nothing reads;
+//   compute_wall_forces  rows x analytic walls; results only where the wall touches
+//                        (wall_touch = 1), as above;
+//   gather_forces        per particle, in a fixed order: pair_sum (gravity + own row), then
+//                        the transposed entries, mesh contacts and walls. The order never
+//                        depends on the thread count, so results are bit-identical for any
+//                        number of threads.
+// Each takes a range of rows: step/step.cpp hands out chunks of rows from the team's work
+// queues (state/team_rows.h).
+// The contact law is chosen once per call from the model's enums (one indirect call per chunk).
 #pragma once
 
 #include "model/model.h"
@@ -28,6 +29,11 @@ void compute_pair_forces(const Model& m, State& s, int begin, int end);
 const char* pair_kernel_name(const Model& m);
 // Rows [begin, end): also resets their boundary_max_overlap, which the mesh pass then raises.
 void compute_wall_forces(const Model& m, State& s, int begin, int end);
-void gather_forces(const Model& m, State& s);
+// After a neighbour build (team code, ends on a barrier): State::wall_near of every particle,
+// clearing the wall slots of those that left the walls' reach + skin. The wall pass and the
+// gather skip the particles far from every wall; the results are those of testing them all.
+void mark_particles_near_walls(const Model& m, State& s);
+// Rows [begin, end), after the pair, wall and mesh passes of every row.
+void gather_forces(State& s, int begin, int end);
 
 }  // namespace rheo

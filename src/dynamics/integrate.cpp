@@ -7,39 +7,58 @@
 
 namespace rheo {
 
+namespace {
+
+// One array of v (or w) kicked by h F/m (or h T/I) over rows [b, e), skipping clump members
+// when `body` is given (their motion comes from dynamics/rigid_body.cpp). Unaliased pointers:
+// with s.vx[i] += ... every store made the compiler reload the other arrays' data pointers, and
+// without a branch the loop vectorises. The arithmetic is that of the plain loop: the same bits.
+void kick(double* __restrict v, const double* __restrict f, const double* __restrict inv,
+          const int* __restrict body, double h, int b, int e) {
+    if (!body) {
+        for (int i = b; i < e; ++i) v[i] += h * f[i] * inv[i];
+        return;
+    }
+    for (int i = b; i < e; ++i)
+        if (body[i] < 0) v[i] += h * f[i] * inv[i];
+}
+
+// x += dt v over rows [b, e), members skipped as above.
+void drift(double* __restrict x, const double* __restrict v, const int* __restrict body,
+           double dt, int b, int e) {
+    if (!body) {
+        for (int i = b; i < e; ++i) x[i] += dt * v[i];
+        return;
+    }
+    for (int i = b; i < e; ++i)
+        if (body[i] < 0) x[i] += dt * v[i];
+}
+
+// v += h F/m and w += h T/I for the rows.
+void kick_all(State& s, double h, const int* body, const Rows& r) {
+    kick(s.vx.data(), s.fx.data(), s.inv_mass.data(), body, h, r.begin, r.end);
+    kick(s.vy.data(), s.fy.data(), s.inv_mass.data(), body, h, r.begin, r.end);
+    kick(s.vz.data(), s.fz.data(), s.inv_mass.data(), body, h, r.begin, r.end);
+    kick(s.wx.data(), s.tx.data(), s.inv_inertia.data(), body, h, r.begin, r.end);
+    kick(s.wy.data(), s.ty.data(), s.inv_inertia.data(), body, h, r.begin, r.end);
+    kick(s.wz.data(), s.tz.data(), s.inv_inertia.data(), body, h, r.begin, r.end);
+}
+
+}  // namespace
+
 void integrate_first_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt, dt = m.dt;
     const Rows rows = team_rows(s);
-    for (int i = rows.begin; i < rows.end; ++i) {
-        if (s.body[i] >= 0) continue;  // clump members: dynamics/rigid_body.cpp
-        const double im = s.inv_mass[i], ii = s.inv_inertia[i];
-        s.vx[i] += h * s.fx[i] * im;
-        s.vy[i] += h * s.fy[i] * im;
-        s.vz[i] += h * s.fz[i] * im;
-        s.x[i] += dt * s.vx[i];
-        s.y[i] += dt * s.vy[i];
-        s.z[i] += dt * s.vz[i];
-        s.wx[i] += h * s.tx[i] * ii;
-        s.wy[i] += h * s.ty[i] * ii;
-        s.wz[i] += h * s.tz[i] * ii;
-    }
+    const int* body = s.clumps.nb > 0 ? s.body.data() : nullptr;  // no clumps: no members
+    kick_all(s, h, body, rows);
+    drift(s.x.data(), s.vx.data(), body, dt, rows.begin, rows.end);
+    drift(s.y.data(), s.vy.data(), body, dt, rows.begin, rows.end);
+    drift(s.z.data(), s.vz.data(), body, dt, rows.begin, rows.end);
     if (s.clumps.nb > 0) integrate_clumps_first_half(m, s);
 }
 
-void integrate_second_half(const Model& m, State& s) {
-    const double h = 0.5 * m.dt;
-    const Rows rows = team_rows(s);
-    for (int i = rows.begin; i < rows.end; ++i) {
-        if (s.body[i] >= 0) continue;  // clump members: dynamics/rigid_body.cpp
-        const double im = s.inv_mass[i], ii = s.inv_inertia[i];
-        s.vx[i] += h * s.fx[i] * im;
-        s.vy[i] += h * s.fy[i] * im;
-        s.vz[i] += h * s.fz[i] * im;
-        s.wx[i] += h * s.tx[i] * ii;
-        s.wy[i] += h * s.ty[i] * ii;
-        s.wz[i] += h * s.tz[i] * ii;
-    }
-    if (s.clumps.nb > 0) integrate_clumps_second_half(m, s);
+void kick_second_half(const Model& m, State& s, int begin, int end) {
+    kick_all(s, 0.5 * m.dt, s.clumps.nb > 0 ? s.body.data() : nullptr, Rows{begin, end});
 }
 
 }  // namespace rheo

@@ -11,10 +11,11 @@
 
 namespace rheo {
 
-// Team functions (step/step.h): called by every thread of a parallel region, or outside one.
-// Neither ends on a barrier; the particle loop is schedule(static) over [0, n), so a later
-// static loop over [0, n) in the same region gives each thread the same particles.
+// First half: team code (step/step.h) on the calling thread's own rows (state/team_rows.h),
+// then the clumps' first half (dynamics/rigid_body.h); no barrier at its end.
 void integrate_first_half(const Model& m, State& s);
-void integrate_second_half(const Model& m, State& s);
+// Second half of the spheres in rows [begin, end) (clump members skipped: their clumps get
+// integrate_clumps_second_half once every member force is gathered).
+void kick_second_half(const Model& m, State& s, int begin, int end);
 
 }  // namespace rheo

@@ -2,15 +2,15 @@
 //
 //   update_kinematics   pose and velocity of every mesh body at the state's time (from its
 //                       prescribed motion, in closed form);
-//   compute_mesh_forces per particle (parallel): the particle centre is taken into each body's
+//   compute_mesh_forces per particle of a range of rows: the particle centre is taken into each body's
 //                       frame, candidate triangles come from the body's grid, the narrow phase
 //                       (mesh/sphere_mesh_contact.h) returns de-duplicated face/edge/vertex
 //                       contacts, and the contact law (as for walls: R* = R, m* = m) gives the
 //                       force; results go to the particle's own contact slots;
 //   sum_body_loads      force and torque (about the body origin) of the particles on each body,
 //                       summed serially in particle order (deterministic).
-// compute_mesh_forces is a team function (step/step.h) that does not end on a barrier; the
-// other two are called by one thread.
+// step/step.cpp runs compute_mesh_forces on chunks of rows from the team's work queue (each row
+// by one thread, its scratch that of the calling thread); the other two run on one thread.
 // The velocity of the mesh at a contact point p is V + omega a x (p - O), exact for rigid motion.
 #pragma once
 

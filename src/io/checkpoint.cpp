@@ -68,6 +68,8 @@ void check_shape(const Model& m, const State& s, const std::string& where) {
                           &s.vy, &s.vz, &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz, &s.tx, &s.ty,
                           &s.tz, &s.row_max_overlap, &s.boundary_max_overlap, &s.nbr.x0, &s.nbr.y0, &s.nbr.z0})
         c.size("per-particle array", *v, n);
+    c.size("pair_sum", s.pair_sum, 6 * n);
+    c.size("wall_near", s.wall_near, n);
     for (std::size_t i = 0; i < n; ++i)
         if (!std::isfinite(s.x[i] + s.y[i] + s.z[i] + s.vx[i] + s.vy[i] + s.vz[i]) || !(s.radius[i] > 0) ||
             !std::isfinite(s.radius[i]) || !(s.mass[i] > 0))

@@ -25,7 +25,7 @@
 
 namespace rheo {
 
-inline constexpr std::uint32_t kCheckpointFormat = 3;  // 2: nbr.result records; 3: boundary_max_overlap
+inline constexpr std::uint32_t kCheckpointFormat = 4;  // 2: nbr.result records; 3: boundary_max_overlap; 4: pair_sum, wall_near
 
 struct Checkpoint {
     std::string rheodem_version;

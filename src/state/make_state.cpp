@@ -117,6 +117,7 @@ State make_state(const Model& m, const ParticleSet& ps) {
                     &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz,
                     &s.row_max_overlap, &s.boundary_max_overlap})
         arr(*v);
+    s.pair_sum.assign(6 * static_cast<std::size_t>(n), 0.0);
     for (int i = 0; i < n_free; ++i) {
         const double r = ps.radius[i];
         const double mass = m.material_density[ps.material[i]] * (4.0 / 3.0) * M_PI * r * r * r;
@@ -164,6 +165,7 @@ State make_state(const Model& m, const ParticleSet& ps) {
     const std::size_t nw = static_cast<std::size_t>(n) * s.n_walls;
     s.wall_hist.assign(nw * stride, 0.0);
     s.wall_touch.assign(nw, 0);
+    s.wall_near.assign(n, 1);  // until the first build: every particle is tested
     for (auto* v : {&s.wall_fx, &s.wall_fy, &s.wall_fz, &s.wall_tx, &s.wall_ty, &s.wall_tz})
         v->assign(nw, 0.0);
 

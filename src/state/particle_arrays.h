@@ -47,6 +47,7 @@ template <class S, class F>
 void for_each_particle_wall_array(S& s, F&& f) {
     f("wall_hist", s.wall_hist);
     f("wall_touch", s.wall_touch);
+    f("wall_near", s.wall_near);
     f("wall_fx", s.wall_fx);
     f("wall_fy", s.wall_fy);
     f("wall_fz", s.wall_fz);
@@ -55,6 +56,7 @@ void for_each_particle_wall_array(S& s, F&& f) {
     f("wall_tz", s.wall_tz);
     f("row_max_overlap", s.row_max_overlap);
     f("boundary_max_overlap", s.boundary_max_overlap);
+    f("pair_sum", s.pair_sum);
 }
 
 template <class S, class F>

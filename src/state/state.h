@@ -168,7 +168,8 @@ struct alignas(64) TeamSplit {
     std::vector<double> busy;          // (capacity x kStride) [s] since the last rebalance
     // Work queues of the step's second region (state/team_rows.h): per queue and thread, one
     // word every kStride words: the thread's next chunk (low 32 bits) and its end (high 32).
-    static constexpr int kQueues = 1;  // 0: the force pass (pair, walls, mesh bodies)
+    static constexpr int kQueues = 2;  // 0: the force pass (pair, walls, mesh bodies); 1: the
+                                       // gather, the second half kick and the checks
     std::vector<std::uint64_t> queue;  // (kQueues x capacity x kStride)
     int capacity = 0;                  // threads the arrays are sized for
     int steps = 0;                     // steps since the last rebalance
@@ -203,11 +204,18 @@ struct State {
     int n_walls = 0;
     std::vector<double> wall_hist;   // (n x n_walls x stride) particle-wall history
     std::vector<char> wall_touch;    // (n x n_walls) 1 if touching this step
+    std::vector<char> wall_near;     // (n) 1 if a wall was within reach + skin at the last
+                                     // neighbour build; 0: every wall slot of i is clear
+                                     // (history 0, not touching) and the wall pass skips i
     // Results valid where wall_touch = 1 (others stale):
     std::vector<double> wall_fx, wall_fy, wall_fz;  // [N] (n x n_walls) force of the wall on i
     std::vector<double> wall_tx, wall_ty, wall_tz;  // [N m] (n x n_walls) torque of the wall on i
     std::vector<double> row_max_overlap;            // (n) deepest overlap / smaller radius, this step,
                                                     // of the pair entries in i's row (pair pass)
+    std::vector<double> pair_sum;                   // (n x 6) weight + the touching entries of i's
+                                                    // own row, force [N] then torque [N m], summed
+                                                    // in entry order by the pair pass; the gather
+                                                    // goes on from it (contact_forces.cpp)
     std::vector<double> boundary_max_overlap;       // (n) the same of i's walls and mesh contacts
                                                     // (their pass; a second array so the two
                                                     // passes run at once, step/step.cpp)

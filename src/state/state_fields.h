@@ -4,9 +4,10 @@
 // int, std::int64_t, double, bool, Vec3, std::string, std::vector<T> (T = double, int,
 // std::int64_t, char) or std::vector<MeshBodyState>. The checkpoint writer and reader
 // (io/checkpoint.cpp) are two such visitors, so a field added to State is saved and restored by
-// adding one line here. Left out on purpose: the per-thread mesh scratch (MeshContacts::scratch_*,
+// adding one line here. Left out on purpose: the per-thread mesh scratch (MeshContacts::scratch,
 // sized for the thread count of the process, rebuilt by make_state; it holds nothing between
-// steps), the mesh candidate cache (MeshContacts::cache_*: restored empty, which does not change
+// steps), the split of the rows among threads (State::team: timing data for the balance, which
+// never changes a result; rebuilt by make_state), the mesh candidate cache (MeshContacts::cache_*: restored empty, which does not change
 // results) and the per-step sin/cos of the mesh body angles (recomputed every step), the spatial sort's
 // scratch (State::sort: filled by each sort; the sort schedule is a function of the step), and
 // nothing else. Every other array, including the neighbour list with its contact

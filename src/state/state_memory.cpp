@@ -36,8 +36,8 @@ std::size_t state_bytes(const State& s) {
     b += bytes(nl.start, nl.j, nl.hist, nl.touching, nl.result, nl.rev_start, nl.rev_entry, nl.start_old, nl.j_old,
                nl.hist_old, nl.row_count, nl.x0, nl.y0, nl.z0);
     b += bytes(g.cell_start, g.cell_particles, g.particle_cell);
-    b += bytes(s.wall_hist, s.wall_touch, s.wall_fx, s.wall_fy, s.wall_fz, s.wall_tx, s.wall_ty,
-               s.wall_tz, s.row_max_overlap, s.boundary_max_overlap, s.bodies);
+    b += bytes(s.wall_hist, s.wall_touch, s.wall_near, s.wall_fx, s.wall_fy, s.wall_fz, s.wall_tx, s.wall_ty,
+               s.wall_tz, s.row_max_overlap, s.boundary_max_overlap, s.pair_sum, s.bodies);
     b += bytes(mc.count, mc.body, mc.triangle, mc.hist, mc.fx, mc.fy, mc.fz, mc.tx, mc.ty, mc.tz,
                mc.bx, mc.by, mc.bz, mc.px, mc.py, mc.pz, mc.cache_ref, mc.cache_count, mc.cache_ids);
     b += scratch_bytes(mc.scratch);

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "state/team_rows.h"
 #include "step/step.h"
 
 namespace rheo {
@@ -18,26 +17,44 @@ double overlap_ratio(const State& s, int i) {
 
 }  // namespace
 
-void scan_state(const Model& m, const State& s, StateScan& scan) {
+void scan_rows(const Model& m, const State& s, int begin, int end, StateScan& scan) {
     const double vmax2 = m.checks.max_speed * m.checks.max_speed;
-    int bad = s.n;
-    double worst = 0.0;
-    const Rows rows = team_rows(s);
-    for (int i = rows.begin; i < rows.end; ++i) {
-        const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
-        const bool finite = std::isfinite(s.x[i] + s.y[i] + s.z[i]) && std::isfinite(v2) &&
-                            std::isfinite(s.wx[i] + s.wy[i] + s.wz[i]);
-        const bool outside = s.x[i] < m.domain_lo.x || s.x[i] > m.domain_hi.x || s.y[i] < m.domain_lo.y ||
-                             s.y[i] > m.domain_hi.y || s.z[i] < m.domain_lo.z || s.z[i] > m.domain_hi.z;
-        const double overlap = overlap_ratio(s, i);
-        worst = std::max(worst, overlap);
-        if (!finite || outside || v2 > vmax2 || overlap > m.checks.max_overlap)
-            bad = i < bad ? i : bad;
+    int bad = scan.bad;
+    double worst = scan.worst;
+    const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
+    const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
+    const double *wx = s.wx.data(), *wy = s.wy.data(), *wz = s.wz.data();
+    const Vec3 lo = m.domain_lo, hi = m.domain_hi;
+    const double max_overlap = m.checks.max_overlap;
+    const double *pair_overlap = s.row_max_overlap.data(), *boundary_overlap = s.boundary_max_overlap.data();
+    const auto fails = [&](int i) {  // every test evaluated (| not ||): no branch per test
+        const double v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+        const bool finite = std::isfinite(x[i] + y[i] + z[i]) & std::isfinite(v2) &
+                            std::isfinite(wx[i] + wy[i] + wz[i]);
+        const bool outside = (x[i] < lo.x) | (x[i] > hi.x) | (y[i] < lo.y) | (y[i] > hi.y) |
+                             (z[i] < lo.z) | (z[i] > hi.z);
+        const double overlap = std::max(pair_overlap[i], boundary_overlap[i]);
+        return !finite | outside | (v2 > vmax2) | (overlap > max_overlap);
+    };
+    // First whether any particle fails and the deepest overlap (reductions that vectorise),
+    // then, only if one fails, the lowest such index.
+    int any = 0;
+    for (int i = begin; i < end; ++i) {
+        worst = std::max(worst, std::max(pair_overlap[i], boundary_overlap[i]));
+        any |= static_cast<int>(fails(i));
     }
+    if (any)
+        for (int i = begin; i < end && i < bad; ++i)
+            if (fails(i)) bad = i;
+    scan.bad = bad;
+    scan.worst = worst;
+}
+
+void merge_scan(StateScan& into, const StateScan& part) {
 #pragma omp critical(rheo_scan_state)
     {
-        scan.bad = std::min(scan.bad, bad);
-        scan.worst = std::max(scan.worst, worst);
+        into.bad = std::min(into.bad, part.bad);
+        into.worst = std::max(into.worst, part.worst);
     }
 }
 

@@ -65,7 +65,10 @@ void refresh_neighbor_list(const Model& m, State& s, bool sort, bool stale) {
 #pragma omp single
         spatial_sort(m, s);
     }
-    if (sort || stale) build_neighbor_list(m, s);
+    if (sort || stale) {
+        build_neighbor_list(m, s);
+        mark_particles_near_walls(m, s);
+    }
 }
 
 // The pair entries, walls and mesh bodies of each chunk of rows from the team's queue
@@ -84,28 +87,50 @@ double force_pass(const Model& m, State& s, Laps& laps) {
     });
 }
 
+// What the team does after the forces of a step (Tail::none in compute_forces).
+enum class Tail { none, kick_and_scan };
+
 // Team code: the force stages for a current neighbour list: the force pass, one barrier, then
-// the body loads (one thread) beside
-// the gather. Ends without a barrier unless there are clumps (their loads need every gathered
-// member force). Adds to `helped` this thread's time on other threads' rows (their cost,
-// credited to them by for_each_team_chunk) and to `waited` its time at barriers.
-void force_stages(const Model& m, State& s, bool accumulate, Laps& laps, double& helped,
-                  double& waited) {
-    helped += force_pass(m, s, laps);
-    Clock::time_point at = Clock::now();
-#pragma omp barrier
-    waited += seconds_since(at);
-    laps.lap(s.profile.mesh_forces);
-#pragma omp single nowait
-    sum_body_loads(m, s, accumulate);
-    gather_forces(m, s);
-    if (s.clumps.nb > 0) {
-        at = Clock::now();
+// the gather of each chunk of rows from the team's second queue, with (Tail::kick_and_scan)
+// the second half kick and the checks of the same rows while they are in cache; the body loads
+// on the team's last thread (a fixed one, so that the balance learns their cost). With clumps,
+// their loads and second half after a barrier, and then the checks of each thread's own rows.
+// Adds to `helped` this thread's time on other threads' rows (their cost, credited to them by
+// for_each_team_chunk) and to `waited` its time at barriers; `scan` gets this thread's checks.
+void force_stages(const Model& m, State& s, bool accumulate, Tail tail, Laps& laps, double& helped,
+                  double& waited, StateScan& scan) {
+    const auto barrier = [&] {
+        const Clock::time_point at = Clock::now();
 #pragma omp barrier
         waited += seconds_since(at);
-        reduce_clump_loads(m, s);
-    }
+    };
+    helped += force_pass(m, s, laps);
+    barrier();
+    laps.lap(s.profile.mesh_forces);
+    if (omp_get_thread_num() == omp_get_num_threads() - 1) sum_body_loads(m, s, accumulate);
+    const bool kick = tail == Tail::kick_and_scan;
+    const bool members = s.clumps.nb > 0;
+    helped += for_each_team_chunk(s, 1, [&](int begin, int end) {
+        gather_forces(s, begin, end);
+        laps.lap(s.profile.gather);
+        if (!kick) return;
+        kick_second_half(m, s, begin, end);  // clump members wait for their clump
+        laps.lap(s.profile.integrate);
+        if (members) return;
+        scan_rows(m, s, begin, end, scan);
+        laps.lap(s.profile.checks);
+    });
+    if (!members) return;
+    barrier();
+    reduce_clump_loads(m, s);  // ends on the team's barrier
     laps.lap(s.profile.gather);
+    if (!kick) return;
+    integrate_clumps_second_half(m, s);
+    barrier();
+    laps.lap(s.profile.integrate);
+    const Rows rows = team_rows(s);
+    scan_rows(m, s, rows.begin, rows.end, scan);
+    laps.lap(s.profile.checks);
 }
 
 }  // namespace
@@ -128,7 +153,8 @@ void compute_forces(const Model& m, State& s) {
         }
         laps.lap(s.profile.neighbor);
         double helped = 0, waited = 0;
-        force_stages(m, s, false, laps, helped, waited);
+        StateScan unused;
+        force_stages(m, s, false, Tail::none, laps, helped, waited, unused);
     }
     laps.lap(s.profile.gather);
 }
@@ -167,26 +193,20 @@ void step(const Model& m, State& s) {
             prepare_rows(s, nt);
         }
         laps.lap(s.profile.neighbor);
-        // Forces, the kick with them and the checks of each thread's own rows (the gather, the
-        // kick and the scan run the same rows: state/team_rows.h).
+        // Forces, the kick with them and the checks.
         const Clock::time_point begin = Clock::now();
         double helped = 0, waited = 0;
-        force_stages(m, s, true, laps, helped, waited);
-        integrate_second_half(m, s);
-        if (s.clumps.nb > 0) {
-            const Clock::time_point at = Clock::now();
-#pragma omp barrier
-            waited += seconds_since(at);
-        }
-        laps.lap(s.profile.integrate);
-        scan_state(m, s, scan);
+        StateScan mine;
+        mine.bad = s.n;
+        force_stages(m, s, true, Tail::kick_and_scan, laps, helped, waited, mine);
+        merge_scan(scan, mine);
         const double own = seconds_since(begin) - helped - waited;
         if (s.team.threads == nt) {
-            double* mine = s.team.busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * TeamSplit::kStride;
-            mine[TeamSplit::kBusy] += own;
-            mine[TeamSplit::kOwnTotal] += own;
-            mine[TeamSplit::kHelpTotal] += helped;
-            mine[TeamSplit::kWaitTotal] += waited;
+            double* slot = s.team.busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * TeamSplit::kStride;
+            slot[TeamSplit::kBusy] += own;
+            slot[TeamSplit::kOwnTotal] += own;
+            slot[TeamSplit::kHelpTotal] += helped;
+            slot[TeamSplit::kWaitTotal] += waited;
         }
         if (omp_get_thread_num() == 0) outside = laps;
     }
