@@ -105,6 +105,20 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
     std::span<MeshContact> raw(scratch.contacts);
     double* old_hist = scratch.hist.data();
     int* old_ids = scratch.ids.data();  // (body, triangle) pairs
+    // Most chunks of a spatially sorted bed lie wholly above or below every body: then no row
+    // has a contact, and only the counts of those that had one last step need clearing (what
+    // the loop below would do for them).
+    bool clear = true;
+    for (std::size_t b = 0; b < m.meshes.size() && clear; ++b) {
+        const RadialProfile& profile = m.meshes[b].profile;
+        const Vec3& origin = s.bodies[b].origin;
+        for (int i = begin; i < end && clear; ++i)
+            clear = profile.axially_clear(Vec3{s.x[i], s.y[i], s.z[i]} - origin, s.radius[i]);
+    }
+    if (clear) {
+        for (int i = begin; i < end; ++i) mc.count[i] = 0;
+        return;
+    }
     for (int i = begin; i < end; ++i) {
         const std::size_t base = static_cast<std::size_t>(i) * slots;
         const int old_n = mc.count[i];

@@ -38,6 +38,13 @@ RadialProfile::RadialProfile(const TriangleMesh& mesh, const Vec3& axis, double 
     }
 }
 
+bool RadialProfile::axially_clear(const Vec3& d, double r) const noexcept {
+    if (rmax_.empty()) return true;
+    const double h = dot(d, axis_);
+    const double reach = r + kSlack;
+    return h + reach < h0_ || h - reach > h1_;
+}
+
 bool RadialProfile::may_touch(const Vec3& d, double r) const noexcept {
     if (rmax_.empty()) return false;
     const double h = dot(d, axis_);

@@ -27,6 +27,9 @@ public:
     // False if no triangle can be within r of a sphere centred at body-relative offset d
     // (d = centre - body origin, in the world or the body frame: the test is rotation-free).
     bool may_touch(const Vec3& d, double r) const noexcept;
+    // True if may_touch(d, r) is false by the axial extent alone (the sphere is wholly above or
+    // below every slab): its first test, for culling many spheres at once.
+    bool axially_clear(const Vec3& d, double r) const noexcept;
 
 private:
     Vec3 axis_{0, 0, 1};
