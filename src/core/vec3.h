@@ -52,7 +52,7 @@ inline bool is_finite(const Vec3& a) noexcept {
 }  // namespace rheo
 
 namespace rheo {
-// Below this many particles a stage runs on one thread: starting a parallel region costs more
+// Below this many particles the step runs on one thread: starting a parallel region costs more
 // than the work (and results are the same either way).
 inline constexpr int kParallelMinParticles = 1024;
 }  // namespace rheo

@@ -174,7 +174,6 @@ struct alignas(64) TeamSplit {
     int capacity = 0;                  // threads the arrays are sized for
     int steps = 0;                     // steps since the last rebalance
     std::int64_t since_made = 0;       // steps since the split was made
-    std::int64_t rebalances = 0;
 };
 
 struct State {

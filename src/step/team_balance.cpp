@@ -59,7 +59,6 @@ void rebalance_team_split(State& s) {
             next[static_cast<std::size_t>(k)] = moved;
         }
         std::copy_n(next.begin(), nt + 1, ts.first.begin());
-        ++ts.rebalances;
     }
     for (int t = 0; t < nt; ++t) ts.busy[static_cast<std::size_t>(t) * TeamSplit::kStride + TeamSplit::kBusy] = 0.0;
 }
