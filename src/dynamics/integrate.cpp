@@ -44,20 +44,30 @@ void kick_all(State& s, double h, const int* body, const Rows& r) {
     kick(s.wz.data(), s.tz.data(), s.inv_inertia.data(), body, h, r.begin, r.end);
 }
 
+// Every particle a clump member (a bed of clumps only): the per-particle kick and drift would
+// skip every row, so they are not run at all (the same bits; in a bed of 64-member cubes the
+// nine masked loops over all rows were about 13 % of the step).
+bool only_members(const State& s) {
+    return s.clumps.nb > 0 && s.clumps.member_start[static_cast<std::size_t>(s.clumps.nb)] == s.n;
+}
+
 }  // namespace
 
 void integrate_first_half(const Model& m, State& s) {
     const double h = 0.5 * m.dt, dt = m.dt;
-    const Rows rows = team_rows(s);
-    const int* body = s.clumps.nb > 0 ? s.body.data() : nullptr;  // no clumps: no members
-    kick_all(s, h, body, rows);
-    drift(s.x.data(), s.vx.data(), body, dt, rows.begin, rows.end);
-    drift(s.y.data(), s.vy.data(), body, dt, rows.begin, rows.end);
-    drift(s.z.data(), s.vz.data(), body, dt, rows.begin, rows.end);
+    if (!only_members(s)) {
+        const Rows rows = team_rows(s);
+        const int* body = s.clumps.nb > 0 ? s.body.data() : nullptr;  // no clumps: no members
+        kick_all(s, h, body, rows);
+        drift(s.x.data(), s.vx.data(), body, dt, rows.begin, rows.end);
+        drift(s.y.data(), s.vy.data(), body, dt, rows.begin, rows.end);
+        drift(s.z.data(), s.vz.data(), body, dt, rows.begin, rows.end);
+    }
     if (s.clumps.nb > 0) integrate_clumps_first_half(m, s);
 }
 
 void kick_second_half(const Model& m, State& s, int begin, int end) {
+    if (only_members(s)) return;
     kick_all(s, 0.5 * m.dt, s.clumps.nb > 0 ? s.body.data() : nullptr, Rows{begin, end});
 }
 
