@@ -40,14 +40,15 @@ find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 
-# Version and git revision for manifest.json.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE RHEO_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RHEO_GIT_REV)
-  set(RHEO_GIT_REV "unknown")
-endif()
-configure_file(src/core/version.h.in ${CMAKE_BINARY_DIR}/generated/rheo_version.h @ONLY)
+# Version and git revision for manifest.json: written at configure time and again at every build
+# (cmake/git_version.cmake), so the binary names the commit it was built from.
+set(RHEO_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/rheo_version.h
+                      -DPROJECT_VERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${RHEO_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake)
+add_custom_target(rheo_version
+                  COMMAND ${CMAKE_COMMAND} ${RHEO_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/rheo_version.h
+                  COMMENT "git revision for rheo_version.h" VERBATIM)
 
 # The library: every .cpp under src/ except the command-line front end.
 file(GLOB_RECURSE RHEO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
@@ -57,6 +58,7 @@ target_include_directories(rheo PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DI
 target_link_libraries(rheo PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
                                   Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(rheo PUBLIC RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(rheo rheo_version)
 
 # Optional MPI: `mpirun -np N rheodem study ...` hands cases out across ranks (src/study/
 # mpi_dispatch.cpp). Without MPI the study runner still has --jobs and --shard I/N.
