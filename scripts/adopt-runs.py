@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""adopt-runs.py: place finished single runs (`rheodem run -o RUN ...`) into a study directory as
+the cases they are, so that `rheodem analyze` / `rheodem report` (and `rheodem study --resume`,
+which then runs only the cases still missing) treat them as the study's own.
+
+    scripts/adopt-runs.py STUDY_DIR RUN_DIR [RUN_DIR ...]
+
+STUDY_DIR must already hold the study's plan (study.json), e.g. from
+    rheodem study STUDY.toml -o STUDY_DIR --shard 100/101      (a shard with no case: plans only)
+A run is adopted as case C only if it ran C's base case with C's settings: every key that either
+sets (the run's --set overrides, the case's overrides) must give the same value, a key set on one
+side only must equal the base case file's value there, and the seed must match. Anything else is
+refused with the key and both values (exit 2). The run's files are copied (not moved) into
+cases/C/, and case_status.json is written from the run's own manifest.json (status, wall time):
+exit code 0 for "complete", 3 for "failed" (the overlap guard and other numerical stops), as the
+study runner records them; "adopted_from" names the run directory.
+"""
+import json
+import shutil
+import sys
+import tomllib
+from pathlib import Path
+
+
+def fail(msg):
+    print(f"adopt-runs.py: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+def parse_value(text):
+    """A --set value as the case reader sees it: TOML scalar syntax."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text  # a bare word; compared as text
+
+
+def overrides(items):
+    out = {}
+    for o in items:
+        key, _, value = o.partition("=")
+        out[key.strip()] = parse_value(value.strip())
+    return out
+
+
+def base_value(base, key):
+    node = base
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
+def same(a, b):
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return float(a) == float(b)
+    return a == b
+
+
+def mismatch(case_set, run_set, base):
+    for key in sorted(set(case_set) | set(run_set)):
+        want = case_set[key] if key in case_set else base_value(base, key)
+        have = run_set[key] if key in run_set else base_value(base, key)
+        if not same(want, have):
+            return f"{key}: case {want!r}, run {have!r}"
+    return None
+
+
+def main():
+    if len(sys.argv) < 3:
+        fail("usage: scripts/adopt-runs.py STUDY_DIR RUN_DIR [RUN_DIR ...]")
+    study_dir = Path(sys.argv[1])
+    try:
+        plan = json.loads((study_dir / "study.json").read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        fail(f"{study_dir / 'study.json'}: {e} (create the plan with rheodem study ... --shard 100/101)")
+    base = tomllib.loads(plan["base_case_text"])
+    base_name = Path(plan["base_case"]).name
+    cases = [(c["id"], overrides(c["overrides"])) for c in plan["cases"]]
+    for run in map(Path, sys.argv[2:]):
+        try:
+            man = json.loads((run / "manifest.json").read_text())
+        except (OSError, json.JSONDecodeError) as e:
+            fail(f"{run / 'manifest.json'}: {e}")
+        if Path(man["case_file"]).name != base_name:
+            fail(f"{run}: ran {man['case_file']}, the study's base case is {base_name}")
+        run_set = overrides(man.get("overrides", []))
+        found, why = None, []
+        for cid, case_set in cases:
+            m = mismatch(case_set, run_set, base)
+            if m is None:
+                found = cid
+                break
+            why.append(f"{cid}: {m}")
+        if found is None:
+            fail(f"{run}: matches no case of {study_dir} (closest reasons: {'; '.join(why[:3])})")
+        status = man.get("status", "")
+        if status not in ("complete", "failed"):
+            fail(f"{run}: status '{status}' (only finished runs, complete or failed, are adopted)")
+        if status == "complete" and not (run / "summary.json").exists():
+            fail(f"{run}: status complete but no summary.json")
+        dest = study_dir / "cases" / found
+        if (dest / "case_status.json").exists():
+            fail(f"{dest} already holds a finished case")
+        dest.mkdir(parents=True, exist_ok=True)
+        for f in run.iterdir():
+            if f.is_file():
+                shutil.copy2(f, dest / f.name)
+        record = {"case": found, "status": status, "exit_code": 0 if status == "complete" else 3,
+                  "wall_time_s": man.get("wall_time_s", 0.0), "from_bed": "",
+                  "adopted_from": str(run)}
+        (dest / "case_status.json").write_text(json.dumps(record, indent=2) + "\n")
+        print(f"{run} -> {found} ({status})")
+
+
+if __name__ == "__main__":
+    main()
