@@ -182,6 +182,39 @@ TEST(ClumpShapes, Table2TemplatesReproduceNd0AndSphericity) {
     EXPECT_NEAR(reach, c_edge / (2 * std::sqrt(6.0)), 1e-12 * c_edge);
 }
 
+// The tetrahedral pyramid (docs/particles.md section 4): Table 2's 56 members of 0.940 mm with the
+// lattice's corner centres at the ideal tetrahedron's vertices. Corner centres at the ideal
+// circumradius c sqrt(6)/4 from the centroid, nearest neighbours c/5 apart (1.05 d0: no
+// overlap, so the union is exactly 56 member volumes, to the integration's accuracy), the ideal
+// sphericity of the tetrahedron, principal frame; the inscribed "tetrahedron" keeps its lattice.
+TEST(ClumpShapes, TetrahedronPyramidSpansTheIdealTetrahedron) {
+    const ClumpTemplate p = template_by_name("tetrahedron-pyramid", 3e-3);
+    const double c = ideal_shape_size("tetrahedron-pyramid", 3e-3);
+    EXPECT_NEAR(1e3 * c, 4.932, 5e-4);
+    EXPECT_EQ(p.name, "tetrahedron-pyramid");
+    ASSERT_EQ(p.offsets.size(), 56u);
+    const double d0 = 2 * p.radii[0];
+    EXPECT_NEAR(1e3 * d0, 0.940, 5e-4);
+    double far = 0, nearest = INFINITY;
+    for (std::size_t i = 0; i < p.offsets.size(); ++i) {
+        far = std::max(far, norm(p.offsets[i]));
+        for (std::size_t j = 0; j < i; ++j) nearest = std::min(nearest, norm(p.offsets[i] - p.offsets[j]));
+    }
+    EXPECT_NEAR(far, c * std::sqrt(6.0) / 4, 1e-12 * c);
+    EXPECT_NEAR(nearest, c / 5, 1e-12 * c);
+    EXPECT_GT(nearest, d0);
+    const double members = 56 * kPi / 6 * d0 * d0 * d0;
+    EXPECT_NEAR(p.volume / members, 1.0, 2e-3);
+    EXPECT_NEAR(p.sphericity_ideal, 0.67, 5e-3);
+    expect_principal_frame(p);
+    // The inscribed tetrahedron: the same members, corner centres at the inradius-reduced edge.
+    const ClumpTemplate t = tetrahedron_template();
+    double far_t = 0;
+    for (const Vec3& o : t.offsets) far_t = std::max(far_t, norm(o));
+    EXPECT_NEAR(far_t, (c - std::sqrt(6.0) * d0) * std::sqrt(6.0) / 4, 1e-9 * c);
+    EXPECT_LT(t.volume, p.volume / 2);
+}
+
 TEST(ClumpShapes, GeneratorsScaleWithTheEquivalentDiameter) {
     const ClumpTemplate a = cube_template(3e-3), b = cube_template(6e-3);
     EXPECT_NEAR(b.volume / a.volume, 8.0, 8.0 * 1e-4);

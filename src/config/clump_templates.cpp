@@ -12,7 +12,8 @@
 namespace rheo {
 
 bool is_builtin_shape(const std::string& name) {
-    return name == "sphere" || name == "cylinder" || name == "cube" || name == "tetrahedron";
+    return name == "sphere" || name == "cylinder" || name == "cube" || name == "tetrahedron" ||
+           name == "tetrahedron-pyramid";
 }
 
 ClumpTemplate resolve_template(const std::string& shape, double d_v, const ParticlesConfig& pc,
@@ -34,7 +35,7 @@ ClumpTemplate resolve_template(const std::string& shape, double d_v, const Parti
         }
         return d_v > 0 ? scale_to_equivalent_diameter(tpl, d_v) : tpl;
     }
-    std::string names = "sphere, cylinder, cube, tetrahedron";
+    std::string names = "sphere, cylinder, cube, tetrahedron, tetrahedron-pyramid";
     for (const TemplateConfig& t : pc.templates) names += ", " + t.name;
     throw InputError(fmt::format("{}: shape \"{}\" is neither a built-in shape nor a template "
                                  "(known: {})", where, shape, names));

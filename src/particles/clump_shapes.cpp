@@ -1,4 +1,5 @@
-// clump_shapes.cpp: inscribed sphere lattices for the ideal sphere, cylinder, cube and tetrahedron.
+// clump_shapes.cpp: inscribed sphere lattices for the ideal sphere, cylinder, cube and tetrahedron,
+// and the tetrahedral pyramid (member centres spanning the ideal tetrahedron).
 #include "particles/clump_shapes.h"
 
 #include <cmath>
@@ -33,8 +34,10 @@ double ideal_shape_size(const std::string& name, double d_v) {
     if (name == "sphere") return d_v;
     if (name == "cylinder") return std::cbrt(4.0 * V / kPi);             // pi/4 H^3 = V
     if (name == "cube") return std::cbrt(V);                             // a^3 = V
-    if (name == "tetrahedron") return std::cbrt(6.0 * std::sqrt(2.0) * V);  // c^3 / (6 sqrt 2) = V
-    throw InputError(fmt::format("ideal shape '{}': allowed are sphere, cylinder, cube, tetrahedron", name));
+    if (name == "tetrahedron" || name == "tetrahedron-pyramid")
+        return std::cbrt(6.0 * std::sqrt(2.0) * V);  // c^3 / (6 sqrt 2) = V
+    throw InputError(fmt::format("ideal shape '{}': allowed are sphere, cylinder, cube, tetrahedron, "
+                                 "tetrahedron-pyramid", name));
 }
 
 ClumpTemplate sphere_template(double d_v) {
@@ -73,12 +76,12 @@ ClumpTemplate cube_template(double d_v) {
     return make_template("cube", p, std::vector<double>(p.size(), 0.5 * d0), psi);
 }
 
-ClumpTemplate tetrahedron_template(double d_v) {
-    check_diameter(d_v, "tetrahedron");
-    const double c = ideal_shape_size("tetrahedron", d_v);
+namespace {
+
+// The six-layer tetrahedral lattice (1+3+6+10+15+21 = 56 members of diameter d0 = 0.940/4.932 c)
+// with its corner centres on a regular tetrahedron of edge `edge`.
+ClumpTemplate tetrahedral_lattice(const char* name, double c, double edge) {
     const double d0 = kTetrahedronMemberRatio * c;
-    // Centres on a tetrahedron whose inradius is smaller by d0 / 2 (inradius = edge / (2 sqrt 6)).
-    const double edge = c - std::sqrt(6.0) * d0;
     const double q = edge / (2.0 * std::sqrt(2.0));  // vertex (+-q, +-q, +-q), even parity
     const Vec3 v[4] = {{q, q, q}, {q, -q, -q}, {-q, q, -q}, {-q, -q, q}};
     constexpr int n = 5;  // 6 spheres along an edge
@@ -91,7 +94,23 @@ ClumpTemplate tetrahedron_template(double d_v) {
             }
     // Regular tetrahedron of edge c: V = c^3 / (6 sqrt 2), A = sqrt(3) c^2.
     const double psi = sphericity(c * c * c / (6.0 * std::sqrt(2.0)), std::sqrt(3.0) * c * c);
-    return make_template("tetrahedron", p, std::vector<double>(p.size(), 0.5 * d0), psi);
+    return make_template(name, p, std::vector<double>(p.size(), 0.5 * d0), psi);
+}
+
+}  // namespace
+
+ClumpTemplate tetrahedron_template(double d_v) {
+    check_diameter(d_v, "tetrahedron");
+    const double c = ideal_shape_size("tetrahedron", d_v);
+    // Centres on a tetrahedron whose inradius is smaller by d0 / 2 (inradius = edge / (2 sqrt 6)).
+    const double d0 = kTetrahedronMemberRatio * c;
+    return tetrahedral_lattice("tetrahedron", c, c - std::sqrt(6.0) * d0);
+}
+
+ClumpTemplate tetrahedron_pyramid_template(double d_v) {
+    check_diameter(d_v, "tetrahedron-pyramid");
+    const double c = ideal_shape_size("tetrahedron-pyramid", d_v);
+    return tetrahedral_lattice("tetrahedron-pyramid", c, c);  // corner centres at the vertices
 }
 
 ClumpTemplate template_by_name(const std::string& name, double d_v, const std::string& key) {
@@ -99,8 +118,9 @@ ClumpTemplate template_by_name(const std::string& name, double d_v, const std::s
     if (name == "cylinder") return cylinder_template(d_v);
     if (name == "cube") return cube_template(d_v);
     if (name == "tetrahedron") return tetrahedron_template(d_v);
+    if (name == "tetrahedron-pyramid") return tetrahedron_pyramid_template(d_v);
     throw InputError(fmt::format("{} = \"{}\": allowed are \"sphere\", \"cylinder\", \"cube\", "
-                                 "\"tetrahedron\"", key, name));
+                                 "\"tetrahedron\", \"tetrahedron-pyramid\"", key, name));
 }
 
 }  // namespace rheo
