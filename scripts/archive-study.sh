@@ -37,6 +37,7 @@ for c in "$src"/cases/*/; do
         [ -f "$c/$f" ] && cp "$c/$f" "$dest/cases/$name/"
     done
     cp "$c"/traverse_*.csv "$dest/cases/$name/" 2>/dev/null || true
+    cp "$c"/traverse_*.csv.tmp "$dest/cases/$name/" 2>/dev/null || true  # a failed case: its rows up to the failure
     n=$((n + 1))
 done
 echo "archived $n cases of $src into $dest ($(du -sh "$dest" | cut -f1))"

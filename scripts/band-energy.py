@@ -10,6 +10,11 @@ takes, for each complete case, the running FT4 energy of its downward test (trav
 column energy_mJ against height_mm, linearly interpolated) between the settled bed top
 (summary.json bed_height_mm) and DEPTH_MM below it: the energy of the same depth of every bed.
 A case whose traverse does not reach that depth is left out with a note on stderr.
+A failed case (the overlap guard, exit 3) whose traverse got past the band counts too: its
+energy over the band was recorded before the failure (traverse_01.csv.tmp, the rows written up
+to the failure); its bed top is the traverse's start height less program.start_clearance (the
+runner starts every traverse that far above the bed top; manifest.json), and its row says
+"failed" in the status column.
 Writes one row per case and, after them, one per design point (mean, SD, n); exit 2 on bad input.
 """
 import argparse
@@ -23,6 +28,16 @@ from pathlib import Path
 def fail(msg):
     print(f"band-energy.py: {msg}", file=sys.stderr)
     sys.exit(2)
+
+
+def start_height(path):
+    """The start tip height (mm) from the traverse file's first comment line."""
+    with open(path) as f:
+        first = f.readline()
+    try:
+        return float(first.split("tip height")[1].split("->")[0])
+    except (IndexError, ValueError):
+        fail(f"{path}: first line has no 'tip height A -> B mm'")
 
 
 def traverse(path):
@@ -79,11 +94,21 @@ def main():
             st = json.loads((cdir / "case_status.json").read_text())
         except (OSError, json.JSONDecodeError):
             continue  # not finished
-        if st.get("status") != "complete":
+        status = st.get("status")
+        if status == "complete":
+            s = json.loads((cdir / "summary.json").read_text())
+            top, total = s["bed_height_mm"], f"{s['flow_energy_mJ']:.6g}"
+            tfile = cdir / "traverse_01.csv"
+        elif status == "failed":
+            tfile = cdir / "traverse_01.csv.tmp"
+            if not tfile.exists():
+                continue  # failed before the test
+            man = json.loads((cdir / "manifest.json").read_text())
+            top = start_height(tfile) - 1e3 * man["config"]["program"]["start_clearance"]
+            total = ""
+        else:
             continue
-        s = json.loads((cdir / "summary.json").read_text())
-        top = s["bed_height_mm"]
-        hs, es = traverse(cdir / "traverse_01.csv")
+        hs, es = traverse(tfile)
         e_top, e_bot = energy_at(hs, es, top), energy_at(hs, es, top - a.depth_mm)
         if e_bot is None:
             print(f"band-energy.py: {c['id']}: the traverse ends above {top - a.depth_mm:.3f} mm "
@@ -91,12 +116,11 @@ def main():
             continue
         e = e_bot - (e_top or 0.0)
         values = [level_text(f, v) for f, v in zip(plan["factors"], c["values"])]
-        rows.append([c["id"], c["point"], c["replicate"], *values, f"{top:.4f}", f"{e:.6g}",
-                     f"{s['flow_energy_mJ']:.6g}"])
+        rows.append([c["id"], c["point"], c["replicate"], *values, status, f"{top:.4f}", f"{e:.6g}", total])
         per_point.setdefault(c["point"], (values, []))[1].append(e)
     out = open(a.out, "w", newline="") if a.out else sys.stdout
-    w = csv.writer(out)
-    w.writerow(["case", "point", "replicate", *labels, "bed_height_mm",
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(["case", "point", "replicate", *labels, "status", "bed_height_mm",
                 f"band_energy_mJ_top_{a.depth_mm:g}mm", "flow_energy_mJ"])
     w.writerows(rows)
     w.writerow([])
