@@ -2,7 +2,7 @@
 """band-energy.py: flow energy over the top D mm of each bed, per case and per design point of a
 study directory (docs/validation.md section 6).
 
-    scripts/band-energy.py STUDY_DIR DEPTH_MM [-o OUT.csv]
+    scripts/band-energy.py STUDY_DIR DEPTH_MM [-o OUT.csv] [--plot FIG.png]
 
 Beds filled to the same mass settle to different heights when the particles pack differently
 (clump shapes), and a traverse to a fixed stop height then sweeps different depths of bed. This
@@ -16,6 +16,9 @@ to the failure); its bed top is the traverse's start height less program.start_c
 runner starts every traverse that far above the bed top; manifest.json), and its row says
 "failed" in the status column.
 Writes one row per case and, after them, one per design point (mean, SD, n); exit 2 on bad input.
+--plot draws the figure in the paper's style against depth below each bed's top: axial force and
+torque (mean over the point's replicates, +- SD band, to the depth all of them reached) and the
+band energy per point (mean +- SD, n under the bar); needs python3-matplotlib.
 """
 import argparse
 import csv
@@ -40,20 +43,69 @@ def start_height(path):
         fail(f"{path}: first line has no 'tip height A -> B mm'")
 
 
-def traverse(path):
-    heights, energies = [], []
+def traverse(path, columns=("height_mm", "energy_mJ")):
+    """The named columns of a traverse CSV, as lists of floats."""
     with open(path, newline="") as f:
         rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    if not rows or "height_mm" not in rows[0] or "energy_mJ" not in rows[0]:
-        fail(f"{path}: no header with height_mm and energy_mJ")
-    h, e = rows[0].index("height_mm"), rows[0].index("energy_mJ")
+    if not rows or any(c not in rows[0] for c in columns):
+        fail(f"{path}: no header with {', '.join(columns)}")
+    idx = [rows[0].index(c) for c in columns]
+    out = [[] for _ in columns]
     for line, r in enumerate(rows[1:], start=2):
         try:
-            heights.append(float(r[h]))
-            energies.append(float(r[e]))
+            for o, i in zip(out, idx):
+                o.append(float(r[i]))
         except (ValueError, IndexError):
-            fail(f"{path}: data row {line}: not a number in height_mm or energy_mJ")
-    return heights, energies
+            fail(f"{path}: data row {line}: not a number in {', '.join(columns)}")
+    return out
+
+
+def plot(path, title, band_mm, points, curves):
+    """points: {point: (label, [band energies])}; curves: {point: [(depth, force, torque) lists]}."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy as np
+    except ImportError:
+        fail("--plot needs matplotlib and numpy (Debian: python3-matplotlib)")
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4.5), gridspec_kw={"width_ratios": [1, 1, 0.9]})
+    order = sorted(points)
+    colours = {p: plt.cm.viridis(k / max(1, len(order) - 1)) for k, p in enumerate(order)}
+    for p in order:
+        cs = curves.get(p, [])
+        if not cs:
+            continue
+        deepest = min(max(c[0]) for c in cs)
+        grid = np.linspace(0.0, deepest, 60)
+        for k, name in ((1, "axial force F (N)"), (2, "torque T (mN m)")):
+            ys = np.array([np.interp(grid, np.array(c[0]), np.array(c[k])) for c in cs])
+            mean = ys.mean(axis=0)
+            sd = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(grid)
+            a = ax[k - 1]
+            a.plot(mean, grid, color=colours[p], label=f"{points[p][0]} (n={len(ys)})")
+            a.fill_betweenx(grid, mean - sd, mean + sd, color=colours[p], alpha=0.25, lw=0)
+            a.set_xlabel(name)
+    for a in ax[:2]:
+        a.axhline(band_mm, color="grey", lw=0.8, ls="--")
+        a.invert_yaxis()
+        a.set_ylabel("depth of the blade tip below the bed top (mm)")
+        a.grid(alpha=0.3)
+    ax[0].legend(fontsize=7)
+    xs = np.arange(len(order))
+    means = [np.mean(points[p][1]) for p in order]
+    sds = [np.std(points[p][1], ddof=1) if len(points[p][1]) > 1 else 0.0 for p in order]
+    ax[2].bar(xs, means, yerr=sds, capsize=4, color=[colours[p] for p in order])
+    ax[2].set_xticks(xs)
+    many = len(order) > 5
+    ax[2].set_xticklabels([points[p][0].replace(", ", " " if many else "\n") + f"\nn={len(points[p][1])}"
+                           for p in order], fontsize=6 if many else 7, rotation=40 if many else 0,
+                          ha="right" if many else "center")
+    ax[2].set_ylabel(f"flow energy of the top {band_mm:g} mm (mJ, mean ± SD)")
+    ax[2].grid(alpha=0.3, axis="y")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
 
 
 def energy_at(heights, energies, z):
@@ -78,6 +130,7 @@ def main():
     ap.add_argument("study_dir")
     ap.add_argument("depth_mm", type=float)
     ap.add_argument("-o", "--out")
+    ap.add_argument("--plot")
     a = ap.parse_args()
     if not a.depth_mm > 0:
         fail(f"DEPTH_MM = {a.depth_mm}: must be > 0")
@@ -87,7 +140,7 @@ def main():
     except (OSError, json.JSONDecodeError) as e:
         fail(f"{d / 'study.json'}: {e}")
     labels = [f["label"] for f in plan["factors"]]
-    rows, per_point = [], {}
+    rows, per_point, curves = [], {}, {}
     for c in plan["cases"]:
         cdir = d / "cases" / c["id"]
         try:
@@ -108,7 +161,7 @@ def main():
             total = ""
         else:
             continue
-        hs, es = traverse(tfile)
+        hs, es, fs, ts = traverse(tfile, ("height_mm", "energy_mJ", "force_N", "torque_mNm"))
         e_top, e_bot = energy_at(hs, es, top), energy_at(hs, es, top - a.depth_mm)
         if e_bot is None:
             print(f"band-energy.py: {c['id']}: the traverse ends above {top - a.depth_mm:.3f} mm "
@@ -118,6 +171,8 @@ def main():
         values = [level_text(f, v) for f, v in zip(plan["factors"], c["values"])]
         rows.append([c["id"], c["point"], c["replicate"], *values, status, f"{top:.4f}", f"{e:.6g}", total])
         per_point.setdefault(c["point"], (values, []))[1].append(e)
+        inside = [(top - h, f, q) for h, f, q in sorted(zip(hs, fs, ts), reverse=True) if h <= top]
+        curves.setdefault(c["point"], []).append([list(v) for v in zip(*inside)])
     out = open(a.out, "w", newline="") if a.out else sys.stdout
     w = csv.writer(out, lineterminator="\n")
     w.writerow(["case", "point", "replicate", *labels, "status", "bed_height_mm",
@@ -131,6 +186,10 @@ def main():
         w.writerow([p, *values, f"{statistics.mean(es):.6g}", f"{sd:.3g}", len(es)])
     if a.out:
         out.close()
+    if a.plot:
+        label = {p: ", ".join(f"{k}={v}" for k, v in zip(labels, vals)) for p, (vals, _) in per_point.items()}
+        plot(a.plot, f"{plan.get('study', d.name)}: force and torque against depth, energy of the top "
+             f"{a.depth_mm:g} mm", a.depth_mm, {p: (label[p], es) for p, (_, es) in per_point.items()}, curves)
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@
 // each case (exactly, the rows being on the line), the point's mean the mean of the g D; a case
 // whose traverse stops above top - D is left out with a note; a failed case (overlap guard) whose
 // traverse (traverse_01.csv.tmp) got past the band counts, its bed top the traverse's start less
-// program.start_clearance; a depth <= 0 is refused, exit 2.
+// program.start_clearance; --plot writes the figure; a depth <= 0 is refused, exit 2.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,6 +88,11 @@ TEST(BandEnergy, IntegratesTheTopBandOfEachBedAndAveragesPerPoint) {
     EXPECT_NE(log.find("p0001_r04: the traverse ends above"), std::string::npos) << log;
     EXPECT_NE(out.find("0,sphere,1.5,0.707,2"), std::string::npos) << out;  // mean 1.5, SD 0.7071
     EXPECT_NE(out.find("1,cube,10,7.07,2"), std::string::npos) << out;      // 5 and 15
+    // --plot: the figure (force, torque against depth; the band energies).
+    if (rheo::test::shell("/usr/bin/python3 -c 'import matplotlib, numpy'", root() / "mpl.log") == 0) {
+        ASSERT_EQ(sh(s.string() + " 5 --plot " + (root() / "band.png").string(), &log), 0) << log;
+        EXPECT_GT(fs::file_size(root() / "band.png"), 10000u);
+    }
     EXPECT_EQ(sh(s.string() + " 0", &log), 2) << log;
     EXPECT_NE(log.find("DEPTH_MM = 0.0: must be > 0"), std::string::npos) << log;
     EXPECT_EQ(sh((root() / "nowhere").string() + " 5", &log), 2) << log;
