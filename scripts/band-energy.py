@@ -69,7 +69,7 @@ def plot(path, title, band_mm, points, curves):
         import numpy as np
     except ImportError:
         fail("--plot needs matplotlib and numpy (Debian: python3-matplotlib)")
-    fig, ax = plt.subplots(1, 3, figsize=(14, 4.5), gridspec_kw={"width_ratios": [1, 1, 0.9]})
+    fig, ax = plt.subplots(1, 3, figsize=(15, 5.5), gridspec_kw={"width_ratios": [1, 1, 0.9]})
     order = sorted(points)
     colours = {p: plt.cm.viridis(k / max(1, len(order) - 1)) for k, p in enumerate(order)}
     for p in order:
@@ -104,7 +104,7 @@ def plot(path, title, band_mm, points, curves):
     ax[2].set_ylabel(f"flow energy of the top {band_mm:g} mm (mJ, mean ± SD)")
     ax[2].grid(alpha=0.3, axis="y")
     fig.suptitle(title)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(path, dpi=110)
 
 
