@@ -14,6 +14,13 @@ refused with the key and both values (exit 2). The run's files are copied (not m
 cases/C/, and case_status.json is written from the run's own manifest.json (status, wall time):
 exit code 0 for "complete", 3 for "failed" (the overlap guard and other numerical stops), as the
 study runner records them; "adopted_from" names the run directory.
+
+A run made with --from-bed (fill and settle skipped) is adopted only if it is the run the case
+would have been: the bed must be a bed_settled.csv whose run directory's manifest.json shows the
+same bed-changing settings as this run (every key of the resolved configuration except the blade's,
+the particle-blade pair's, output, program and run.threads, and the pair cohesion energies when the
+fill is without cohesion: the study runner's rule for shared beds, docs/studies.md), and the
+study's base case must itself fill and settle. The bed is recorded as "from_bed".
 """
 import json
 import shutil
@@ -67,6 +74,62 @@ def mismatch(case_set, run_set, base):
     return None
 
 
+# Keys that cannot change a settled bed (src/study/study_file.cpp, bed_relevant_key; here
+# program.preset too: both runs settled, which the bed file's name and the base case check).
+NOT_BED = ("blade.", "pairs.particle-blade.", "pairs.blade-particle.", "materials.blade.", "output.",
+           "program.")
+
+
+def bed_relevant(key, fill_cohesion):
+    if not fill_cohesion and key.startswith("pairs.") and key.endswith(".cohesion_energy_density"):
+        return False
+    return not key.startswith(NOT_BED) and key not in ("run.threads", "from_bed")
+
+
+def flatten(node, prefix=""):
+    out = {}
+    for k, v in node.items():
+        if isinstance(v, dict):
+            out.update(flatten(v, prefix + k + "."))
+        else:
+            out[prefix + k] = v
+    return out
+
+
+def base_settles(base):
+    prog = base.get("program", {})
+    preset = prog.get("preset", "none")
+    if preset in ("none", "custom"):
+        kinds = [st.get("kind", "traverse") for st in prog.get("step", [])]
+        return "fill" in kinds and "settle" in kinds
+    return True
+
+
+def check_bed(run, man, base, base_name):
+    """None for a full run; else the bed file, after checking that it is the case's own bed."""
+    bed = man.get("from_bed", "")
+    if not bed:
+        return None
+    bed = Path(bed)
+    if not base_settles(base):
+        fail(f"{run}: started from {bed}, but the base case {base_name} does not fill and settle, "
+             "so a full run of its cases would not start from a settled bed")
+    if bed.name != "bed_settled.csv":
+        fail(f"{run}: started from {bed}: only a bed_settled.csv written by a run can be checked "
+             "(its run's manifest.json gives the settings that made it)")
+    try:
+        bed_man = json.loads((bed.parent / "manifest.json").read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        fail(f"{run}: started from {bed}, whose run cannot be checked: {e}")
+    a, b = flatten(man.get("config", {})), flatten(bed_man.get("config", {}))
+    fill_cohesion = bool(a.get("particles.fill.cohesion", False))
+    for key in sorted(set(a) | set(b)):
+        if bed_relevant(key, fill_cohesion) and not same(a.get(key), b.get(key)):
+            fail(f"{run}: started from {bed}, filled with {key} = {b.get(key)!r}; this run has "
+                 f"{a.get(key)!r}: not the bed the case fills")
+    return str(bed)
+
+
 def main():
     if len(sys.argv) < 3:
         fail("usage: scripts/adopt-runs.py STUDY_DIR RUN_DIR [RUN_DIR ...]")
@@ -95,6 +158,7 @@ def main():
             why.append(f"{cid}: {m}")
         if found is None:
             fail(f"{run}: matches no case of {study_dir} (closest reasons: {'; '.join(why[:3])})")
+        from_bed = check_bed(run, man, base, base_name)
         status = man.get("status", "")
         if status not in ("complete", "failed"):
             fail(f"{run}: status '{status}' (only finished runs, complete or failed, are adopted)")
@@ -108,7 +172,7 @@ def main():
             if f.is_file():
                 shutil.copy2(f, dest / f.name)
         record = {"case": found, "status": status, "exit_code": 0 if status == "complete" else 3,
-                  "wall_time_s": man.get("wall_time_s", 0.0), "from_bed": "",
+                  "wall_time_s": man.get("wall_time_s", 0.0), "from_bed": from_bed or "",
                   "adopted_from": str(run)}
         (dest / "case_status.json").write_text(json.dumps(record, indent=2) + "\n")
         print(f"{run} -> {found} ({status})")

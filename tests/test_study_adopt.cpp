@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -102,4 +103,55 @@ TEST(StudyAdopt, AdoptsMatchingRunsRefusesOthersAndResumeRunsTheRest) {
     const json single = json::parse(slurp(good / "summary.json"));
     const json adopted = json::parse(slurp(dir / "cases" / "p0001_r00" / "summary.json"));
     EXPECT_EQ(adopted["flow_energy_mJ"], single["flow_energy_mJ"]);
+}
+
+// A run made with --from-bed is adopted when its bed is the case's own (written by a run of another
+// case file with the same bed-changing settings: here a settle-only program), and then holds the
+// bits of the full run; a bed filled with another seed or another particle friction is refused,
+// naming the key.
+TEST(StudyAdopt, FromBedRunsAreAdoptedOnlyOnTheCasesOwnBed) {
+    const fs::path top = root() / "frombed";
+    fs::create_directories(top);
+    const fs::path s = rheo::test::write_tiny_study(top, "adopt", kStudy);
+    const fs::path dir = top / "study";
+    std::string log;
+    ASSERT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --shard 100/101 -q", &log), 0) << log;
+    const json plan = json::parse(slurp(dir / "study.json"));
+    const std::string seed = seed_of(plan, "p0000_r00");  // mu_s = 0.1
+    ASSERT_FALSE(seed.empty());
+    const std::string base = (top / "base.toml").string();
+    // The bed-only case: the base case's bed with a program that only fills and settles.
+    std::string bed_text = rheo::test::kTinyStudyBase;
+    bed_text = bed_text.substr(0, bed_text.find("[program]")) +
+               "[program]\npreset = \"custom\"\n[[program.step]]\nkind = \"fill\"\n[[program.step]]\nkind = \"settle\"\n";
+    const fs::path bed_case = top / "bed.toml";
+    std::ofstream(bed_case) << bed_text;
+    auto fill = [&](const std::string& name, const std::string& sets) {
+        return sh(exe() + " run " + bed_case.string() + " -o " + (top / name).string() + " -q " + sets, &log);
+    };
+    ASSERT_EQ(fill("bed_ok", "--set run.seed=" + seed + " --set pairs.particle-particle.friction=0.1"), 0) << log;
+    ASSERT_EQ(fill("bed_seed", "--set run.seed=12345 --set pairs.particle-particle.friction=0.1"), 0) << log;
+    ASSERT_EQ(fill("bed_mu", "--set run.seed=" + seed + " --set pairs.particle-particle.friction=0.5"), 0) << log;
+    auto from = [&](const std::string& name, const std::string& bed) {
+        return sh(exe() + " run " + base + " -o " + (top / name).string() + " -q --set run.seed=" + seed +
+                      " --set pairs.particle-particle.friction=0.1 --from-bed " +
+                      (top / bed / "bed_settled.csv").string(), &log);
+    };
+    ASSERT_EQ(from("on_seed", "bed_seed"), 0) << log;
+    EXPECT_EQ(sh(adopt(dir, (top / "on_seed").string()), &log), 2) << log;
+    EXPECT_NE(log.find("run.seed"), std::string::npos) << log;
+    EXPECT_NE(log.find("not the bed the case fills"), std::string::npos) << log;
+    ASSERT_EQ(from("on_mu", "bed_mu"), 0) << log;
+    EXPECT_EQ(sh(adopt(dir, (top / "on_mu").string()), &log), 2) << log;
+    EXPECT_NE(log.find("pairs.particle-particle.friction"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / "cases" / "p0000_r00" / "case_status.json"));
+
+    ASSERT_EQ(from("on_ok", "bed_ok"), 0) << log;
+    ASSERT_EQ(sh(adopt(dir, (top / "on_ok").string()), &log), 0) << log;
+    const json st = json::parse(slurp(dir / "cases" / "p0000_r00" / "case_status.json"));
+    EXPECT_EQ(st["from_bed"], (top / "bed_ok" / "bed_settled.csv").string());
+    // The full run of the case gives the same traverse, byte for byte.
+    ASSERT_EQ(sh(exe() + " run " + base + " -o " + (top / "full").string() + " -q --set run.seed=" + seed +
+                     " --set pairs.particle-particle.friction=0.1", &log), 0) << log;
+    EXPECT_EQ(slurp(top / "full" / "traverse_01.csv"), slurp(top / "on_ok" / "traverse_01.csv"));
 }
