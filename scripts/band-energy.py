@@ -3,6 +3,7 @@
 study directory (docs/validation.md section 6).
 
     scripts/band-energy.py STUDY_DIR DEPTH_MM [-o OUT.csv] [--plot FIG.png]
+    scripts/band-energy.py STUDY_DIR --to-height H_MM [-o OUT.csv] [--plot FIG.png]
 
 Beds filled to the same mass settle to different heights when the particles pack differently
 (clump shapes), and a traverse to a fixed stop height then sweeps different depths of bed. This
@@ -15,6 +16,9 @@ energy over the band was recorded before the failure (traverse_01.csv.tmp, the r
 to the failure); its bed top is the traverse's start height less program.start_clearance (the
 runner starts every traverse that far above the bed top; manifest.json), and its row says
 "failed" in the status column.
+With --to-height the band ends at the tip height H_MM instead (from each bed's top down to H_MM):
+for beds of the same height, as after an FT4 split, the energy to a common end a little above the
+stop height, so that a case that failed (overlap guard) after passing H_MM counts too.
 Writes one row per case and, after them, one per design point (mean, SD, n); exit 2 on bad input.
 --plot draws the figure in the paper's style against depth below each bed's top: axial force and
 torque (mean over the point's replicates, +- SD band, to the depth all of them reached) and the
@@ -60,8 +64,9 @@ def traverse(path, columns=("height_mm", "energy_mJ")):
     return out
 
 
-def plot(path, title, band_mm, points, curves):
-    """points: {point: (label, [band energies])}; curves: {point: [(depth, force, torque) lists]}."""
+def plot(path, title, band_mm, points, curves, absolute=False, ylabel_bar=None):
+    """points: {point: (label, [band energies])}; curves: {point: [(y, force, torque) lists]}, y the
+    depth below the bed top, or with absolute the tip height (band_mm then the band's lower end)."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -76,10 +81,12 @@ def plot(path, title, band_mm, points, curves):
         cs = curves.get(p, [])
         if not cs:
             continue
-        deepest = min(max(c[0]) for c in cs)
-        grid = np.linspace(0.0, deepest, 60)
+        if absolute:  # the heights all the replicates passed
+            grid = np.linspace(max(min(c[0]) for c in cs), min(max(c[0]) for c in cs), 60)
+        else:
+            grid = np.linspace(0.0, min(max(c[0]) for c in cs), 60)
         for k, name in ((1, "axial force F (N)"), (2, "torque T (mN m)")):
-            ys = np.array([np.interp(grid, np.array(c[0]), np.array(c[k])) for c in cs])
+            ys = np.array([np.interp(grid, *sorted_xy(c[0], c[k])) for c in cs])
             mean = ys.mean(axis=0)
             sd = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(grid)
             a = ax[k - 1]
@@ -88,8 +95,11 @@ def plot(path, title, band_mm, points, curves):
             a.set_xlabel(name)
     for a in ax[:2]:
         a.axhline(band_mm, color="grey", lw=0.8, ls="--")
-        a.invert_yaxis()
-        a.set_ylabel("depth of the blade tip below the bed top (mm)")
+        if absolute:
+            a.set_ylabel("blade tip height (mm)")
+        else:
+            a.invert_yaxis()
+            a.set_ylabel("depth of the blade tip below the bed top (mm)")
         a.grid(alpha=0.3)
     ax[0].legend(fontsize=7)
     xs = np.arange(len(order))
@@ -101,11 +111,18 @@ def plot(path, title, band_mm, points, curves):
     ax[2].set_xticklabels([points[p][0].replace(", ", " " if many else "\n") + f"\nn={len(points[p][1])}"
                            for p in order], fontsize=6 if many else 7, rotation=40 if many else 0,
                           ha="right" if many else "center")
-    ax[2].set_ylabel(f"flow energy of the top {band_mm:g} mm (mJ, mean ± SD)")
+    ax[2].set_ylabel(ylabel_bar or f"flow energy of the top {band_mm:g} mm (mJ, mean ± SD)")
     ax[2].grid(alpha=0.3, axis="y")
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(path, dpi=110)
+
+
+def sorted_xy(x, y):
+    """x, y as arrays sorted by x (np.interp needs increasing x)."""
+    import numpy as np
+    order = np.argsort(np.array(x))
+    return np.array(x)[order], np.array(y)[order]
 
 
 def energy_at(heights, energies, z):
@@ -128,12 +145,19 @@ def level_text(factor, value):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("study_dir")
-    ap.add_argument("depth_mm", type=float)
+    ap.add_argument("depth_mm", type=float, nargs="?")
+    ap.add_argument("--to-height", type=float, metavar="H_MM",
+                    help="end the band at this tip height instead of DEPTH_MM below each bed top")
     ap.add_argument("-o", "--out")
     ap.add_argument("--plot")
     a = ap.parse_args()
-    if not a.depth_mm > 0:
+    if (a.depth_mm is None) == (a.to_height is None):
+        fail("give either DEPTH_MM or --to-height H_MM")
+    if a.depth_mm is not None and not a.depth_mm > 0:
         fail(f"DEPTH_MM = {a.depth_mm}: must be > 0")
+    if a.to_height is not None and not a.to_height >= 0:
+        fail(f"--to-height = {a.to_height}: must be >= 0 (mm above the floor)")
+    absolute = a.to_height is not None
     d = Path(a.study_dir)
     try:
         plan = json.loads((d / "study.json").read_text())
@@ -162,21 +186,26 @@ def main():
         else:
             continue
         hs, es, fs, ts = traverse(tfile, ("height_mm", "energy_mJ", "force_N", "torque_mNm"))
-        e_top, e_bot = energy_at(hs, es, top), energy_at(hs, es, top - a.depth_mm)
+        bottom = a.to_height if absolute else top - a.depth_mm
+        if bottom >= top:
+            fail(f"{c['id']}: bed top {top:.3f} mm is not above the band's end {bottom:.3f} mm")
+        e_top, e_bot = energy_at(hs, es, top), energy_at(hs, es, bottom)
         if e_bot is None:
-            print(f"band-energy.py: {c['id']}: the traverse ends above {top - a.depth_mm:.3f} mm "
-                  f"(bed top {top:.3f} mm - {a.depth_mm} mm): left out", file=sys.stderr)
+            print(f"band-energy.py: {c['id']}: the traverse ends above {bottom:.3f} mm "
+                  f"(bed top {top:.3f} mm): left out", file=sys.stderr)
             continue
         e = e_bot - (e_top or 0.0)
         values = [level_text(f, v) for f, v in zip(plan["factors"], c["values"])]
         rows.append([c["id"], c["point"], c["replicate"], *values, status, f"{top:.4f}", f"{e:.6g}", total])
         per_point.setdefault(c["point"], (values, []))[1].append(e)
-        inside = [(top - h, f, q) for h, f, q in sorted(zip(hs, fs, ts), reverse=True) if h <= top]
+        inside = [(h if absolute else top - h, f, q) for h, f, q in sorted(zip(hs, fs, ts), reverse=True)
+                  if h <= top]
         curves.setdefault(c["point"], []).append([list(v) for v in zip(*inside)])
     out = open(a.out, "w", newline="") if a.out else sys.stdout
     w = csv.writer(out, lineterminator="\n")
+    band = f"to_{a.to_height:g}mm" if absolute else f"top_{a.depth_mm:g}mm"
     w.writerow(["case", "point", "replicate", *labels, "status", "bed_height_mm",
-                f"band_energy_mJ_top_{a.depth_mm:g}mm", "flow_energy_mJ"])
+                f"band_energy_mJ_{band}", "flow_energy_mJ"])
     w.writerows(rows)
     w.writerow([])
     w.writerow(["point", *labels, "band_energy_mean_mJ", "band_energy_sd_mJ", "n"])
@@ -188,8 +217,11 @@ def main():
         out.close()
     if a.plot:
         label = {p: ", ".join(f"{k}={v}" for k, v in zip(labels, vals)) for p, (vals, _) in per_point.items()}
-        plot(a.plot, f"{plan.get('study', d.name)}: force and torque against depth, energy of the top "
-             f"{a.depth_mm:g} mm", a.depth_mm, {p: (label[p], es) for p, (_, es) in per_point.items()}, curves)
+        what = (f"energy from the bed top to {a.to_height:g} mm" if absolute
+                else f"energy of the top {a.depth_mm:g} mm")
+        plot(a.plot, f"{plan.get('study', d.name)}: force and torque against {'height' if absolute else 'depth'}, {what}",
+             a.to_height if absolute else a.depth_mm, {p: (label[p], es) for p, (_, es) in per_point.items()},
+             curves, absolute, f"flow energy, bed top to {a.to_height:g} mm (mJ, mean ± SD)" if absolute else None)
 
 
 if __name__ == "__main__":

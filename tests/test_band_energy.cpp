@@ -4,7 +4,8 @@
 // each case (exactly, the rows being on the line), the point's mean the mean of the g D; a case
 // whose traverse stops above top - D is left out with a note; a failed case (overlap guard) whose
 // traverse (traverse_01.csv.tmp) got past the band counts, its bed top the traverse's start less
-// program.start_clearance; --plot writes the figure; a depth <= 0 is refused, exit 2.
+// program.start_clearance; --plot writes the figure; a depth <= 0 is refused, exit 2. With
+// --to-height H the band runs from each bed top down to the tip height H (beds split to one height).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -93,6 +94,27 @@ TEST(BandEnergy, IntegratesTheTopBandOfEachBedAndAveragesPerPoint) {
         ASSERT_EQ(sh(s.string() + " 5 --plot " + (root() / "band.png").string(), &log), 0) << log;
         EXPECT_GT(fs::file_size(root() / "band.png"), 10000u);
     }
+    // --to-height: from each bed top down to a common tip height (9 mm); the failed case that
+    // stopped at 10 mm is left out now, the shallow bed counts (11 -> 9 mm).
+    ASSERT_EQ(sh(s.string() + " --to-height 9 -o " + (root() / "to9.csv").string(), &log), 0) << log;
+    const std::string to9 = slurp(root() / "to9.csv");
+    EXPECT_NE(to9.find("status,bed_height_mm,band_energy_mJ_to_9mm,flow_energy_mJ"), std::string::npos) << to9;
+    EXPECT_NE(to9.find("p0000_r00,0,0,sphere,complete,14.0000,1,1.4"), std::string::npos) << to9;   // 0.2 x 5
+    EXPECT_NE(to9.find("p0000_r01,0,1,sphere,complete,13.0000,1.6,2.4"), std::string::npos) << to9; // 0.4 x 4
+    EXPECT_NE(to9.find("p0001_r00,1,0,cube,complete,17.0000,8,10"), std::string::npos) << to9;      // 1 x 8
+    EXPECT_NE(to9.find("p0001_r01,1,1,cube,complete,11.0000,2,4"), std::string::npos) << to9;       // 1 x 2
+    EXPECT_EQ(to9.find("p0001_r03"), std::string::npos) << to9;
+    EXPECT_NE(log.find("p0001_r03: the traverse ends above 9.000 mm"), std::string::npos) << log;
+    EXPECT_NE(to9.find("0,sphere,1.3,0.424,2"), std::string::npos) << to9;
+    EXPECT_NE(to9.find("1,cube,5,4.24,2"), std::string::npos) << to9;
+    if (rheo::test::shell("/usr/bin/python3 -c 'import matplotlib, numpy'", root() / "mpl.log") == 0) {
+        ASSERT_EQ(sh(s.string() + " --to-height 9 --plot " + (root() / "to9.png").string(), &log), 0) << log;
+        EXPECT_GT(fs::file_size(root() / "to9.png"), 10000u);
+    }
+    EXPECT_EQ(sh(s.string() + " --to-height 13.5", &log), 2) << log;  // above the 13 mm bed's top
+    EXPECT_NE(log.find("p0000_r01: bed top 13.000 mm is not above the band's end 13.500 mm"), std::string::npos) << log;
+    EXPECT_EQ(sh(s.string() + " 5 --to-height 9", &log), 2) << log;
+    EXPECT_NE(log.find("give either DEPTH_MM or --to-height"), std::string::npos) << log;
     EXPECT_EQ(sh(s.string() + " 0", &log), 2) << log;
     EXPECT_NE(log.find("DEPTH_MM = 0.0: must be > 0"), std::string::npos) << log;
     EXPECT_EQ(sh((root() / "nowhere").string() + " 5", &log), 2) << log;
