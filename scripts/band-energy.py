@@ -64,7 +64,7 @@ def traverse(path, columns=("height_mm", "energy_mJ")):
     return out
 
 
-def plot(path, title, band_mm, points, curves, absolute=False, ylabel_bar=None):
+def plot(path, title, band_mm, points, curves, absolute=False):
     """points: {point: (label, [band energies])}; curves: {point: [(y, force, torque) lists]}, y the
     depth below the bed top, or with absolute the tip height (band_mm then the band's lower end)."""
     try:
@@ -111,7 +111,8 @@ def plot(path, title, band_mm, points, curves, absolute=False, ylabel_bar=None):
     ax[2].set_xticklabels([points[p][0].replace(", ", " " if many else "\n") + f"\nn={len(points[p][1])}"
                            for p in order], fontsize=6 if many else 7, rotation=40 if many else 0,
                           ha="right" if many else "center")
-    ax[2].set_ylabel(ylabel_bar or f"flow energy of the top {band_mm:g} mm (mJ, mean ± SD)")
+    ax[2].set_ylabel(f"flow energy, bed top to {band_mm:g} mm (mJ, mean ± SD)" if absolute
+                     else f"flow energy of the top {band_mm:g} mm (mJ, mean ± SD)")
     ax[2].grid(alpha=0.3, axis="y")
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
@@ -221,7 +222,7 @@ def main():
                 else f"energy of the top {a.depth_mm:g} mm")
         plot(a.plot, f"{plan.get('study', d.name)}: force and torque against {'height' if absolute else 'depth'}, {what}",
              a.to_height if absolute else a.depth_mm, {p: (label[p], es) for p, (_, es) in per_point.items()},
-             curves, absolute, f"flow energy, bed top to {a.to_height:g} mm (mJ, mean ± SD)" if absolute else None)
+             curves, absolute)
 
 
 if __name__ == "__main__":
