@@ -86,7 +86,7 @@ def plot(path, title, band_mm, points, curves, absolute=False):
         else:
             grid = np.linspace(0.0, min(max(c[0]) for c in cs), 60)
         for k, name in ((1, "axial force F (N)"), (2, "torque T (mN m)")):
-            ys = np.array([np.interp(grid, *sorted_xy(c[0], c[k])) for c in cs])
+            ys = np.array([np.interp(grid, np.array(c[0]), np.array(c[k])) for c in cs])
             mean = ys.mean(axis=0)
             sd = ys.std(axis=0, ddof=1) if len(ys) > 1 else np.zeros_like(grid)
             a = ax[k - 1]
@@ -117,13 +117,6 @@ def plot(path, title, band_mm, points, curves, absolute=False):
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(path, dpi=110)
-
-
-def sorted_xy(x, y):
-    """x, y as arrays sorted by x (np.interp needs increasing x)."""
-    import numpy as np
-    order = np.argsort(np.array(x))
-    return np.array(x)[order], np.array(y)[order]
 
 
 def energy_at(heights, energies, z):
@@ -199,8 +192,8 @@ def main():
         values = [level_text(f, v) for f, v in zip(plan["factors"], c["values"])]
         rows.append([c["id"], c["point"], c["replicate"], *values, status, f"{top:.4f}", f"{e:.6g}", total])
         per_point.setdefault(c["point"], (values, []))[1].append(e)
-        inside = [(h if absolute else top - h, f, q) for h, f, q in sorted(zip(hs, fs, ts), reverse=True)
-                  if h <= top]
+        # (y, force, torque) in increasing y, as np.interp needs: y the depth or the tip height
+        inside = sorted((h if absolute else top - h, f, q) for h, f, q in zip(hs, fs, ts) if h <= top)
         curves.setdefault(c["point"], []).append([list(v) for v in zip(*inside)])
     out = open(a.out, "w", newline="") if a.out else sys.stdout
     w = csv.writer(out, lineterminator="\n")
