@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -205,6 +206,67 @@ TEST(StudyRun, ResumeAfterKillLosesAndDuplicatesNothing) {
         EXPECT_EQ(slurp(dir / "cases" / id / "manifest.json"), manifest) << id;
     // ... the others ran exactly once more, and the results are those of the uninterrupted study.
     EXPECT_EQ(log.find("p0000_r00"), std::string::npos) << log;
+    EXPECT_EQ(results_without_wall(dir), reference());
+}
+
+// A study killed while a case runs continues that case from its checkpoint instead of from the
+// start; a checkpoint left by another case is not used. Either way the results are those of the
+// uninterrupted study (a checkpoint changes no bit).
+TEST(StudyRun, ResumeContinuesAnInterruptedCaseFromItsCheckpoint) {
+    // The tiny base with a checkpoint every 10 ms of simulated time (a case simulates about 1 s).
+    std::ofstream(root() / "base_ckpt.toml") << kBase << "[output]\ncheckpoint_interval = 0.01\n";
+    std::string text = study_text("reuse_beds = false\n");
+    text.replace(text.find("base.toml"), 9, "base_ckpt.toml");
+    const fs::path s = write_study("ckpt", text);
+    const fs::path dir = root() / "ckpt";
+    const std::string cmd = exe() + " study " + s.string() + " -o " + dir.string() + " -q > " +
+                            (root() / "ckpt.log").string() + " 2>&1";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        setpgid(0, 0);
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    setpgid(pid, pid);
+    // Kill the study and its case (SIGKILL: no last checkpoint) as soon as a running case has
+    // written its first checkpoint, about 1 % into it.
+    const std::vector<std::string> ids = {"p0000_r00", "p0000_r01", "p0001_r00", "p0001_r01"};
+    std::string running;
+    const auto t0 = std::chrono::steady_clock::now();
+    while (running.empty() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(300)) {
+        for (const auto& id : ids)
+            if (fs::exists(dir / "cases" / id / "checkpoint.ckpt") &&
+                !fs::exists(dir / "cases" / id / "case_status.json"))
+                running = id;
+        if (running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ::kill(-pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_FALSE(running.empty()) << "no checkpoint appeared";
+    ASSERT_FALSE(fs::exists(dir / "cases" / running / "case_status.json")) << "the case ended before the kill";
+    // A case that never started gets that case's run directory (manifest and checkpoint): it is
+    // another case's run, so it must start afresh.
+    std::string other;
+    for (const auto& id : ids)
+        if (!fs::exists(dir / "cases" / id)) other = id;
+    ASSERT_FALSE(other.empty());
+    fs::create_directories(dir / "cases" / other);
+    for (const char* f : {"manifest.json", "checkpoint.ckpt"})
+        fs::copy_file(dir / "cases" / running / f, dir / "cases" / other / f);
+
+    std::string log;
+    ASSERT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --resume", &log), 0) << log;
+    EXPECT_NE(log.find(running + " complete"), std::string::npos) << log;
+    EXPECT_NE(log.find("resumed from its checkpoint"), std::string::npos) << log;
+    EXPECT_NE(log.find(other + " complete"), std::string::npos) << log;
+    EXPECT_NE(log.find("restarted: "), std::string::npos) << log;
+    const json resumed = json::parse(slurp(dir / "cases" / running / "manifest.json"));
+    ASSERT_TRUE(resumed.contains("resumes")) << running;
+    EXPECT_EQ(resumed["resumes"].size(), 1u);
+    const json fresh = json::parse(slurp(dir / "cases" / other / "manifest.json"));
+    EXPECT_FALSE(fresh.contains("resumes")) << other;
     EXPECT_EQ(results_without_wall(dir), reference());
 }
 

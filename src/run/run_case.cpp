@@ -54,25 +54,33 @@ struct Loaded {
     CompiledCase compiled;
 };
 
-Loaded load_and_compile(const std::string& path, const std::vector<std::string>& overrides,
-                        int threads_override, const std::string& from_bed) {
-    Loaded l;
-    l.config = load_config_file(path, overrides, !from_bed.empty());
+// The case as read (no compile): its config and resolved keys, the bed and the thread count
+// applied as `run` applies them, so that case_hash(resolved) is the hash its checkpoints carry.
+LoadedConfig load_case_config(const std::string& path, const std::vector<std::string>& overrides,
+                              int threads_override, const std::string& from_bed) {
+    LoadedConfig c = load_config_file(path, overrides, !from_bed.empty());
     if (!from_bed.empty()) {
         // The saved bed replaces every particle source of the case (its fill settings still size
         // the vessel, so the geometry is the one the bed was prepared in).
-        ParticlesConfig& pc = l.config.config.particles;
+        ParticlesConfig& pc = c.config.particles;
         pc.spheres.clear();
         pc.clumps.clear();
         pc.lattice.enabled = false;
         pc.random.enabled = false;
         pc.files = {ParticleFileConfig{fs::absolute(from_bed).string(), 1.0}};
-        l.config.resolved["from_bed"] = fs::absolute(from_bed).string();
+        c.resolved["from_bed"] = fs::absolute(from_bed).string();
     }
     if (threads_override >= 0) {
-        l.config.config.run.threads = threads_override;
-        l.config.resolved["run"]["threads"] = threads_override;
+        c.config.run.threads = threads_override;
+        c.resolved["run"]["threads"] = threads_override;
     }
+    return c;
+}
+
+Loaded load_and_compile(const std::string& path, const std::vector<std::string>& overrides,
+                        int threads_override, const std::string& from_bed) {
+    Loaded l;
+    l.config = load_case_config(path, overrides, threads_override, from_bed);
     l.compiled = compile(l.config.config);
     return l;
 }
@@ -233,6 +241,31 @@ int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& 
                    std::uint64_t hash, const Checkpoint* resume);
 
 }  // namespace
+
+bool can_resume(const RunOptions& opt, std::string* why) {
+    auto no = [&](const std::string& reason) {
+        if (why) *why = reason;
+        return false;
+    };
+    RunOptions probe = opt;
+    probe.resume_dir = opt.out_dir;
+    try {
+        const ResumeInput in = read_resume(probe);
+        const std::string bed = opt.from_bed.empty() ? std::string() : fs::absolute(opt.from_bed).string();
+        if (in.options.case_path != fs::absolute(opt.case_path).string() ||
+            in.options.overrides != opt.overrides || in.options.from_bed != bed)
+            return no(fmt::format("{}: the run there is of another case file, --set list or bed",
+                                  (fs::path(opt.out_dir) / "manifest.json").string()));
+        const LoadedConfig c = load_case_config(opt.case_path, opt.overrides, -1, opt.from_bed);
+        if (case_hash(c.resolved) != in.checkpoint.case_hash)
+            return no(fmt::format("{}: written for another version of {} (case hash {:016x}, now {:016x})",
+                                  (fs::path(opt.out_dir) / "checkpoint.ckpt").string(), opt.case_path,
+                                  in.checkpoint.case_hash, case_hash(c.resolved)));
+    } catch (const std::exception& e) {
+        return no(e.what());
+    }
+    return true;
+}
 
 int run_case(const RunOptions& opt_in) {
     Loaded l;

@@ -35,6 +35,12 @@ extern std::atomic<bool> g_stop_requested;
 // Returns the process exit code (0, 2, 3, 130).
 int run_case(const RunOptions& options);
 
+// Whether options.out_dir holds an interrupted run of exactly this case (the same case file,
+// --set list and bed, the case unchanged since: its hash is the checkpoint's) with a checkpoint
+// this executable reads, so that `rheodem run --resume options.out_dir` continues it. Never
+// throws; when false, `why` (if given) says why not. Used by `rheodem study --resume`.
+bool can_resume(const RunOptions& options, std::string* why = nullptr);
+
 // `rheodem validate`: reads and compiles; prints a summary of the resolved case. Exit 0 or 2.
 int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,
                   const std::string& from_bed = "");

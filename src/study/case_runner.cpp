@@ -46,16 +46,25 @@ CaseStatus run_one_case(const Study& st, const Case& c, const CaseRunOptions& op
     const std::string dir = case_dir(opt.study_dir, c);
     fs::create_directories(dir);
     fs::remove(fs::path(dir) / "case_status.json");
-    std::vector<std::string> args = {opt.exe.empty() ? self_exe() : opt.exe, "run", st.base_case, "-o", dir,
-                                     "-q", "--threads", std::to_string(opt.threads)};
-    for (const auto& o : c.overrides) {
-        args.push_back("--set");
-        args.push_back(o);
+    // An interrupted run of this very case with a usable checkpoint is continued, not restarted
+    // (a study of hour-long cases loses at most a checkpoint interval per interruption).
+    RunOptions probe;
+    probe.case_path = st.base_case;
+    probe.out_dir = dir;
+    probe.overrides = c.overrides;
+    probe.from_bed = bed_file;
+    std::string why;
+    const bool resume = can_resume(probe, &why);
+    const std::string exe = opt.exe.empty() ? self_exe() : opt.exe;
+    std::vector<std::string> args = {exe, "run"};
+    if (resume) {
+        args.insert(args.end(), {"--resume", dir});
+    } else {
+        args.insert(args.end(), {st.base_case, "-o", dir});
+        for (const auto& o : c.overrides) args.insert(args.end(), {"--set", o});
+        if (!bed_file.empty()) args.insert(args.end(), {"--from-bed", bed_file});
     }
-    if (!bed_file.empty()) {
-        args.push_back("--from-bed");
-        args.push_back(bed_file);
-    }
+    args.insert(args.end(), {"-q", "--threads", std::to_string(opt.threads)});
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -63,7 +72,8 @@ CaseStatus run_one_case(const Study& st, const Case& c, const CaseRunOptions& op
     const std::string log = (fs::path(dir) / "log.txt").string();
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC),
+                                     0644);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
 
@@ -80,6 +90,8 @@ CaseStatus run_one_case(const Study& st, const Case& c, const CaseRunOptions& op
     posix_spawn_file_actions_destroy(&fa);
     CaseStatus s;
     s.from_bed = bed_file;
+    if (resume) s.note = "resumed from its checkpoint";
+    else if (fs::exists(fs::path(dir) / "checkpoint.ckpt")) s.note = "restarted: " + why;
     if (rc != 0) {
         s.status = "error";
         s.exit_code = 127;

@@ -3,7 +3,9 @@
 // with stdout and stderr in DIR/cases/<id>/log.txt, then writes its case_status.json. A child
 // process keeps every case isolated (its own OpenMP pool, memory and signal handling) and a
 // killed study never leaves a case half-recorded: the status file appears only after the child
-// has ended with its summary.json in place.
+// has ended with its summary.json in place. A case whose directory holds an interrupted run of
+// that same case with a usable checkpoint (rheodem::can_resume) is continued instead:
+//   rheodem run --resume DIR/cases/<id> -q --threads T      (log.txt appended to)
 #pragma once
 
 #include <string>

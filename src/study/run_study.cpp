@@ -96,9 +96,9 @@ void work_loop(const Study& st, const StudyRunOptions& opt, CaseSource& source,
         source.done(a.case_index, bed_written);
         if (!opt.quiet) {
             std::lock_guard<std::mutex> lock(g_print_mu);
-            std::cerr << fmt::format("{}{} {} ({:.1f} s{})\n", rank_label, c.id,
+            std::cerr << fmt::format("{}{} {} ({:.1f} s{}{})\n", rank_label, c.id,
                                      s.finished() ? s.status : "interrupted", s.wall_time_s,
-                                     bed.empty() ? "" : ", shared bed");
+                                     bed.empty() ? "" : ", shared bed", s.note.empty() ? "" : ", " + s.note);
         }
     }
 }

@@ -22,6 +22,8 @@ struct CaseStatus {
     int exit_code = -1;
     double wall_time_s = 0;
     std::string from_bed;            // the bed file the case started from ("" = filled itself)
+    std::string note;                // this run only, for the progress line (not in the file):
+                                     // resumed from its checkpoint, or why a checkpoint was not used
     bool finished() const { return status != "pending"; }
 };
 
