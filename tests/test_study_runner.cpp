@@ -84,6 +84,30 @@ const std::string& reference() {
     return r;
 }
 
+// Starts `rheodem study STUDY -o DIR -q` (output in DIR.log) in a process group of its own, so
+// that kill_study_group() kills the study and its running case at once, as a lost node would.
+// Returns the pid (-1 if fork failed).
+pid_t start_study_group(const fs::path& study, const fs::path& dir) {
+    const std::string cmd = exe() + " study " + study.string() + " -o " + dir.string() + " -q > " +
+                            dir.string() + ".log 2>&1";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        setpgid(0, 0);
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    if (pid > 0) setpgid(pid, pid);
+    return pid;
+}
+
+// SIGKILL to the group; returns the wait status of the study's shell.
+int kill_study_group(pid_t pid) {
+    ::kill(-pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return status;
+}
+
 }  // namespace
 
 TEST(StudyFile, BadInputNamesTheFileKeyAndValue) {
@@ -172,25 +196,15 @@ TEST(StudyRun, SharedBedsGiveTheResultsOfFullRuns) {
 TEST(StudyRun, ResumeAfterKillLosesAndDuplicatesNothing) {
     const fs::path s = write_study("killed", study_text("reuse_beds = false\n"));
     const fs::path dir = root() / "killed";
-    const std::string cmd = exe() + " study " + s.string() + " -o " + dir.string() + " -q > " +
-                            (root() / "killed.log").string() + " 2>&1";
-    const pid_t pid = fork();
+    const pid_t pid = start_study_group(s, dir);
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        setpgid(0, 0);
-        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    setpgid(pid, pid);
     // Kill the whole process group (the study and its running case) once the first case ended.
     const auto t0 = std::chrono::steady_clock::now();
     while (!fs::exists(dir / "cases" / "p0000_r00" / "case_status.json") &&
            std::chrono::steady_clock::now() - t0 < std::chrono::seconds(300))
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the next case is running
-    ::kill(-pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const int status = kill_study_group(pid);
     ASSERT_TRUE(WIFSIGNALED(status) || WIFEXITED(status));
     // What finished before the kill.
     std::map<std::string, std::string> finished;
@@ -219,16 +233,8 @@ TEST(StudyRun, ResumeContinuesAnInterruptedCaseFromItsCheckpoint) {
     text.replace(text.find("base.toml"), 9, "base_ckpt.toml");
     const fs::path s = write_study("ckpt", text);
     const fs::path dir = root() / "ckpt";
-    const std::string cmd = exe() + " study " + s.string() + " -o " + dir.string() + " -q > " +
-                            (root() / "ckpt.log").string() + " 2>&1";
-    const pid_t pid = fork();
+    const pid_t pid = start_study_group(s, dir);
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        setpgid(0, 0);
-        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    setpgid(pid, pid);
     // Kill the study and its case (SIGKILL: no last checkpoint) as soon as a running case has
     // written its first checkpoint, about 1 % into it.
     const std::vector<std::string> ids = {"p0000_r00", "p0000_r01", "p0001_r00", "p0001_r01"};
@@ -241,9 +247,7 @@ TEST(StudyRun, ResumeContinuesAnInterruptedCaseFromItsCheckpoint) {
                 running = id;
         if (running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    ::kill(-pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    kill_study_group(pid);
     ASSERT_FALSE(running.empty()) << "no checkpoint appeared";
     ASSERT_FALSE(fs::exists(dir / "cases" / running / "case_status.json")) << "the case ended before the kill";
     // A case that never started gets that case's run directory (manifest and checkpoint): it is
