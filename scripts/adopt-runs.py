@@ -21,10 +21,20 @@ same bed-changing settings as this run (every key of the resolved configuration 
 the particle-blade pair's, output, program and run.threads, and the pair cohesion energies when the
 fill is without cohesion: the study runner's rule for shared beds, docs/studies.md), and the
 study's base case must itself fill and settle. The bed is recorded as "from_bed".
+
+Last, the whole resolved case is compared: `rheodem validate --resolved` on the base case text
+the study planned with (study.json) and the case's overrides must give the configuration the
+run's manifest.json recorded, key for key (run.threads aside), so a run of a base case file that
+was edited since (same name, other content) is refused. The executable is $RHEODEM, else
+build/release/rheodem of this repository. A key that only one side has (a key added to rheodem
+between the run and now) is reported and taken as equal.
 """
 import json
+import os
 import shutil
+import subprocess
 import sys
+import tempfile
 import tomllib
 from pathlib import Path
 
@@ -130,6 +140,50 @@ def check_bed(run, man, base, base_name):
     return str(bed)
 
 
+def rheodem_exe():
+    exe = os.environ.get("RHEODEM") or str(Path(__file__).resolve().parent.parent / "build" / "release" / "rheodem")
+    if not Path(exe).is_file():
+        fail(f"{exe}: no rheodem executable to resolve the case with (build it, or set RHEODEM=PATH)")
+    return exe
+
+
+def resolved_case(plan, case_overrides, bed):
+    """The case's resolved configuration: the planned base case text (written beside the base case
+    file, so relative paths in it resolve as they did) with the case's overrides."""
+    base_path = Path(plan["base_case"])
+    with tempfile.NamedTemporaryFile("w", suffix=".toml", prefix=".adopt-", dir=base_path.parent,
+                                     delete=False) as f:
+        f.write(plan["base_case_text"])
+        tmp = f.name
+    try:
+        cmd = [rheodem_exe(), "validate", tmp, "--resolved"]
+        for o in case_overrides:
+            cmd += ["--set", o]
+        if bed:
+            cmd += ["--from-bed", bed]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+    finally:
+        os.unlink(tmp)
+    if r.returncode != 0:
+        fail(f"{base_path}: the planned base case does not resolve: {r.stderr.strip()}")
+    return json.loads(r.stdout)
+
+
+def check_resolved(run, man, plan, case_overrides, bed, found):
+    want = flatten(resolved_case(plan, case_overrides, bed))
+    have = flatten(man.get("config", {}))
+    for key in sorted(set(want) | set(have)):
+        if key in ("run.threads", "from_bed"):
+            continue
+        if key not in have or key not in want:
+            side = "this run's" if key not in have else "this rheodem's"
+            print(f"adopt-runs.py: {run}: {key} is not in {side} resolved case (a key added or removed "
+                  "between the run and now); taken as equal", file=sys.stderr)
+        elif not same(want[key], have[key]):
+            fail(f"{run}: ran {key} = {have[key]!r}, case {found} resolves to {want[key]!r} (the base case "
+                 "file was changed since the run, or another rheodem resolved it)")
+
+
 def main():
     if len(sys.argv) < 3:
         fail("usage: scripts/adopt-runs.py STUDY_DIR RUN_DIR [RUN_DIR ...]")
@@ -140,7 +194,7 @@ def main():
         fail(f"{study_dir / 'study.json'}: {e} (create the plan with rheodem study ... --shard 100/101)")
     base = tomllib.loads(plan["base_case_text"])
     base_name = Path(plan["base_case"]).name
-    cases = [(c["id"], overrides(c["overrides"])) for c in plan["cases"]]
+    cases = [(c["id"], overrides(c["overrides"]), c["overrides"]) for c in plan["cases"]]
     for run in map(Path, sys.argv[2:]):
         try:
             man = json.loads((run / "manifest.json").read_text())
@@ -150,15 +204,16 @@ def main():
             fail(f"{run}: ran {man['case_file']}, the study's base case is {base_name}")
         run_set = overrides(man.get("overrides", []))
         found, why = None, []
-        for cid, case_set in cases:
+        for cid, case_set, case_list in cases:
             m = mismatch(case_set, run_set, base)
             if m is None:
-                found = cid
+                found, found_overrides = cid, case_list
                 break
             why.append(f"{cid}: {m}")
         if found is None:
             fail(f"{run}: matches no case of {study_dir} (closest reasons: {'; '.join(why[:3])})")
         from_bed = check_bed(run, man, base, base_name)
+        check_resolved(run, man, plan, found_overrides, from_bed, found)
         status = man.get("status", "")
         if status not in ("complete", "failed"):
             fail(f"{run}: status '{status}' (only finished runs, complete or failed, are adopted)")

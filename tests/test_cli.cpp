@@ -59,6 +59,9 @@ TEST(Cli, RunWritesCompleteRunDirectory) {
     EXPECT_EQ(manifest["seed"], 1);
     EXPECT_TRUE(manifest.contains("git_revision"));
     EXPECT_DOUBLE_EQ(manifest["config"]["pairs"]["particle-particle"]["restitution"].get<double>(), 0.85);
+    // `validate --resolved` prints the configuration the run recorded.
+    ASSERT_EQ(run_cli("validate " + (d / "case.toml").string() + " --resolved", &out), 0) << out;
+    EXPECT_EQ(nlohmann::json::parse(out), manifest["config"]) << out;
     const auto summary = nlohmann::json::parse(slurp(d / "run" / "summary.json"));
     EXPECT_EQ(summary["particles"], 50);
     EXPECT_EQ(summary["steps"], 2000);

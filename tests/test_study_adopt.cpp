@@ -33,7 +33,7 @@ std::string exe() { return RHEODEM_EXE; }
 const fs::path kAdopt = fs::path(__FILE__).parent_path().parent_path() / "scripts" / "adopt-runs.py";
 
 std::string adopt(const fs::path& study, const std::string& runs) {
-    return "/usr/bin/python3 " + kAdopt.string() + " " + study.string() + " " + runs;
+    return "RHEODEM=" + exe() + " /usr/bin/python3 " + kAdopt.string() + " " + study.string() + " " + runs;
 }
 
 const char* kStudy =
@@ -91,6 +91,21 @@ TEST(StudyAdopt, AdoptsMatchingRunsRefusesOthersAndResumeRunsTheRest) {
     EXPECT_NE(log.find("run.seed"), std::string::npos) << log;
     EXPECT_EQ(sh(adopt(dir, good.string()), &log), 2) << log;
     EXPECT_NE(log.find("already holds a finished case"), std::string::npos) << log;
+    // Refused: the case's overrides, but the base case file edited after the study was planned
+    // (a key the case does not set): the resolved cases differ.
+    {
+        std::string edited = rheo::test::kTinyStudyBase;
+        edited.replace(edited.find("rayleigh_fraction = 0.25"), 24, "rayleigh_fraction = 0.2");
+        std::ofstream(root() / "base.toml") << edited;
+    }
+    const fs::path stale = root() / "stale";
+    const int stale_rc = sh(exe() + " run " + base + " -o " + stale.string() + " -q --set run.seed=" + seed +
+                            " --set pairs.particle-particle.friction=0.1", &log);
+    rheo::test::write_tiny_study(root(), "adopt", kStudy);  // base.toml as planned again
+    ASSERT_EQ(stale_rc, 0) << log;
+    EXPECT_EQ(sh(adopt(dir, stale.string()), &log), 2) << log;
+    EXPECT_NE(log.find("run.rayleigh_fraction"), std::string::npos) << log;
+    EXPECT_NE(log.find("changed since the run"), std::string::npos) << log;
     EXPECT_FALSE(fs::exists(dir / "cases" / "p0000_r00" / "case_status.json"));
 
     // --resume runs only the missing case; the adopted one keeps the single run's bits.

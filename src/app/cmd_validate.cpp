@@ -13,6 +13,7 @@ struct ValidateOptions {
     std::string path;
     std::vector<std::string> overrides;
     std::string bed;
+    bool resolved = false;
 };
 }  // namespace
 
@@ -22,7 +23,10 @@ Command add_validate_command(CLI::App& app) {
     cmd->add_option("case", o->path, "Case file (TOML)")->required();
     cmd->add_option("--set", o->overrides, "Override a case key (repeatable)")->take_all();
     cmd->add_option("--from-bed", o->bed, "Check with this bed instead of the fill");
-    return {cmd, [o] { return validate_case(o->path, o->overrides, o->bed); }};
+    cmd->add_flag("--resolved", o->resolved,
+                  "Print the resolved case as JSON (every key with its value after defaults: what a run's "
+                  "manifest.json holds as \"config\") instead of the summary");
+    return {cmd, [o] { return validate_case(o->path, o->overrides, o->bed, o->resolved); }};
 }
 
 }  // namespace rheo::app

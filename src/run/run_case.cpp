@@ -176,11 +176,15 @@ int run_program_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json
 }  // namespace
 
 int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,
-                  const std::string& from_bed) {
+                  const std::string& from_bed, bool print_resolved) {
     try {
         Loaded l = load_and_compile(case_path, overrides, -1, from_bed);
         const Model& m = l.compiled.model;
         for (const auto& w : l.compiled.warnings) std::cerr << "warning: " << w << "\n";
+        if (print_resolved) {
+            std::cout << l.config.resolved.dump(2) << "\n";
+            return kExitOk;
+        }
         std::cout << fmt::format(
             "{}: valid. {} particles, {} clumps, {} walls, {} materials; dt = {:.4g} s ({:.3f} T_R), "
             "{} steps; contact: hertz + {} + cohesion {} + rolling {}\n",

@@ -41,8 +41,9 @@ int run_case(const RunOptions& options);
 // throws; when false, `why` (if given) says why not. Used by `rheodem study --resume`.
 bool can_resume(const RunOptions& options, std::string* why = nullptr);
 
-// `rheodem validate`: reads and compiles; prints a summary of the resolved case. Exit 0 or 2.
+// `rheodem validate`: reads and compiles; prints a summary of the resolved case, or with
+// `print_resolved` the resolved configuration as JSON (a run's manifest "config"). Exit 0 or 2.
 int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,
-                  const std::string& from_bed = "");
+                  const std::string& from_bed = "", bool print_resolved = false);
 
 }  // namespace rheo
