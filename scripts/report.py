@@ -296,6 +296,11 @@ def report_study(d, out):
         ax.set_ylabel("PC2 (%.1f%%)" % ex[1])
         ax.axhline(0, color="0.8", lw=0.8)
         ax.axvline(0, color="0.8", lw=0.8)
+        # Square limits that hold the scores and the arrows: with a degenerate PC2 (e.g. two cases)
+        # autoscaling would zoom onto scores that all lie on PC1 and put the arrows off the axes.
+        lim = 1.25 * scale / 0.9
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
         ax.set_title("PCA biplot (standardised factors and responses)")
         save(fig, out, "pca_biplot")
     return 0

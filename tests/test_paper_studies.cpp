@@ -4,7 +4,8 @@
 // files cannot rot; the paper's figure studies (examples/paper/*.toml) have >= 3 replicates
 // (issue 10), and every base case is checked by `rheodem validate`; and the direction check of
 // `make validate-quick` (scripts/check_validate_quick.py) passes and fails as it should; and
-// `scripts/report.py --kind combine` draws one figure from several archived studies.
+// `scripts/report.py --kind combine` draws one figure from several archived studies; and the
+// report of a degenerate study (two complete cases of one design point) is drawn.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -124,4 +125,28 @@ TEST(PaperStudies, CombinedFigureFromArchivedStudies) {
               0)
         << log;
     EXPECT_NE(log.find("no complete case"), std::string::npos) << log;
+}
+
+// A study with two complete cases of a single design point (its third case pending): the PCA has
+// one non-zero component, and the biplot must still be a figure of normal size (it was drawn
+// 400 million pixels high when the axes zoomed onto the scores that all lie on PC1).
+TEST(PaperStudies, ReportOfTwoCasesOfOnePoint) {
+    if (sh("/usr/bin/python3 -c 'import matplotlib, numpy'", nullptr) != 0) GTEST_SKIP() << "no matplotlib";
+    const fs::path dir = rheo::test::temp_dir("paper_two_cases") / "study";
+    fs::copy(kPaper / "results" / "fig3-size-1mm", dir, fs::copy_options::recursive);
+    fs::remove(dir / "cases" / "p0000_r02" / "case_status.json");
+    fs::remove_all(dir / "report");
+    std::string log;
+    const std::string exe = RHEODEM_EXE;
+    ASSERT_EQ(sh(exe + " analyze " + dir.string(), &log), 0) << log;
+    ASSERT_EQ(sh(exe + " report " + dir.string(), &log), 0) << log;
+    const fs::path png = dir / "report" / "pca_biplot.png";
+    ASSERT_TRUE(fs::exists(png)) << log;
+    // The PNG header: width and height, big-endian, at bytes 16-23.
+    std::ifstream in(png, std::ios::binary);
+    unsigned char h[24] = {};
+    in.read(reinterpret_cast<char*>(h), sizeof h);
+    const unsigned height = (h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23];
+    EXPECT_GT(height, 100u);
+    EXPECT_LT(height, 2000u);
 }
