@@ -263,19 +263,25 @@ def report_study(d, out):
         fig.suptitle("two-factor interactions")
         save(fig, out, "interactions")
 
-    # 4. Pareto chart of the effects.
-    eff = [r for r in read_csv(os.path.join(an, "effects.csv")) if r["response"] == resp]
-    if eff:
+    # 4. Pareto chart of the effects: pareto_effects for the main response, and
+    #    pareto_effects_<response> for each other one (SE, CBD, bed height, ...).
+    all_eff = read_csv(os.path.join(an, "effects.csv"))
+    for r_name in [resp] + [x for x in responses if x != resp]:
+        eff = [r for r in all_eff if r["response"] == r_name]
+        if not eff:
+            continue
         eff.sort(key=lambda r: -abs(fnum(r["effect"])))
         v = [fnum(r["effect"]) for r in eff]
+        if r_name != resp and not any(abs(x) > 0 for x in v):
+            continue  # a response the factors do not move (e.g. the bed mass of a fill by count)
         fig, ax = plt.subplots(figsize=(6, 0.5 * len(eff) + 1.5))
         ax.barh(range(len(eff)), [abs(x) for x in v], color=["C0" if x >= 0 else "C3" for x in v])
         ax.set_yticks(range(len(eff)))
         ax.set_yticklabels([r["term"] for r in eff])
         ax.invert_yaxis()
-        ax.set_xlabel("|effect| on %s (low → high; blue +, red −)" % resp)
+        ax.set_xlabel("|effect| on %s (low → high; blue +, red −)" % r_name)
         ax.grid(alpha=0.3, axis="x")
-        save(fig, out, "pareto_effects")
+        save(fig, out, "pareto_effects" if r_name == resp else "pareto_effects_" + r_name)
 
     # 5. PCA biplot: scores of the cases and loadings of the variables on PC1-PC2.
     sc = read_csv(os.path.join(an, "pca_scores.csv"))

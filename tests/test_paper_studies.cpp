@@ -5,7 +5,8 @@
 // (issue 10), and every base case is checked by `rheodem validate`; and the direction check of
 // `make validate-quick` (scripts/check_validate_quick.py) passes and fails as it should; and
 // `scripts/report.py --kind combine` draws one figure from several archived studies; and the
-// report of a degenerate study (two complete cases of one design point) is drawn.
+// report of a degenerate study (two complete cases of one design point) is drawn, and a study's
+// report has a Pareto chart of the effects on each response the factors move.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -149,4 +150,17 @@ TEST(PaperStudies, ReportOfTwoCasesOfOnePoint) {
     const unsigned height = (h[20] << 24) | (h[21] << 16) | (h[22] << 8) | h[23];
     EXPECT_GT(height, 100u);
     EXPECT_LT(height, 2000u);
+}
+
+// The reduced specific-energy design (SE, CBD and the split mass besides the flow energy): one
+// Pareto chart per response that the factors move, the flow energy's as pareto_effects.png.
+TEST(PaperStudies, ReportDrawsTheEffectsOnEveryResponse) {
+    if (sh("/usr/bin/python3 -c 'import matplotlib, numpy'", nullptr) != 0) GTEST_SKIP() << "no matplotlib";
+    const fs::path dir = rheo::test::temp_dir("paper_se_report") / "study";
+    fs::copy(kPaper / "results" / "dos-pca-quick-se", dir, fs::copy_options::recursive);
+    fs::remove_all(dir / "report");
+    std::string log;
+    ASSERT_EQ(sh(std::string(RHEODEM_EXE) + " report " + dir.string(), &log), 0) << log;
+    for (const char* f : {"pareto_effects", "pareto_effects_se_mJ_per_g", "pareto_effects_cbd_g_per_mL"})
+        EXPECT_TRUE(fs::exists(dir / "report" / (std::string(f) + ".png"))) << f << "\n" << log;
 }
