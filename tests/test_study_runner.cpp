@@ -274,6 +274,33 @@ TEST(StudyRun, ResumeContinuesAnInterruptedCaseFromItsCheckpoint) {
     EXPECT_EQ(results_without_wall(dir), reference());
 }
 
+// A case whose run completed but whose status was never written (the study was killed in
+// between) is recorded on --resume, not run again; a complete run of another case in its
+// directory is not taken for it.
+TEST(StudyRun, ResumeRecordsACompleteRunWithoutItsStatus) {
+    reference();
+    const fs::path dir = root() / "unrecorded";
+    fs::copy(root() / "ref", dir, fs::copy_options::recursive);
+    const fs::path s = root() / "ref.toml";  // the study the copied directory was run from
+    const fs::path done = dir / "cases" / "p0000_r00", foreign = dir / "cases" / "p0001_r01";
+    fs::remove(done / "case_status.json");
+    const std::string done_manifest = slurp(done / "manifest.json");
+    // p0001_r01 holds p0001_r00's complete run (another seed): it must run afresh.
+    fs::remove_all(foreign);
+    fs::copy(dir / "cases" / "p0001_r00", foreign, fs::copy_options::recursive);
+    fs::remove(foreign / "case_status.json");
+    std::string log;
+    ASSERT_EQ(sh(exe() + " study " + s.string() + " -o " + dir.string() + " --resume", &log), 0) << log;
+    EXPECT_NE(log.find("p0000_r00 complete"), std::string::npos) << log;
+    EXPECT_NE(log.find("recorded, not rerun"), std::string::npos) << log;
+    EXPECT_EQ(slurp(done / "manifest.json"), done_manifest);  // not run again
+    EXPECT_NE(log.find("p0001_r01 complete"), std::string::npos) << log;
+    const json rerun = json::parse(slurp(foreign / "manifest.json"));
+    const json own = json::parse(slurp(root() / "ref" / "cases" / "p0001_r01" / "manifest.json"));
+    EXPECT_EQ(rerun["overrides"], own["overrides"]);
+    EXPECT_EQ(results_without_wall(dir), reference());
+}
+
 TEST(StudyRun, ShardsTogetherGiveTheWholeStudy) {
     const fs::path s = write_study("sharded", study_text("reuse_beds = false\n"));
     const fs::path dir = root() / "sharded";

@@ -271,6 +271,30 @@ bool can_resume(const RunOptions& opt, std::string* why) {
     return true;
 }
 
+bool has_complete_run(const RunOptions& opt, double* wall_time_s) {
+    const fs::path dir(opt.out_dir);
+    try {
+        std::ifstream in(dir / "manifest.json");
+        if (!in || !fs::exists(dir / "summary.json")) return false;
+        const json m = json::parse(in);
+        if (m.value("status", "") != "complete") return false;
+        const std::string bed = opt.from_bed.empty() ? std::string() : fs::absolute(opt.from_bed).string();
+        if (m.at("case_file").get<std::string>() != fs::absolute(opt.case_path).string() ||
+            m.at("overrides").get<std::vector<std::string>>() != opt.overrides ||
+            m.value("from_bed", std::string()) != bed)
+            return false;
+        json ran = m.at("config");
+        json now = load_case_config(opt.case_path, opt.overrides, -1, opt.from_bed).resolved;
+        for (json* c : {&ran, &now})
+            if (c->contains("run") && (*c)["run"].is_object()) (*c)["run"].erase("threads");
+        if (ran != now) return false;
+        if (wall_time_s) *wall_time_s = m.value("wall_time_s", 0.0);
+    } catch (const std::exception&) {
+        return false;
+    }
+    return true;
+}
+
 int run_case(const RunOptions& opt_in) {
     Loaded l;
     RunOptions opt = opt_in;

@@ -41,6 +41,13 @@ int run_case(const RunOptions& options);
 // throws; when false, `why` (if given) says why not. Used by `rheodem study --resume`.
 bool can_resume(const RunOptions& options, std::string* why = nullptr);
 
+// Whether options.out_dir holds a COMPLETE run of exactly this case: its manifest says complete,
+// its summary.json exists, and it was run from the same case file, --set list and bed with the
+// same resolved case (manifest "config"; run.threads aside, which changes no bit). Never throws;
+// the run's wall time goes to `wall_time_s` (if given). Used by `rheodem study --resume` to record
+// a case whose run ended after the study itself was killed, instead of running it again.
+bool has_complete_run(const RunOptions& options, double* wall_time_s = nullptr);
+
 // `rheodem validate`: reads and compiles; prints a summary of the resolved case, or with
 // `print_resolved` the resolved configuration as JSON (a run's manifest "config"). Exit 0 or 2.
 int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,

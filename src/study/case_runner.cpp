@@ -53,6 +53,17 @@ CaseStatus run_one_case(const Study& st, const Case& c, const CaseRunOptions& op
     probe.out_dir = dir;
     probe.overrides = c.overrides;
     probe.from_bed = bed_file;
+    // A run that completed after the study was killed (before it wrote the case's status) is
+    // recorded, not run again.
+    CaseStatus s;
+    s.from_bed = bed_file;
+    if (has_complete_run(probe, &s.wall_time_s)) {
+        s.status = "complete";
+        s.exit_code = 0;
+        s.note = "its run had completed: recorded, not rerun";
+        write_case_status(opt.study_dir, c, s);
+        return s;
+    }
     std::string why;
     const bool resume = can_resume(probe, &why);
     const std::string exe = opt.exe.empty() ? self_exe() : opt.exe;
@@ -88,8 +99,6 @@ CaseStatus run_one_case(const Study& st, const Case& c, const CaseRunOptions& op
         if (rc == 0 && g_stop_requested.load()) ::kill(pid, SIGTERM);
     }
     posix_spawn_file_actions_destroy(&fa);
-    CaseStatus s;
-    s.from_bed = bed_file;
     if (resume) s.note = "resumed from its checkpoint";
     else if (fs::exists(fs::path(dir) / "checkpoint.ckpt")) s.note = "restarted: " + why;
     if (rc != 0) {
