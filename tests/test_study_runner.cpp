@@ -276,7 +276,8 @@ TEST(StudyRun, ResumeContinuesAnInterruptedCaseFromItsCheckpoint) {
 
 // A case whose run completed but whose status was never written (the study was killed in
 // between) is recorded on --resume, not run again; a complete run of another case in its
-// directory is not taken for it.
+// directory, or a run of another value of a key, is not taken for it; a key added since the run
+// (absent from its manifest) is no difference.
 TEST(StudyRun, ResumeRecordsACompleteRunWithoutItsStatus) {
     reference();
     const fs::path dir = root() / "unrecorded";
@@ -284,7 +285,18 @@ TEST(StudyRun, ResumeRecordsACompleteRunWithoutItsStatus) {
     const fs::path s = root() / "ref.toml";  // the study the copied directory was run from
     const fs::path done = dir / "cases" / "p0000_r00", foreign = dir / "cases" / "p0001_r01";
     fs::remove(done / "case_status.json");
+    // A run made before a key existed (run.simd, added later) lacks it: still the same case.
+    json old_run = json::parse(slurp(done / "manifest.json"));
+    ASSERT_TRUE(old_run["config"]["run"].contains("simd"));
+    old_run["config"]["run"].erase("simd");
+    std::ofstream(done / "manifest.json") << old_run.dump(2) << "\n";
     const std::string done_manifest = slurp(done / "manifest.json");
+    // p0000_r01 ran another value of a key (as after an edit of the base case): run again.
+    const fs::path edited = dir / "cases" / "p0000_r01";
+    fs::remove(edited / "case_status.json");
+    json edited_run = json::parse(slurp(edited / "manifest.json"));
+    edited_run["config"]["run"]["rayleigh_fraction"] = 0.2;
+    std::ofstream(edited / "manifest.json") << edited_run.dump(2) << "\n";
     // p0001_r01 holds p0001_r00's complete run (another seed): it must run afresh.
     fs::remove_all(foreign);
     fs::copy(dir / "cases" / "p0001_r00", foreign, fs::copy_options::recursive);
@@ -294,6 +306,10 @@ TEST(StudyRun, ResumeRecordsACompleteRunWithoutItsStatus) {
     EXPECT_NE(log.find("p0000_r00 complete"), std::string::npos) << log;
     EXPECT_NE(log.find("recorded, not rerun"), std::string::npos) << log;
     EXPECT_EQ(slurp(done / "manifest.json"), done_manifest);  // not run again
+    EXPECT_EQ(json::parse(slurp(edited / "manifest.json"))["config"]["run"]["rayleigh_fraction"], 0.25);
+    const std::size_t line = log.find("p0000_r01 complete");
+    ASSERT_NE(line, std::string::npos) << log;
+    EXPECT_EQ(log.substr(line, log.find('\n', line) - line).find("recorded"), std::string::npos) << log;
     EXPECT_NE(log.find("p0001_r01 complete"), std::string::npos) << log;
     const json rerun = json::parse(slurp(foreign / "manifest.json"));
     const json own = json::parse(slurp(root() / "ref" / "cases" / "p0001_r01" / "manifest.json"));

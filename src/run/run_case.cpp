@@ -271,6 +271,20 @@ bool can_resume(const RunOptions& opt, std::string* why) {
     return true;
 }
 
+namespace {
+
+// Equal in every key both hold: a key that only one side has was added to (or removed from)
+// rheodem between the run and now, with a default that the older run did not know of; taken as
+// equal, as scripts/adopt-runs.py does.
+bool same_common_keys(const json& a, const json& b) {
+    if (!a.is_object() || !b.is_object()) return a == b;
+    for (auto it = a.begin(); it != a.end(); ++it)
+        if (b.contains(it.key()) && !same_common_keys(it.value(), b.at(it.key()))) return false;
+    return true;
+}
+
+}  // namespace
+
 bool has_complete_run(const RunOptions& opt, double* wall_time_s) {
     const fs::path dir(opt.out_dir);
     try {
@@ -287,7 +301,7 @@ bool has_complete_run(const RunOptions& opt, double* wall_time_s) {
         json now = load_case_config(opt.case_path, opt.overrides, -1, opt.from_bed).resolved;
         for (json* c : {&ran, &now})
             if (c->contains("run") && (*c)["run"].is_object()) (*c)["run"].erase("threads");
-        if (ran != now) return false;
+        if (!same_common_keys(ran, now)) return false;
         if (wall_time_s) *wall_time_s = m.value("wall_time_s", 0.0);
     } catch (const std::exception&) {
         return false;

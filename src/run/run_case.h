@@ -43,7 +43,8 @@ bool can_resume(const RunOptions& options, std::string* why = nullptr);
 
 // Whether options.out_dir holds a COMPLETE run of exactly this case: its manifest says complete,
 // its summary.json exists, and it was run from the same case file, --set list and bed with the
-// same resolved case (manifest "config"; run.threads aside, which changes no bit). Never throws;
+// same resolved case (manifest "config"; run.threads aside, which changes no bit, and keys that
+// only one side holds: added to or removed from rheodem since the run). Never throws;
 // the run's wall time goes to `wall_time_s` (if given). Used by `rheodem study --resume` to record
 // a case whose run ended after the study itself was killed, instead of running it again.
 bool has_complete_run(const RunOptions& options, double* wall_time_s = nullptr);
