@@ -272,14 +272,27 @@ def report_study(d, out):
             continue
         eff.sort(key=lambda r: -abs(fnum(r["effect"])))
         v = [fnum(r["effect"]) for r in eff]
-        if r_name != resp and not any(abs(x) > 0 for x in v):
+        scale = max([abs(r["responses"].get(r_name) or 0.0) for r in rows] + [1e-300])
+        if r_name != resp and not any(abs(x) > 1e-9 * scale for x in v):
             continue  # a response the factors do not move (e.g. the bed mass of a fill by count)
         fig, ax = plt.subplots(figsize=(6, 0.5 * len(eff) + 1.5))
-        ax.barh(range(len(eff)), [abs(x) for x in v], color=["C0" if x >= 0 else "C3" for x in v])
+        # With residual degrees of freedom (analyze's t test): error bars of 2 SE, and the bars
+        # of effects not significant at 5 % drawn faded.
+        se = [fnum(r.get("effect_se", "")) for r in eff]
+        pv = [fnum(r.get("p", "")) for r in eff]
+        tested = all(x == x for x in se)  # no NaN
+        colors = ["C0" if x >= 0 else "C3" for x in v]
+        alpha = [1.0 if not tested or p < 0.05 else 0.35 for p in pv]
+        for i in range(len(eff)):
+            ax.barh(i, abs(v[i]), color=colors[i], alpha=alpha[i],
+                    xerr=2 * se[i] if tested else None, capsize=3 if tested else 0)
         ax.set_yticks(range(len(eff)))
         ax.set_yticklabels([r["term"] for r in eff])
         ax.invert_yaxis()
         ax.set_xlabel("|effect| on %s (low → high; blue +, red −)" % r_name)
+        if tested:
+            ax.set_title("error bars ± 2 SE (residual, dof %s); faded: p ≥ 0.05" % eff[0].get("dof", "?"),
+                         fontsize=8)
         ax.grid(alpha=0.3, axis="x")
         save(fig, out, "pareto_effects" if r_name == resp else "pareto_effects_" + r_name)
 

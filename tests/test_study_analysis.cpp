@@ -1,5 +1,5 @@
 // test_study_analysis.cpp: effects, response surfaces, PCA and replicate statistics on
-// matrices with known answers (src/study/regression.h, pca.h, point_stats.h).
+// matrices with known answers (src/study/regression.h, student_t.h, pca.h, point_stats.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "study/pca.h"
 #include "study/point_stats.h"
 #include "study/regression.h"
+#include "study/student_t.h"
 
 using namespace rheo::study;
 
@@ -96,6 +97,65 @@ TEST(StudySurface, QuadraticSurfaceRecoversItsCoefficients) {
     const double sa = std::sqrt(6.0 / 8);  // coded a = -1,0,1 three times each
     EXPECT_NEAR(lin.std_coefficient[0], lin.coefficient[0] * sa / sy, 1e-12);
     EXPECT_LT(lin.r2, 1.0);
+}
+
+// The incomplete beta and the t distribution against closed forms: I_x(a, 1) = x^a,
+// I_x(1, b) = 1 - (1 - x)^b; two-sided p of t(1) = 1 - (2/pi) atan|t|, of t(2) =
+// 1 - |t| / sqrt(2 + t^2); and the tabulated 97.5 % quantiles t(10) = 2.228139,
+// t(30) = 2.042272 (p = 0.05), tolerance 1e-6; the normal limit 1.959964 at dof 1e5.
+TEST(StudyStats, StudentTTailMatchesClosedForms) {
+    for (double x : {0.01, 0.3, 0.5, 0.77, 0.99})
+        for (double a : {0.5, 2.0, 7.5}) {
+            EXPECT_NEAR(regularized_incomplete_beta(a, 1.0, x), std::pow(x, a), 1e-12) << a << " " << x;
+            EXPECT_NEAR(regularized_incomplete_beta(1.0, a, x), 1 - std::pow(1 - x, a), 1e-12) << a << " " << x;
+        }
+    for (double t : {0.0, 0.3, 1.0, 2.5, 12.0, -4.0}) {
+        EXPECT_NEAR(student_t_two_sided_p(t, 1), 1 - 2 / M_PI * std::atan(std::abs(t)), 1e-12) << t;
+        EXPECT_NEAR(student_t_two_sided_p(t, 2), 1 - std::abs(t) / std::sqrt(2 + t * t), 1e-12) << t;
+    }
+    EXPECT_NEAR(student_t_two_sided_p(2.228139, 10), 0.05, 1e-6);
+    EXPECT_NEAR(student_t_two_sided_p(2.042272, 30), 0.05, 1e-6);
+    EXPECT_NEAR(student_t_two_sided_p(1.959964, 100000), 0.05, 1e-5);
+    EXPECT_TRUE(std::isnan(student_t_two_sided_p(1.0, 0)));
+}
+
+// Straight line y = 1 + 0.5 x + noise on x = 0..11: the coded slope's SE is the textbook
+// s / sqrt(sum (x_c - mean)^2) with s^2 = RSS / (n - 2), its p the t(n - 2) tail (1e-12).
+// An exact fit with no residual degree of freedom has NaN SE and p.
+TEST(StudySurface, CoefficientStandardErrorsAndPValues) {
+    const int n = 12;
+    Eigen::MatrixXd x(n, 1);
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) {
+        x(i, 0) = i;
+        y(i) = 1 + 0.5 * i + 0.8 * std::sin(1.7 * i);
+    }
+    const SurfaceFit f = fit_surface(x, y, "linear", {"x"});
+    ASSERT_EQ(f.dof, n - 2);
+    const Eigen::VectorXd xc = (x.col(0).array() - 5.5) / 5.5;
+    const double slope = find(f, "x");
+    const Eigen::VectorXd res = y.array() - f.intercept - slope * xc.array();
+    const double s = std::sqrt(res.squaredNorm() / (n - 2));
+    const double se = s / std::sqrt((xc.array() - xc.mean()).square().sum());
+    EXPECT_NEAR(f.residual_sd, s, 1e-12);
+    ASSERT_EQ(f.std_error.size(), 1u);
+    EXPECT_NEAR(f.std_error[0], se, 1e-12);
+    EXPECT_NEAR(f.p_value[0], student_t_two_sided_p(slope / se, n - 2), 1e-12);
+    EXPECT_LT(f.p_value[0], 1e-4);  // a slope of 5.5 mJ over the range against noise of 0.8
+    // A pure-noise column is not significant here (p well above 0.05).
+    Eigen::MatrixXd x2(n, 2);
+    x2 << x, Eigen::VectorXd::LinSpaced(n, 0, 1).unaryExpr([](double v) { return std::cos(40 * v); });
+    const SurfaceFit g2 = fit_surface(x2, y, "linear", {"x", "noise"});
+    EXPECT_GT(g2.p_value[1], 0.05) << g2.coefficient[1];
+    // 2^(3-1) fraction fitted exactly: 4 runs, 3 terms + intercept, dof 0.
+    const FractionalDesign d = fractional_factorial(3, {"C=AB"}, "t");
+    Eigen::VectorXd y4(4);
+    const Eigen::MatrixXd x4 = to_eigen(d.signs);
+    for (int i = 0; i < 4; ++i) y4(i) = 1 + 2 * x4(i, 0) + 3 * x4(i, 2);
+    const SurfaceFit e = fit_surface(x4, y4, "interaction", {"A", "B", "C"});
+    EXPECT_EQ(e.dof, 0);
+    EXPECT_TRUE(std::isnan(e.std_error[0]));
+    EXPECT_TRUE(std::isnan(e.p_value[0]));
 }
 
 TEST(StudyPca, PerfectlyCorrelatedVariablesHaveOneComponent) {

@@ -60,6 +60,12 @@ std::string level_cell(const Results& r, std::size_t j, double v) {
     return r.categorical(j) ? r.factor_text(j, v) : g(v);
 }
 
+// A p-value for a table: 3 significant digits, "< 1e-4" below that, "–" when not estimable.
+std::string p_cell(double p) {
+    if (!std::isfinite(p)) return "–";
+    return p < 1e-4 ? std::string("< 1e-4") : fmt::format("{:.3g}", p);
+}
+
 std::string md_row(const std::vector<std::string>& cells) {
     std::string s = "|";
     for (const auto& c : cells) s += fmt::format(" {} |", c);
@@ -136,12 +142,14 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
 
     // Effects (interaction model) and the response surface.
     const std::string model = opt.model == "auto" ? auto_model(r) : opt.model;
-    std::string eff = "response,term,kind,effect,coefficient,std_coefficient\n";
-    std::string surf = "response,model,term,coefficient,std_coefficient,r2,n\n";
-    md += fmt::format("\n## Effects (low → high, coded ±1; two-factor interactions)\n\n");
-    md += md_header({"response", "term", "effect", "standardised coefficient"});
+    std::string eff = "response,term,kind,effect,coefficient,std_coefficient,effect_se,t,p,dof\n";
+    std::string surf = "response,model,term,coefficient,std_coefficient,r2,n,std_error,p\n";
+    md += fmt::format("\n## Effects (low → high, coded ±1; two-factor interactions)\n\n"
+                      "SE from the residuals of the fit (dof = cases − terms − 1); p: two-sided t test "
+                      "of effect = 0 (– where the fit leaves no residual degree of freedom).\n\n");
+    md += md_header({"response", "term", "effect", "SE", "p", "standardised coefficient"});
     std::string md_surf = fmt::format("\n## Response surface ({} model, coded factors)\n\n", model);
-    md_surf += md_header({"response", "term", "coefficient", "standardised", "R²", "n"});
+    md_surf += md_header({"response", "term", "coefficient", "standardised", "p", "R²", "n"});
     const char* kinds[] = {"", "main", "interaction", "square"};
     for (std::size_t k = 0; k < R.size(); ++k) {
         Eigen::MatrixXd x;
@@ -150,23 +158,37 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         if (y.size() < 2) continue;
         const SurfaceFit e = fit_surface(x, y, "interaction", NF);
         for (std::size_t t = 0; t < e.terms.size(); ++t) {
-            eff += fmt::format("{},{},{},{},{},{}\n", R[k], e.terms[t], kinds[e.kind[t]], g(2 * e.coefficient[t]),
-                               g(e.coefficient[t]), g(e.std_coefficient[t]));
-            md += md_row({R[k], e.terms[t], g(2 * e.coefficient[t]), g(e.std_coefficient[t])});
-            j["effects"].push_back({{"response", R[k]}, {"term", e.terms[t]}, {"kind", kinds[e.kind[t]]},
-                                    {"effect", 2 * e.coefficient[t]}, {"std_coefficient", e.std_coefficient[t]}});
+            const double se = 2 * e.std_error[t], tval = e.coefficient[t] / e.std_error[t];
+            eff += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", R[k], e.terms[t], kinds[e.kind[t]],
+                               g(2 * e.coefficient[t]), g(e.coefficient[t]), g(e.std_coefficient[t]), g(se),
+                               g(tval), g(e.p_value[t]), e.dof);
+            md += md_row({R[k], e.terms[t], g(2 * e.coefficient[t]), std::isfinite(se) ? fmt::format("{:.3g}", se) : "–",
+                          p_cell(e.p_value[t]), g(e.std_coefficient[t])});
+            ojson ej = {{"response", R[k]}, {"term", e.terms[t]}, {"kind", kinds[e.kind[t]]},
+                        {"effect", 2 * e.coefficient[t]}, {"std_coefficient", e.std_coefficient[t]}, {"dof", e.dof}};
+            if (std::isfinite(se)) {
+                ej["effect_se"] = se;
+                ej["t"] = tval;
+                ej["p"] = e.p_value[t];
+            }
+            j["effects"].push_back(ej);
         }
         const SurfaceFit s = fit_surface(x, y, model, NF);
-        surf += fmt::format("{},{},intercept,{},,{},{}\n", R[k], model, g(s.intercept), g(s.r2), s.n);
-        md_surf += md_row({R[k], "intercept", g(s.intercept), "", g(s.r2), std::to_string(s.n)});
+        surf += fmt::format("{},{},intercept,{},,{},{},,\n", R[k], model, g(s.intercept), g(s.r2), s.n);
+        md_surf += md_row({R[k], "intercept", g(s.intercept), "", "", g(s.r2), std::to_string(s.n)});
         for (std::size_t t = 0; t < s.terms.size(); ++t) {
-            surf += fmt::format("{},{},{},{},{},{},{}\n", R[k], model, s.terms[t], g(s.coefficient[t]),
-                                g(s.std_coefficient[t]), g(s.r2), s.n);
-            md_surf += md_row({R[k], s.terms[t], g(s.coefficient[t]), g(s.std_coefficient[t]), "", ""});
+            surf += fmt::format("{},{},{},{},{},{},{},{},{}\n", R[k], model, s.terms[t], g(s.coefficient[t]),
+                                g(s.std_coefficient[t]), g(s.r2), s.n, g(s.std_error[t]), g(s.p_value[t]));
+            md_surf += md_row({R[k], s.terms[t], g(s.coefficient[t]), g(s.std_coefficient[t]), p_cell(s.p_value[t]),
+                               "", ""});
         }
-        j["surface"][R[k]] = {{"model", model}, {"r2", s.r2}, {"n", s.n}, {"intercept", s.intercept},
+        j["surface"][R[k]] = {{"model", model}, {"r2", s.r2}, {"n", s.n}, {"dof", s.dof}, {"intercept", s.intercept},
                               {"terms", s.terms}, {"coefficients", s.coefficient},
                               {"std_coefficients", s.std_coefficient}, {"aliased", s.aliased}};
+        if (s.dof > 0) {
+            j["surface"][R[k]]["std_errors"] = s.std_error;
+            j["surface"][R[k]]["p_values"] = s.p_value;
+        }
         if (!s.aliased.empty())
             md_surf += fmt::format("\n{}: not estimable (aliased or too few runs): {}\n\n", R[k],
                                    fmt::join(s.aliased, ", "));

@@ -2,7 +2,10 @@
 #include "study/regression.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
+
+#include "study/student_t.h"
 
 namespace rheo::study {
 
@@ -80,6 +83,18 @@ SurfaceFit fit_surface(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const
     const Eigen::VectorXd r = y - a * b;
     const double ss_tot = (y.array() - y.mean()).square().sum();
     f.r2 = ss_tot > 0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
+    f.dof = static_cast<int>(n - a.cols());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    f.residual_sd = f.dof > 0 ? std::sqrt(r.squaredNorm() / f.dof) : nan;
+    // (A^T A)^-1 from the (full-rank) normal matrix.
+    const Eigen::MatrixXd inv = (a.transpose() * a).ldlt().solve(Eigen::MatrixXd::Identity(a.cols(), a.cols()));
+    for (std::size_t t = 0; t < kept.size(); ++t) {
+        const auto i = static_cast<Eigen::Index>(t) + 1;
+        const double se = f.dof > 0 ? f.residual_sd * std::sqrt(inv(i, i)) : nan;
+        f.std_error.push_back(se);
+        f.p_value.push_back(f.dof > 0 ? (se > 0 ? student_t_two_sided_p(b(i) / se, f.dof) : (b(i) == 0 ? 1.0 : 0.0))
+                                      : nan);
+    }
     return f;
 }
 

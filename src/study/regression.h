@@ -9,6 +9,10 @@
 // Effect of a term = 2 b (coded coefficient): the mean change from the low to the high level,
 // which for a balanced two-level design is the classical effect (mean at + minus mean at -).
 // Standardised coefficient = b sd(term column) / sd(y).
+// Significance: with dof = n - p > 0 residual degrees of freedom (p = intercept + kept terms),
+// s^2 = RSS / dof, SE(b_j) = sqrt(s^2 [(A^T A)^-1]_jj), t = b / SE and the two-sided p-value of
+// t(dof) (study/student_t.h): the classical t test of each coefficient, its error estimated
+// from the residuals (pure replicate error plus lack of fit). With dof = 0 they are NaN.
 #pragma once
 
 #include <string>
@@ -26,10 +30,14 @@ struct SurfaceFit {
     std::vector<int> kind;                // 1 main, 2 interaction, 3 square
     std::vector<double> coefficient;      // coded units; terms[k] <-> coefficient[k]
     std::vector<double> std_coefficient;
+    std::vector<double> std_error;        // SE of coefficient[k] (coded units; NaN when dof = 0)
+    std::vector<double> p_value;          // two-sided t test of coefficient[k] = 0
     std::vector<std::string> aliased;     // terms left out
     double intercept = 0;
     double r2 = 0;
     int n = 0;                            // observations
+    int dof = 0;                          // residual degrees of freedom, n - 1 - terms
+    double residual_sd = 0;               // s = sqrt(RSS / dof) (NaN when dof = 0)
 };
 
 // `x` raw factor values (rows = observations), `y` the response.
