@@ -21,7 +21,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "study/study_dir.h"
 #include "study/study_file.h"
+#include "study/study_plan.h"
 #include "support/files.h"
 #include "support/study_case.h"
 
@@ -348,6 +350,31 @@ TEST(StudyRun, TwoRankMpiStudyMatchesTheLocalRun) {
     EXPECT_NE(log.find("2 MPI ranks"), std::string::npos) << log;
     EXPECT_NE(log.find("[rank 1]"), std::string::npos) << log;  // rank 1 ran cases
     EXPECT_EQ(results_without_wall(dir), reference());
+}
+
+// analyze works from the directory's plan alone: the plan read back is the plan (every key of
+// study.json), and a copy whose study file is gone (an archive, an edited or deleted study
+// file) gives the same analysis as the original.
+TEST(StudyRun, AnalyzeReadsTheDirectoryNotTheStudyFile) {
+    reference();
+    const auto st = rheo::study::load_study((root() / "ref.toml").string());
+    const auto plan = rheo::study::plan_json(st);
+    const auto back = rheo::study::study_from_plan(json::parse(plan.dump()), "study.json");
+    EXPECT_EQ(rheo::study::plan_json(back), plan);
+    EXPECT_EQ(back.points, st.points);
+    const fs::path dir = root() / "archived";
+    fs::copy(root() / "ref", dir, fs::copy_options::recursive);
+    json j = json::parse(slurp(dir / "study.json"));
+    j["study_file"] = (root() / "no-such-study.toml").string();
+    std::ofstream(dir / "study.json") << j.dump(2) << "\n";
+    std::string log;
+    ASSERT_EQ(sh(exe() + " analyze " + (root() / "ref").string(), &log), 0) << log;
+    ASSERT_EQ(sh(exe() + " analyze " + dir.string(), &log), 0) << log;
+    EXPECT_EQ(slurp(dir / "analysis" / "analysis.json"), slurp(root() / "ref" / "analysis" / "analysis.json"));
+    EXPECT_EQ(slurp(dir / "results.csv"), slurp(root() / "ref" / "results.csv"));
+    std::ofstream(dir / "study.json") << "{\"study\": 1}\n";
+    EXPECT_EQ(sh(exe() + " analyze " + dir.string(), &log), 2);
+    EXPECT_NE(log.find("study.json"), std::string::npos) << log;
 }
 
 TEST(StudyRun, AnalyzeAndReport) {

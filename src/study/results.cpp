@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "study/study_dir.h"
+#include "study/study_plan.h"
 
 namespace rheo::study {
 
@@ -128,12 +129,8 @@ Study study_of_dir(const std::string& dir) {
     const nlohmann::json j = read_json(plan);
     if (!j.is_object())
         throw InputError(fmt::format("{}: not a study directory (no readable study.json)", dir));
-    const std::string file = j.value("study_file", "");
-    if (!fs::exists(file))
-        throw InputError(fmt::format("{}: its study file {} no longer exists", plan.string(), file));
-    Study st = load_study(file);
-    prepare_study_dir(st, dir, true);  // the same plan, or InputError
-    return st;
+    // The directory's own plan, not the study file, which may have been edited or moved since.
+    return study_from_plan(j, plan.string());
 }
 
 }  // namespace rheo::study

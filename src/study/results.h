@@ -46,8 +46,8 @@ Results gather_results(const Study& st, const std::string& dir);
 // Writes DIR/results.csv and DIR/results.json (atomically); returns what it wrote.
 Results collect_results(const Study& st, const std::string& dir);
 
-// The study of an existing study directory (its study.json's study file, or, if that has
-// moved, InputError naming it).
+// The study of an existing study directory, from its study.json alone (study_plan.h): the study
+// file may have been edited, moved or deleted since. InputError if there is no readable plan.
 Study study_of_dir(const std::string& dir);
 
 }  // namespace rheo::study
