@@ -3,13 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "core/rng.h"
+#include "study/analyze.h"
 #include "study/design.h"
 #include "study/pca.h"
 #include "study/point_stats.h"
 #include "study/regression.h"
 #include "study/student_t.h"
+#include "support/files.h"
 
 using namespace rheo::study;
 
@@ -156,6 +159,38 @@ TEST(StudySurface, CoefficientStandardErrorsAndPValues) {
     EXPECT_EQ(e.dof, 0);
     EXPECT_TRUE(std::isnan(e.std_error[0]));
     EXPECT_TRUE(std::isnan(e.p_value[0]));
+}
+
+// A factor sampled on a log scale is coded on log10: y = log10(k) over k = 10 ... 1e5 is then a
+// straight line, effect 4 (low -> high, exact to 1e-9) with no residual; coded on the raw value
+// the same data are curved and the effect is not 4.
+TEST(StudyEffects, LogScaleFactorsAreCodedOnTheirLogarithm) {
+    Results r;
+    r.factor_labels = {"k"};
+    r.factor_categories = {{}};
+    r.factor_log = {true};
+    r.response_names = {"flow_energy_mJ"};
+    for (int i = 0; i < 9; ++i) {
+        ResultRow row;
+        row.id = "p" + std::to_string(i);
+        row.point = i;
+        row.status = "complete";
+        const double k = std::pow(10.0, 1 + 0.5 * i);
+        row.factors = {k};
+        row.responses = {std::log10(k)};
+        r.rows.push_back(row);
+    }
+    const auto dir = rheo::test::temp_dir("log_coding");
+    AnalyzeOptions opt;
+    opt.model = "linear";
+    const auto j = analyze_results(r, dir.string(), opt);
+    EXPECT_NEAR(j["effects"][0]["effect"].get<double>(), 4.0, 1e-9);
+    EXPECT_NEAR(j["surface"]["flow_energy_mJ"]["r2"].get<double>(), 1.0, 1e-12);
+    r.factor_log = {false};
+    const auto raw = analyze_results(r, dir.string(), opt);
+    EXPECT_GT(std::abs(raw["effects"][0]["effect"].get<double>() - 4.0), 0.1);
+    EXPECT_LT(raw["surface"]["flow_energy_mJ"]["r2"].get<double>(), 0.9);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(StudyPca, PerfectlyCorrelatedVariablesHaveOneComponent) {

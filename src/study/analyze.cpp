@@ -41,7 +41,8 @@ void observations(const Results& r, std::size_t k, Eigen::MatrixXd& x, Eigen::Ve
     y.resize(static_cast<Eigen::Index>(rows.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) {
         for (Eigen::Index j = 0; j < nf; ++j)
-            x(static_cast<Eigen::Index>(i), j) = rows[i]->factors[num[static_cast<std::size_t>(j)]];
+            x(static_cast<Eigen::Index>(i), j) =
+                r.analysis_value(num[static_cast<std::size_t>(j)], rows[i]->factors[num[static_cast<std::size_t>(j)]]);
         y(static_cast<Eigen::Index>(i)) = rows[i]->responses[k];
     }
 }
@@ -144,6 +145,12 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
     const std::string model = opt.model == "auto" ? auto_model(r) : opt.model;
     std::string eff = "response,term,kind,effect,coefficient,std_coefficient,effect_se,t,p,dof\n";
     std::string surf = "response,model,term,coefficient,std_coefficient,r2,n,std_error,p\n";
+    std::vector<std::string> logs;
+    for (std::size_t f = 0; f < F.size(); ++f)
+        if (r.factor_log[f]) logs.push_back(F[f]);
+    if (!logs.empty())
+        md += fmt::format("\nFactors sampled on a log scale ({}) are coded on log10 of their value in the "
+                          "effects, the response surface and the PCA.\n\n", fmt::join(logs, ", "));
     md += fmt::format("\n## Effects (low → high, coded ±1; two-factor interactions)\n\n"
                       "SE from the residuals of the fit (dof = cases − terms − 1); p: two-sided t test "
                       "of effect = 0 (– where the fit leaves no residual degree of freedom).\n\n");
@@ -211,7 +218,8 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
     Eigen::MatrixXd d(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(names.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) {
         std::size_t c = 0;
-        for (std::size_t f : num) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = rows[i]->factors[f];
+        for (std::size_t f : num)
+            d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = r.analysis_value(f, rows[i]->factors[f]);
         for (double v : rows[i]->responses) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = v;
     }
     const Pca p = principal_components(d, names);

@@ -44,10 +44,15 @@ std::string Results::factor_text(std::size_t j, double v) const {
     return i < factor_categories[j].size() ? factor_categories[j][i] : std::string();
 }
 
+double Results::analysis_value(std::size_t j, double v) const {
+    return j < factor_log.size() && factor_log[j] && v > 0 ? std::log10(v) : v;
+}
+
 Results gather_results(const Study& st, const std::string& dir) {
     Results r;
     for (const auto& f : st.factors) {
         r.factor_labels.push_back(f.label);
+        r.factor_log.push_back(f.log_scale && !f.categorical());
         r.factor_categories.push_back(f.categorical() ? f.categories : std::vector<std::string>{});
     }
     std::vector<nlohmann::json> summaries;

@@ -33,6 +33,10 @@ struct Results {
     // empty for a numeric factor.
     std::vector<std::vector<std::string>> factor_categories;
     bool categorical(std::size_t j) const { return j < factor_categories.size() && !factor_categories[j].empty(); }
+    // Per factor: sampled on a log scale (`scale = "log"`); the analysis codes it on log10.
+    std::vector<bool> factor_log;
+    // The value the effects, surface and PCA use: log10(v) for a log-scale factor, else v.
+    double analysis_value(std::size_t j, double v) const;
     // A factor value as text: the level text of a categorical factor, else the shortest
     // round-trip decimal ("" for NaN).
     std::string factor_text(std::size_t j, double v) const;
