@@ -210,6 +210,20 @@ TEST(StudyPca, PerfectlyCorrelatedVariablesHaveOneComponent) {
     EXPECT_NEAR(p.loadings(0, 0) * p.loadings(2, 0), -s * s, 1e-12);  // opposite sign
 }
 
+// A column equal but for round-off (7.33 g beds whose masses differ in the last bits) is
+// dropped like an exactly constant one.
+TEST(StudyPca, ColumnsConstantToRoundOffAreDropped) {
+    Eigen::MatrixXd d(6, 3);
+    for (int i = 0; i < 6; ++i) {
+        d(i, 0) = i;
+        d(i, 1) = std::sin(i);
+        d(i, 2) = 7.33 * (1 + 1e-15 * (i % 3));
+    }
+    const Pca p = principal_components(d, {"x", "y", "mass"});
+    EXPECT_EQ(p.variables, (std::vector<std::string>{"x", "y"}));
+    EXPECT_EQ(p.explained.size(), 2);
+}
+
 TEST(StudyPca, KnownCorrelationMatrixEigenvalues) {
     // Two standardised variables with correlation rho: eigenvalues 1 + rho and 1 - rho,
     // eigenvectors (1, 1)/sqrt2 and (1, -1)/sqrt2. Data built with exact correlation 0.6.

@@ -15,7 +15,9 @@ Pca principal_components(const Eigen::MatrixXd& data, const std::vector<std::str
     for (Eigen::Index j = 0; j < data.cols(); ++j) {
         const double m = data.col(j).mean();
         const double s = std::sqrt((data.col(j).array() - m).square().sum() / static_cast<double>(n - 1));
-        if (!(s > 1e-300 * (1.0 + std::abs(m)))) continue;
+        // Constant to round-off (e.g. the mass of beds filled by count: equal but for the last
+        // bits of a sum) carries no information; standardised it would be pure noise.
+        if (!(s > 0) || s <= 1e-12 * std::abs(m)) continue;
         z.col(static_cast<Eigen::Index>(cols.size())) = (data.col(j).array() - m) / s;
         cols.push_back(j);
         p.variables.push_back(names[static_cast<std::size_t>(j)]);

@@ -1,6 +1,7 @@
 // pca.h: principal component analysis of a data matrix (rows = observations, columns =
 // variables: the factors and responses of a study, as in Wilkinson et al. 2017).
-// Each column is standardised (mean 0, SD 1; constant columns are dropped), the correlation
+// Each column is standardised (mean 0, SD 1; columns constant to round-off, SD <= 1e-12 |mean|,
+// are dropped), the correlation
 // matrix R = Z^T Z / (n - 1) is diagonalised (Eigen's SelfAdjointEigenSolver), components are
 // sorted by decreasing eigenvalue, and each eigenvector's sign is fixed so that its largest
 // |entry| is positive (the result is then unique for distinct eigenvalues).
