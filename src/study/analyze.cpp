@@ -147,7 +147,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
     std::string surf = "response,model,term,coefficient,std_coefficient,r2,n,std_error,p\n";
     std::vector<std::string> logs;
     for (std::size_t f = 0; f < F.size(); ++f)
-        if (r.factor_log[f]) logs.push_back(F[f]);
+        if (f < r.factor_log.size() && r.factor_log[f]) logs.push_back(F[f]);
     if (!logs.empty())
         md += fmt::format("\nFactors sampled on a log scale ({}) are coded on log10 of their value in the "
                           "effects, the response surface and the PCA.\n\n", fmt::join(logs, ", "));
