@@ -244,6 +244,15 @@ ResumeInput read_resume(const RunOptions& opt) {
 int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
                    std::uint64_t hash, const Checkpoint* resume);
 
+// Whether the run whose manifest is `m` was started from opt's case file, --set list and bed.
+// Throws json::exception on a manifest without these keys.
+bool ran_this_case(const json& m, const RunOptions& opt) {
+    const std::string bed = opt.from_bed.empty() ? std::string() : fs::absolute(opt.from_bed).string();
+    return m.at("case_file").get<std::string>() == fs::absolute(opt.case_path).string() &&
+           m.at("overrides").get<std::vector<std::string>>() == opt.overrides &&
+           m.value("from_bed", std::string()) == bed;
+}
+
 }  // namespace
 
 bool can_resume(const RunOptions& opt, std::string* why) {
@@ -255,9 +264,7 @@ bool can_resume(const RunOptions& opt, std::string* why) {
     probe.resume_dir = opt.out_dir;
     try {
         const ResumeInput in = read_resume(probe);
-        const std::string bed = opt.from_bed.empty() ? std::string() : fs::absolute(opt.from_bed).string();
-        if (in.options.case_path != fs::absolute(opt.case_path).string() ||
-            in.options.overrides != opt.overrides || in.options.from_bed != bed)
+        if (!ran_this_case(in.manifest, opt))
             return no(fmt::format("{}: the run there is of another case file, --set list or bed",
                                   (fs::path(opt.out_dir) / "manifest.json").string()));
         const LoadedConfig c = load_case_config(opt.case_path, opt.overrides, -1, opt.from_bed);
@@ -292,11 +299,7 @@ bool has_complete_run(const RunOptions& opt, double* wall_time_s) {
         if (!in || !fs::exists(dir / "summary.json")) return false;
         const json m = json::parse(in);
         if (m.value("status", "") != "complete") return false;
-        const std::string bed = opt.from_bed.empty() ? std::string() : fs::absolute(opt.from_bed).string();
-        if (m.at("case_file").get<std::string>() != fs::absolute(opt.case_path).string() ||
-            m.at("overrides").get<std::vector<std::string>>() != opt.overrides ||
-            m.value("from_bed", std::string()) != bed)
-            return false;
+        if (!ran_this_case(m, opt)) return false;
         json ran = m.at("config");
         json now = load_case_config(opt.case_path, opt.overrides, -1, opt.from_bed).resolved;
         for (json* c : {&ran, &now})

@@ -5,10 +5,10 @@
 //   level_means.csv   main-effect level means and two-factor cell means (factorial designs)
 //   effects.csv       per response: main effects and two-factor interactions (2 b, coded),
 //                     from the "interaction" model; standardised coefficients, SE, t, p
-// Factors with `scale = "log"` are coded on log10 of their value (the space the design samples).
 //   surface.csv       the response surface (linear / interaction / quadratic) per response
 //   pca_variance.csv, pca_loadings.csv, pca_scores.csv   PCA of factors and responses
 //   analysis.md, analysis.json
+// Factors with `scale = "log"` are coded on log10 of their value (the space the design samples).
 #pragma once
 
 #include <string>
