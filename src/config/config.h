@@ -189,6 +189,12 @@ struct ContactConfig {
     bool tangential_damping = true;
     bool tangential_reduce = false;
     double mesh_coplanar_tolerance = 1e-9;  // [-] mesh triangles with n1.n2 >= 1 - this are coplanar
+    // Mesh contact semantics (docs/config.md, docs/validation-liggghts.md): "rheodem" or
+    // "liggghts", the preset of the three keys below (and of mesh_coplanar_tolerance's default).
+    std::string mesh_semantics = "rheodem";
+    bool mesh_liggghts_features = false;  // mesh_features = "liggghts": every active feature a contact
+    bool mesh_rolling_relative = true;    // mesh_rolling_spin = "relative": rolling rate w_i - w_wall
+    bool mesh_rolling_reaction = true;    // the rolling couple's reaction is part of the body torque
 };
 
 struct NeighborConfig {

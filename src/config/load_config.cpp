@@ -76,8 +76,17 @@ void read_contact(const Section& s, ContactConfig& c) {
     c.limit_force = s.boolean("limit_force", false);
     c.tangential_damping = s.boolean("tangential_damping", true);
     c.tangential_reduce = s.boolean("tangential_reduce", false);
-    c.mesh_coplanar_tolerance = s.number("mesh_coplanar_tolerance", 1e-9, Range::closed(0.0, 0.01),
+    // The mesh contact semantics: a preset of the four keys after it, each of which can be set alone
+    // (docs/validation-liggghts.md: one key per rule in which LIGGGHTS 3.8 differs).
+    c.mesh_semantics = s.choice("mesh_semantics", "rheodem", {"rheodem", "liggghts"});
+    const bool lig = c.mesh_semantics == "liggghts";
+    c.mesh_coplanar_tolerance = s.number("mesh_coplanar_tolerance", lig ? 1e-5 : 1e-9, Range::closed(0.0, 0.01),
                                          "1 - n1.n2 below which mesh triangles are coplanar (LIGGGHTS: 1e-5)");
+    c.mesh_liggghts_features = s.choice("mesh_features", lig ? "liggghts" : "rheodem", {"rheodem", "liggghts"}) ==
+                               "liggghts";
+    c.mesh_rolling_relative = s.choice("mesh_rolling_spin", lig ? "particle" : "relative",
+                                       {"relative", "particle"}) == "relative";
+    c.mesh_rolling_reaction = s.boolean("mesh_rolling_reaction", !lig);
 }
 
 // A generated blade's tip diameter: 0 (the preset's) or 1 mm to 1 m.

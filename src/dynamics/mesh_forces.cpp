@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "contact/registry.h"
+#include "mesh/liggghts_features.h"
 #include "mesh/sphere_mesh_contact.h"
 
 namespace rheo {
@@ -37,6 +38,18 @@ bool coplanar_neighbours(const MeshBody& mb, int ta, int tb) {
     for (int u : a)
         for (int v : b)
             if (u == v) return true;
+    return false;
+}
+
+// LIGGGHTS's rule for a new face contact in the per-triangle mode (fix_contact_history_mesh
+// handleContact, docs/validation-liggghts.md rule 2): it is not made when a coplanar triangle
+// through one of its vertices already has a contact handled in this step, i.e. one of the
+// earlier candidates (ascending ids, as LIGGGHTS loops over the triangles) that was kept: so
+// which of two coplanar face contacts survives depends on the triangle order and on which one
+// existed in the previous step (that one is always kept).
+bool liggghts_drops_new_face(const MeshBody& mb, std::span<const MeshContact> raw, int c) {
+    for (int k = 0; k < c; ++k)
+        if (raw[k].triangle >= 0 && coplanar_neighbours(mb, raw[k].triangle, raw[c].triangle)) return true;
     return false;
 }
 
@@ -142,7 +155,9 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
                 continue;
             candidates_near(mb.grid, p, r, mc, static_cast<std::size_t>(i) * m.meshes.size() + b, cand);
             if (cand.empty()) continue;
-            const int nc = collide_sphere_mesh(p, r, mb.mesh, mb.topology, cand, raw, mb.two_sided);
+            const int nc = mb.per_triangle
+                               ? collide_sphere_mesh_per_triangle(p, r, mb.mesh, mb.topology, mb.activity, cand, raw)
+                               : collide_sphere_mesh(p, r, mb.mesh, mb.topology, cand, raw, mb.two_sided);
             if (nc > static_cast<int>(raw.size()) || nn + nc > slots) {
                 // Reported by check_state through the overlap guard is not enough: say why.
 #pragma omp critical(rheo_mesh_capacity)
@@ -157,17 +172,29 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
                 break;
             }
             for (int c = 0; c < nc; ++c) {
-                const MeshContact& rc = raw[c];
+                MeshContact& rc = raw[c];
                 const std::size_t slot = base + nn;
                 double* hist = mc.hist.data() + slot * stride;
                 // History: the same triangle, else a coplanar neighbour it slid over from.
                 int from = -1;
                 for (int o = 0; o < old_n && from < 0; ++o)
                     if (old_ids[2 * o] == static_cast<int>(b) && old_ids[2 * o + 1] == rc.triangle) from = o;
-                for (int o = 0; o < old_n && from < 0; ++o)
-                    if (old_ids[2 * o] == static_cast<int>(b) &&
-                        coplanar_neighbours(mb, old_ids[2 * o + 1], rc.triangle))
-                        from = o;
+                if (mb.per_triangle) {
+                    if (from < 0 && is_face(rc.feature) && liggghts_drops_new_face(mb, raw, c)) {
+                        rc.triangle = -1;  // not made: handled contacts are the earlier ones with a triangle
+                        continue;
+                    }
+                    if (from < 0 && is_face(rc.feature))
+                        for (int o = 0; o < old_n; ++o)  // the last one, as LIGGGHTS copies each in turn
+                            if (old_ids[2 * o] == static_cast<int>(b) &&
+                                coplanar_neighbours(mb, old_ids[2 * o + 1], rc.triangle))
+                                from = o;
+                } else {
+                    for (int o = 0; o < old_n && from < 0; ++o)
+                        if (old_ids[2 * o] == static_cast<int>(b) &&
+                            coplanar_neighbours(mb, old_ids[2 * o + 1], rc.triangle))
+                            from = o;
+                }
                 if (from >= 0) std::copy_n(old_hist + from * stride, stride, hist);
                 else std::fill_n(hist, stride, 0.0);
 
@@ -182,7 +209,7 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
                 const Vec3 v_wall = bs.velocity + bs.omega * cross(a, point - bs.origin);
                 g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - v_wall;
                 g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
-                g.w_j = bs.omega * a;
+                g.w_j = mb.rolling_relative ? bs.omega * a : Vec3{};
                 g.wall = true;
                 ContactResult res;
                 if (!Law::evaluate(m.pair(s.material[i], mb.material), g, m.dt, hist, res)) continue;
@@ -194,9 +221,11 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
                 mc.tx[slot] = res.torque_i.x;
                 mc.ty[slot] = res.torque_i.y;
                 mc.tz[slot] = res.torque_i.z;
-                mc.bx[slot] = res.torque_j.x;
-                mc.by[slot] = res.torque_j.y;
-                mc.bz[slot] = res.torque_j.z;
+                // (a wall's torque_j is the rolling couple's reaction: its lever arm c_j is 0)
+                const Vec3 on_body = mb.rolling_reaction ? res.torque_j : Vec3{};
+                mc.bx[slot] = on_body.x;
+                mc.by[slot] = on_body.y;
+                mc.bz[slot] = on_body.z;
                 mc.px[slot] = point.x;
                 mc.py[slot] = point.y;
                 mc.pz[slot] = point.z;

@@ -267,8 +267,14 @@ static CompiledCase compile_case(const Config& config) {
         for (const auto& other : m.meshes)
             if (other.name == mc.name)
                 throw InputError(fmt::format("{}: two meshes are named '{}'", config.source, mc.name));
-        m.meshes.push_back(build_mesh_body(mc, lookup(mc.material, fmt::format("meshes '{}'", mc.name)),
-                                           case_dir, config.source, config.contact.mesh_coplanar_tolerance));
+        const ContactConfig& cc = config.contact;
+        MeshBody body = build_mesh_body(mc, lookup(mc.material, fmt::format("meshes '{}'", mc.name)), case_dir,
+                                        config.source, cc.mesh_coplanar_tolerance);
+        body.per_triangle = cc.mesh_liggghts_features;
+        if (body.per_triangle) body.activity = build_feature_activity(body.mesh, body.topology, cc.mesh_coplanar_tolerance);
+        body.rolling_relative = cc.mesh_rolling_relative;
+        body.rolling_reaction = cc.mesh_rolling_reaction;
+        m.meshes.push_back(std::move(body));
     }
     m.mesh_slots = config.neighbor.mesh_contacts_per_particle;
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "config/config.h"
+#include "mesh/liggghts_features.h"
 #include "mesh/mesh_grid.h"
 #include "mesh/radial_profile.h"
 #include "mesh/mesh_topology.h"
@@ -26,6 +27,14 @@ struct MeshBody {
     double tip_radius = 0;    // [m] largest distance of a vertex from the axis (helix R)
     bool two_sided = false;
     bool moving = false;      // any segment with non-zero velocity
+    // Contact semantics ([contact] mesh_*, docs/config.md): LIGGGHTS's per-triangle rule with its
+    // active edges and corners (`activity`, built only then) instead of sphere_mesh_contact.h's;
+    // the rolling rate relative to the body's spin or the particle's own; the rolling couple's
+    // reaction in the body torque or not.
+    bool per_triangle = false;
+    FeatureActivity activity;
+    bool rolling_relative = true;
+    bool rolling_reaction = true;
 };
 
 // Builds the body from its case entry: preset or STL (relative paths resolved against
