@@ -12,6 +12,7 @@ terms, and binned per millimetre of tip height.
 
 Run from the repository root after a release build:
     bench/liggghts/compare-test.py --out out/liggghts-compare              # 6 corners x 3 beds x 2 blades
+    bench/liggghts/compare-test.py --modes default,liggghts ...           # also rheodem's LIGGGHTS mode
     bench/liggghts/compare-test.py --corners mu0.05-mr0.05-k1e5 --beds 1 --blades coarse \\
         --set particles.fill.count=600 --out out/lc-quick                   # a quick check
 Results (OUT/): results.csv (a row per blade, corner, bed and code), summary.md (replicate means
@@ -42,6 +43,12 @@ CORNERS = {  # name -> (mu_s, mu_r, k [J/m^3]) between particles: Figure 1's fou
 }
 # Blade meshes of the same shape (the generated 23.5 mm blade) at three resolutions, made with
 # `rheodem blade`; "builtin" is the case's own generated blade (7,000 triangles).
+# rheodem's contact semantics to compare (docs/config.md [contact] mesh_semantics): each mode's
+# test runs go to rheodem-NAME/ (the default's to rheodem/) and are labelled so in the results.
+MODES = {
+    "default": [],
+    "liggghts": ["contact.mesh_semantics=liggghts"],
+}
 BLADES = {
     "coarse": (24, 3, 24),     # radial, chord, circumferential segments: 1,528 triangles
     "medium": (50, 6, 40),     # 4,064 triangles
@@ -170,7 +177,10 @@ def main():
                     help="comma list of: " + ", ".join(BLADES) + ", builtin, or NAME=FILE.stl (in mm)")
     ap.add_argument("--set", action="append", default=[], help="extra case override for both codes")
     ap.add_argument("--rheodem-set", action="append", default=[],
-                    help="override for rheodem's test runs only (a semantic switch under study)")
+                    help="override for rheodem's test runs only, every mode (a semantic switch under study)")
+    ap.add_argument("--modes", default="default",
+                    help="comma list of rheodem modes, each run from the same beds against the same LIGGGHTS "
+                         "runs: " + ", ".join(MODES) + ", or NAME=key=value;key=value (a mode of your own)")
     ap.add_argument("--threads", type=int, default=1, help="rheodem threads (LIGGGHTS: 1 rank)")
     ap.add_argument("--every", type=int, default=100, help="steps per LIGGGHTS load row")
     ap.add_argument("--codes", default="rheodem,liggghts")
@@ -182,6 +192,15 @@ def main():
     deck = os.path.abspath(os.path.join(os.path.dirname(__file__), "in.ft4-test"))
     out = os.path.abspath(args.out)
     codes = args.codes.split(",")
+    modes = {}
+    for m in args.modes.split(","):
+        if "=" in m:
+            name, sets_text = m.split("=", 1)
+            modes[name] = [x for x in sets_text.split(";") if x]
+        elif m in MODES:
+            modes[m] = MODES[m]
+        else:
+            sys.exit(f"error: --modes: unknown mode '{m}' (known: {', '.join(MODES)}, or NAME=key=value;...)")
     corners = args.corners.split(",")
     for c in corners:
         if c not in CORNERS:
@@ -247,14 +266,15 @@ def main():
                 with open(os.path.join(ldir, "test.json")) as f:
                     test = json.load(f)
                 R, tan_a = 1e-3 * test["tip_radius_mm"], test["tan_alpha"]
-                if "rheodem" in codes:
-                    rdir = os.path.join(run_dir, "rheodem")
+                for mode, msets in (modes.items() if "rheodem" in codes else []):
+                    label = "rheodem" if mode == "default" else f"rheodem-{mode}"
+                    rdir = os.path.join(run_dir, label)
                     if not os.path.exists(os.path.join(rdir, "summary.json")):
                         shutil.rmtree(rdir, ignore_errors=True)
                         cmd = [exe, "run", case, "--from-bed", bed, "-o", rdir, "-q", "--threads", str(args.threads)]
-                        for s in csets + args.rheodem_set:
+                        for s in csets + args.rheodem_set + msets:
                             cmd += ["--set", s]
-                        print(f"[{blade} {corner} s{seed}] rheodem", flush=True)
+                        print(f"[{blade} {corner} s{seed}] {label}", flush=True)
                         if sh(cmd, log=rdir + ".log") != 0:
                             print(f"  rheodem failed (see {rdir}.log)", file=sys.stderr)
                             continue
@@ -263,7 +283,7 @@ def main():
                     tr = [t for t in summ["traverses"] if t["kind"] == "test"][0]
                     rows = rheodem_rows(os.path.join(rdir, tr["file"]), tr["start_height_mm"])
                     e, ef, et = energy_terms([(r[0], r[1], r[2]) for r in rows], R, tan_a)
-                    rows_out.append(dict(blade=blade, corner=corner, bed=seed, code="rheodem", energy_mJ=e,
+                    rows_out.append(dict(blade=blade, corner=corner, bed=seed, code=label, energy_mJ=e,
                                          force_term_mJ=ef, torque_term_mJ=et, reported_energy_mJ=tr["energy_mJ"],
                                          wall_s=summ["wall_time_s"], blade_contacts=mean_contacts(rows), start_height_mm=tr["start_height_mm"],
                                          stop_height_mm=tr["stop_height_mm"], bins=bins(rows)))
@@ -299,30 +319,35 @@ def write_results(out, rows):
     for r in rows:
         groups.setdefault((r["blade"], r["corner"]), {}).setdefault(r["code"], []).append(r)
     os.makedirs(os.path.join(out, "profiles"), exist_ok=True)
-    lines = ["| blade | corner | beds | rheodem E (mJ) | LIGGGHTS E (mJ) | E | F term | T term | "
+    lines = ["| blade | corner | rheodem mode | beds | rheodem E (mJ) | LIGGGHTS E (mJ) | E | F term | T term | "
              "blade contacts (rheodem / LIGGGHTS) | rheodem wall (s) | LIGGGHTS loop (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     fmt = lambda m, s: f"{m:.2f} ± {s:.2f}"
     for (blade, corner), by in groups.items():
         stat = {c: {k: mean_sd([r[k] for r in rs]) for k in ("energy_mJ", "force_term_mJ", "torque_term_mJ", "wall_s", "blade_contacts")}
                 for c, rs in by.items()}
-        rd, lg = stat.get("rheodem"), stat.get("liggghts")
-        rel = lambda k: (f"{100 * (rd[k][0] / lg[k][0] - 1):+.1f} %" if rd and lg and lg[k][0] else "–")
-        n = max(len(rs) for rs in by.values())
-        e = lambda st, k: fmt(*st[k]) if st else "–"
-        wall = lambda st: f"{st['wall_s'][0]:.0f}" if st else "–"
-        nc = lambda st: f"{st['blade_contacts'][0]:.1f}" if st else "–"
-        lines.append(f"| {blade} | {corner} | {n} | {e(rd, 'energy_mJ')} | {e(lg, 'energy_mJ')} | "
-                     f"{rel('energy_mJ')} | {rel('force_term_mJ')} | {rel('torque_term_mJ')} | "
-                     f"{nc(rd)} / {nc(lg)} | {wall(rd)} | {wall(lg)} |")
+        lg = stat.get("liggghts")
+        rcodes = sorted(c for c in by if c != "liggghts") or ["rheodem"]
+        for rc in rcodes:
+            rd = stat.get(rc)
+            rel = lambda k: (f"{100 * (rd[k][0] / lg[k][0] - 1):+.1f} %" if rd and lg and lg[k][0] else "–")
+            n = max(len(rs) for rs in by.values())
+            e = lambda st, k: fmt(*st[k]) if st else "–"
+            wall = lambda st: f"{st['wall_s'][0]:.0f}" if st else "–"
+            nc = lambda st: f"{st['blade_contacts'][0]:.1f}" if st else "–"
+            mode = "default" if rc == "rheodem" else rc[len("rheodem-"):]
+            lines.append(f"| {blade} | {corner} | {mode} | {n} | {e(rd, 'energy_mJ')} | {e(lg, 'energy_mJ')} | "
+                         f"{rel('energy_mJ')} | {rel('force_term_mJ')} | {rel('torque_term_mJ')} | "
+                         f"{nc(rd)} / {nc(lg)} | {wall(rd)} | {wall(lg)} |")
         # Profiles: mean over the beds of each 1-mm bin, per code.
         with open(os.path.join(out, "profiles", f"{blade}_{corner}.csv"), "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["height_mm", "rheodem_force_N", "rheodem_torque_mNm", "liggghts_force_N", "liggghts_torque_mNm"])
+            cs = sorted(c for c in by if c != "liggghts") + ["liggghts"]
+            w.writerow(["height_mm"] + [f"{c.replace('-', '_')}_{q}" for c in cs for q in ("force_N", "torque_mNm")])
             allbins = sorted({b for rs in by.values() for r in rs for b in r["bins"]}, reverse=True)
             for b in allbins:
                 row = [f"{b:.1f}"]
-                for c in ("rheodem", "liggghts"):
+                for c in cs:
                     vals = [r["bins"][b] for r in by.get(c, []) if b in r["bins"]]
                     row += ([f"{statistics.mean(v[0] for v in vals):.6g}", f"{1e3 * statistics.mean(v[1] for v in vals):.6g}"]
                             if vals else ["", ""])
