@@ -50,15 +50,86 @@ add_custom_target(rheo_version
                   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/rheo_version.h
                   COMMENT "git revision for rheo_version.h" VERBATIM)
 
-# The library: every .cpp under src/ except the command-line front end.
-file(GLOB_RECURSE RHEO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(FILTER RHEO_LIB_SOURCES EXCLUDE REGEX ".*/src/app/.*")
-add_library(rheo STATIC ${RHEO_LIB_SOURCES})
-target_include_directories(rheo PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(rheo PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
-                                  Eigen3::Eigen OpenMP::OpenMP_CXX)
-target_compile_definitions(rheo PUBLIC RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(rheo rheo_version)
+# The layers: one library per directory of src/, declared in layer order; each links only layers
+# declared above it, and a build-time check fails the build on an include of a layer a file may
+# not see (cmake/layers.cmake; the graph is drawn in docs/architecture.md). Third-party libraries
+# are linked where they are used: PUBLIC where a layer's headers include them.
+include(cmake/layers.cmake)
+rheo_layer(core)
+rheo_layer(particles PUBLIC core)
+target_link_libraries(rheo_particles PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+rheo_layer(contact INTERFACE PUBLIC core)
+rheo_layer(mesh PUBLIC core)
+rheo_layer(config PUBLIC contact core particles)
+target_link_libraries(rheo_config PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+                                  PRIVATE fmt::fmt)
+rheo_layer(model PUBLIC config contact core mesh particles)
+target_link_libraries(rheo_model PRIVATE fmt::fmt)
+# OpenMP from state/ up: the team code (state/team_rows.h) and every stage that runs in it.
+rheo_layer(state PUBLIC core mesh model)
+target_link_libraries(rheo_state PUBLIC OpenMP::OpenMP_CXX)
+rheo_layer(collide PUBLIC model state)
+target_link_libraries(rheo_collide PRIVATE fmt::fmt)
+rheo_layer(dynamics PUBLIC model state PRIVATE contact core mesh)
+target_link_libraries(rheo_dynamics PRIVATE fmt::fmt)
+rheo_layer(step PUBLIC model state PRIVATE collide dynamics)
+target_link_libraries(rheo_step PRIVATE fmt::fmt)
+rheo_layer(measure PUBLIC core model state)
+rheo_layer(io PUBLIC config core measure model state)
+target_link_libraries(rheo_io PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+rheo_layer(ft4 PUBLIC config core io model state PRIVATE dynamics measure particles step)
+target_link_libraries(rheo_ft4 PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+rheo_layer(run PUBLIC config model state
+               PRIVATE contact core dynamics ft4 io measure mesh particles step)
+target_link_libraries(rheo_run PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+rheo_layer(stats PRIVATE core)
+target_link_libraries(rheo_stats PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+rheo_layer(study PUBLIC io stats PRIVATE config core run)
+target_link_libraries(rheo_study PUBLIC nlohmann_json::nlohmann_json
+                                 PRIVATE tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)
+rheo_layer(app PRIVATE core mesh run study EXCLUDE main.cpp)
+target_link_libraries(rheo_app PRIVATE CLI11::CLI11 fmt::fmt)
+target_compile_definitions(rheo_app PRIVATE RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+rheo_layers_cover_src()
+# The git revision (rheo_version.h) for the manifest, the checkpoint and --version.
+foreach(layer io run)
+  target_include_directories(rheo_${layer} PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  add_dependencies(rheo_${layer} rheo_version)
+endforeach()
+
+# rheo_link_included_layers(TARGET FILE...): links TARGET to the layer of every `#include "X/..."`
+# of the files and of the tests/support headers they include (tests, benchmarks and fuzzers link
+# what they include; a test that includes a tests/support header with a .cpp links
+# rheo_test_support_code). The files are configure dependencies, so a new include relinks.
+function(rheo_link_included_layers target)
+  get_property(declared GLOBAL PROPERTY RHEO_LAYERS)
+  set(todo ${ARGN})
+  set(done "")
+  set(libs "")
+  while(todo)
+    list(POP_FRONT todo f)
+    if(f IN_LIST done)
+      continue()
+    endif()
+    list(APPEND done ${f})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+    file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"[A-Za-z0-9_]+/")
+    foreach(line IN LISTS includes)
+      string(REGEX MATCH "\"([A-Za-z0-9_]+)/([^\"]*)\"" m "${line}")
+      if(CMAKE_MATCH_1 IN_LIST declared)
+        list(APPEND libs rheo_${CMAKE_MATCH_1})
+      elseif(CMAKE_MATCH_1 STREQUAL "support" AND EXISTS ${CMAKE_SOURCE_DIR}/tests/support/${CMAKE_MATCH_2})
+        list(APPEND todo ${CMAKE_SOURCE_DIR}/tests/support/${CMAKE_MATCH_2})
+        string(REGEX REPLACE "\\.h$" ".cpp" twin ${CMAKE_SOURCE_DIR}/tests/support/${CMAKE_MATCH_2})
+        if(EXISTS ${twin} AND NOT target STREQUAL "rheo_test_support_code")
+          list(APPEND libs rheo_test_support_code)
+        endif()
+      endif()
+    endforeach()
+  endwhile()
+  list(REMOVE_DUPLICATES libs)
+  target_link_libraries(${target} PRIVATE ${libs})
+endfunction()
 
 # Optional MPI: `mpirun -np N rheodem study ...` hands cases out across ranks (src/study/
 # mpi_dispatch.cpp). Without MPI the study runner still has --jobs and --shard I/N.
@@ -72,37 +143,55 @@ if(RHEO_WITH_MPI)
   endif()
 endif()
 if(MPI_C_FOUND)
-  target_link_libraries(rheo PUBLIC MPI::MPI_C)
-  target_compile_definitions(rheo PUBLIC RHEO_HAVE_MPI=1)
+  target_link_libraries(rheo_study PRIVATE MPI::MPI_C)
+  target_compile_definitions(rheo_study PRIVATE RHEO_HAVE_MPI=1)
   find_program(RHEO_MPIEXEC NAMES mpirun mpiexec)
   message(STATUS "rheodem: MPI study dispatcher enabled (${RHEO_MPIEXEC})")
 else()
   message(STATUS "rheodem: MPI not found; studies use --jobs and --shard only")
 endif()
 
-file(GLOB RHEO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
-add_executable(rheodem ${RHEO_APP_SOURCES})
-target_link_libraries(rheodem PRIVATE rheo CLI11::CLI11)
+add_executable(rheodem ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
+target_link_libraries(rheodem PRIVATE rheo_app rheo_core CLI11::CLI11)
+target_include_directories(rheodem PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(rheodem rheo_version)
 
 if(RHEO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # One executable per tests/test_*.cpp; tests/support/*.cpp is shared scenario code.
-  file(GLOB RHEO_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
-  add_library(rheo_test_support STATIC ${RHEO_TEST_SUPPORT} ${CMAKE_SOURCE_DIR}/tests/support/empty.cpp)
-  target_link_libraries(rheo_test_support PUBLIC rheo GTest::gtest)
-  target_include_directories(rheo_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+  # One executable per tests/test_*.cpp, linking the layers it includes; tests/support/*.cpp is
+  # shared scenario code (rheo_test_support_code), tests/support/*.h shared helpers.
+  add_library(rheo_test_support INTERFACE)
+  target_include_directories(rheo_test_support INTERFACE ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(rheo_test_support INTERFACE GTest::gtest)
+  file(GLOB RHEO_TEST_SUPPORT_CODE CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+  add_library(rheo_test_support_code STATIC ${RHEO_TEST_SUPPORT_CODE})
+  target_link_libraries(rheo_test_support_code PUBLIC rheo_test_support)
+  rheo_link_included_layers(rheo_test_support_code ${RHEO_TEST_SUPPORT_CODE})
   file(GLOB RHEO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
   foreach(test_src ${RHEO_TESTS})
     get_filename_component(test_name ${test_src} NAME_WE)
     add_executable(${test_name} ${test_src})
     target_link_libraries(${test_name} PRIVATE rheo_test_support GTest::gtest_main)
+    rheo_link_included_layers(${test_name} ${test_src})
     target_compile_definitions(${test_name} PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>"
-                                                    RHEO_MPIEXEC="${RHEO_MPIEXEC}")
+                                                    RHEO_MPIEXEC="${RHEO_MPIEXEC}"
+                                                    RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_dependencies(${test_name} rheodem)
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  endforeach()
+
+  # The layer check itself: a fixture project of three layers, built once clean and once with
+  # each kind of violation; the build must fail on exactly that include (tests/layers/).
+  foreach(variant none upward header_private unlinked)
+    add_test(NAME Layers.Fixture_${variant}
+             COMMAND ${CMAKE_COMMAND} -DVARIANT=${variant} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                     -DWORK_DIR=${CMAKE_BINARY_DIR}/layers-fixture/${variant}
+                     -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+                     -P ${CMAKE_SOURCE_DIR}/tests/layers/expect_build.cmake)
+    set_tests_properties(Layers.Fixture_${variant} PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
 
@@ -111,14 +200,14 @@ if(RHEO_FUZZ)
   foreach(fuzz_src ${RHEO_FUZZERS})
     get_filename_component(fuzz_name ${fuzz_src} NAME_WE)
     add_executable(${fuzz_name} ${fuzz_src})
-    target_link_libraries(${fuzz_name} PRIVATE rheo)
+    rheo_link_included_layers(${fuzz_name} ${fuzz_src} ${CMAKE_SOURCE_DIR}/fuzz/fuzz_input_file.h)
     target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
 
 # The rheodem side of the LIGGGHTS single-sphere mesh scenes (bench/liggghts/scenes/run.sh).
 add_executable(rheo_scene_probe bench/liggghts/scenes/scene_probe.cpp)
-target_link_libraries(rheo_scene_probe PRIVATE rheo)
+rheo_link_included_layers(rheo_scene_probe ${CMAKE_SOURCE_DIR}/bench/liggghts/scenes/scene_probe.cpp)
 
 if(RHEO_BUILD_BENCH)
   find_package(benchmark QUIET)
@@ -126,7 +215,8 @@ if(RHEO_BUILD_BENCH)
     file(GLOB RHEO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
     if(RHEO_BENCH_SOURCES)
       add_executable(rheo_bench ${RHEO_BENCH_SOURCES})
-      target_link_libraries(rheo_bench PRIVATE rheo benchmark::benchmark)
+      target_link_libraries(rheo_bench PRIVATE benchmark::benchmark)
+      rheo_link_included_layers(rheo_bench ${RHEO_BENCH_SOURCES})
     endif()
   endif()
 endif()

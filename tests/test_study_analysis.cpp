@@ -1,5 +1,5 @@
 // test_study_analysis.cpp: effects, response surfaces, PCA and replicate statistics on
-// matrices with known answers (src/study/regression.h, student_t.h, pca.h, point_stats.h).
+// matrices with known answers (src/stats/regression.h, student_t.h, pca.h; src/study/point_stats.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,13 +7,14 @@
 
 #include "core/rng.h"
 #include "study/analyze.h"
-#include "study/design.h"
-#include "study/pca.h"
+#include "stats/design.h"
+#include "stats/pca.h"
 #include "study/point_stats.h"
-#include "study/regression.h"
-#include "study/student_t.h"
+#include "stats/regression.h"
+#include "stats/student_t.h"
 #include "support/files.h"
 
+using namespace rheo::stats;
 using namespace rheo::study;
 
 namespace {

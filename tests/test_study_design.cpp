@@ -1,5 +1,5 @@
 // test_study_design.cpp: the design generators and the seed derivation of studies
-// (src/study/design.h, seeds.h). Exact answers: every check is an identity or a count.
+// (src/stats/design.h, src/study/seeds.h). Exact answers: every check is an identity or a count.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,9 +7,10 @@
 #include <set>
 
 #include "core/error.h"
-#include "study/design.h"
+#include "stats/design.h"
 #include "study/seeds.h"
 
+using namespace rheo::stats;
 using namespace rheo::study;
 
 namespace {

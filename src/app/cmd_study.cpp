@@ -6,6 +6,7 @@
 #include "app/command.h"
 #include "core/error.h"
 #include "core/memory.h"
+#include "core/stop_flag.h"
 #include "run/run_case.h"
 #include "study/print_plan.h"
 #include "study/run_study.h"

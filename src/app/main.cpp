@@ -11,8 +11,8 @@
 
 #include "app/command.h"
 #include "core/error.h"
+#include "core/stop_flag.h"
 #include "rheo_version.h"
-#include "run/run_case.h"
 
 namespace {
 

@@ -13,7 +13,7 @@ namespace rheo {
 namespace {
 
 constexpr int kMortonBits = 10;  // per axis: 1024 levels over the longest side of the bed
-constexpr int kMaxHistory = 16;  // history doubles per pair the row sort can hold
+constexpr int kMaxHistory = SortScratch::kMaxHistory;
 
 // The 10 low bits of v spread to every third bit (bit b goes to bit 3b).
 std::uint64_t spread_bits(std::uint64_t v) {
@@ -110,11 +110,6 @@ void remap_pairs(const Model& m, State& s) {
 }
 
 }  // namespace
-
-bool spatial_sort_enabled(const Model& m, int n) {
-    return m.sort_interval > 0 && n >= kParallelMinParticles &&
-           m.history_stride <= kMaxHistory;
-}
 
 bool spatial_sort_due(const Model& m, const State& s) {
     if (!spatial_sort_enabled(m, s.n) || s.sort.key.size() != static_cast<std::size_t>(s.n))

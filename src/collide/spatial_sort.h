@@ -23,8 +23,7 @@
 
 namespace rheo {
 
-// True if the model re-sorts a system of n particles at all.
-bool spatial_sort_enabled(const Model& m, int n);
+// spatial_sort_enabled(m, n) (state/state.h): whether the model re-sorts n particles at all.
 
 // True if this force pass must start with a sort: the first neighbour build, and every step
 // s.step > 0 that is a multiple of the interval (a resumed run keeps the same schedule).

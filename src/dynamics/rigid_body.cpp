@@ -3,12 +3,11 @@
 #include "dynamics/rigid_body.h"
 
 #include "core/quat.h"
+#include "state/clump_pose.h"
 
 namespace rheo {
 
 namespace {
-
-Quat pose(const Clumps& c, int b) { return {c.qw[b], c.qx[b], c.qy[b], c.qz[b]}; }
 
 // Rotation about body axis k by angle phi = dt pi_k / I_k: the body turns by +phi about its own
 // axis k (q <- q (x) rot_k(phi)), the body-frame momentum pi by -phi about the same axis.
@@ -46,46 +45,6 @@ Quat free_rotation(const Quat& q0, const Vec3& L, const Vec3& I, double dt) {
     rotate_about_principal(0, h, I, q, pi);
     return normalized(q);
 }
-
-Vec3 clump_angular_velocity(const State& s, int b) {
-    const Clumps& c = s.clumps;
-    const Quat q = pose(c, b);
-    const Vec3 pi = rotate_inverse(q, {c.lx[b], c.ly[b], c.lz[b]});
-    return rotate(q, {pi.x / c.i1[b], pi.y / c.i2[b], pi.z / c.i3[b]});
-}
-
-namespace {
-
-// Member k of clump b: position (if `move`), velocity and angular velocity from the clump's pose
-// and motion. Positions and velocities use the same world offset r = R o, so a clump rebuilt from
-// its pose (a saved bed) has bit-identical members.
-template <bool move>
-void set_members(State& s, int b) {
-    const Clumps& c = s.clumps;
-    const Quat q = pose(c, b);
-    const Vec3 X{c.x[b], c.y[b], c.z[b]}, V{c.vx[b], c.vy[b], c.vz[b]};
-    const Vec3 w{c.wx[b], c.wy[b], c.wz[b]};
-    for (int k = c.member_start[b]; k < c.member_start[b + 1]; ++k) {
-        const int i = c.member[k];
-        const Vec3 r = rotate(q, {c.ox[k], c.oy[k], c.oz[k]});
-        const Vec3 v = V + cross(w, r);
-        if constexpr (move) {
-            s.x[i] = X.x + r.x;
-            s.y[i] = X.y + r.y;
-            s.z[i] = X.z + r.z;
-        }
-        s.vx[i] = v.x;
-        s.vy[i] = v.y;
-        s.vz[i] = v.z;
-        s.wx[i] = w.x;
-        s.wy[i] = w.y;
-        s.wz[i] = w.z;
-    }
-}
-
-}  // namespace
-
-void place_clump_members(State& s, int b) { set_members<true>(s, b); }
 
 void reduce_clump_loads(const Model& m, State& s) {
     Clumps& c = s.clumps;
@@ -138,7 +97,7 @@ void integrate_clumps_first_half(const Model& m, State& s) {
         c.x[b] += dt * c.vx[b];
         c.y[b] += dt * c.vy[b];
         c.z[b] += dt * c.vz[b];
-        const Quat q = free_rotation(pose(c, b), {c.lx[b], c.ly[b], c.lz[b]},
+        const Quat q = free_rotation(clump_orientation(c, b), {c.lx[b], c.ly[b], c.lz[b]},
                                      {c.i1[b], c.i2[b], c.i3[b]}, dt);
         c.qw[b] = q.w;
         c.qx[b] = q.x;
@@ -156,7 +115,7 @@ void integrate_clumps_second_half(const Model& m, State& s) {
     for (int b = 0; b < c.nb; ++b) {
         kick(c, b, h);
         set_angular_velocity(s, b);
-        set_members<false>(s, b);
+        set_clump_member_velocities(s, b);
     }
 }
 

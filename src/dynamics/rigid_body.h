@@ -30,12 +30,6 @@ void integrate_clumps_first_half(const Model& m, State& s);
 // Kick (V, L) by dt/2 with the new loads; update the members' velocities.
 void integrate_clumps_second_half(const Model& m, State& s);
 
-// Members of clump b from its pose and motion: x_i = X + R o_i, v_i = V + w x (R o_i), w_i = w.
-void place_clump_members(State& s, int b);
-
-// World angular velocity from L and q: w = R I^-1 R^T L.
-Vec3 clump_angular_velocity(const State& s, int b);
-
 // Orientation after a free rotation of dt with world angular momentum L (principal moments I).
 Quat free_rotation(const Quat& q, const Vec3& L, const Vec3& I, double dt);
 

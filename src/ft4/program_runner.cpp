@@ -12,6 +12,7 @@
 
 #include "config/program_presets.h"
 #include "core/error.h"
+#include "core/stop_flag.h"
 #include "dynamics/mesh_forces.h"
 #include "ft4/helix_traverse.h"
 #include "ft4/indices.h"
@@ -25,8 +26,8 @@
 #include "io/clump_shapes_json.h"
 #include "particles/psd_stats.h"
 #include "model/particle_sources.h"
-#include "run/run_case.h"
 #include "state/state.h"
+#include "step/initial_forces.h"
 #include "step/step.h"
 
 namespace rheo {
@@ -69,6 +70,7 @@ public:
             return;
         }
         s_ = make_state(phase_, cc.particles);
+        compute_initial_forces(phase_, s_);
         // The bed as loaded ([[particles.files]], --from-bed) until a settle or split prepares one.
         prepared_bed_height_ = bed_top();
         if (o.from_bed) s_.time = 0.0;
@@ -310,6 +312,7 @@ private:
         time_base_ += s_.time;
         series_.set_time_offset(time_base_);
         s_ = make_state(phase_, ps);
+        compute_initial_forces(phase_, s_);
         s_.profile = kept;
         s_.time = 0.0;
         prepared_bed_height_ = std::max(0.0, bed_top());
@@ -474,6 +477,7 @@ private:
             else keep.clumps.push_back(c);
         }
         s_ = make_state(phase_, keep);
+        compute_initial_forces(phase_, s_);
         const double mass = total_mass(s_);
         split_mass_ = mass;
         split_volume_ = M_PI * vessel_r_ * vessel_r_ * h;

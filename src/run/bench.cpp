@@ -26,6 +26,7 @@
 #include "run/ft4_case.h"
 #include "run/liggghts_export.h"
 #include "state/state_memory.h"
+#include "step/initial_forces.h"
 #include "step/step.h"
 
 namespace rheo {
@@ -139,6 +140,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
         const auto n = static_cast<std::int64_t>(std::llround((o.approach_depth + kGap) / v_fast / m.dt));
         set_descent(m, b, top + kGap, 0.0, helix, kFast, n);
         State s = make_state(m, cc.particles);
+        compute_initial_forces(m, s);
         if (!o.quiet) std::cerr << fmt::format("bench: driving the blade {:.1f} mm into the bed ({} steps)\n",
                                                o.approach_depth * 1e3, n);
         for (std::int64_t k = 0; k < n && !s.diag.failed; ++k) step(m, s);
@@ -160,6 +162,7 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     if (!o.liggghts_dir.empty())
         write_liggghts_inputs(o.liggghts_dir, cfg, m, cc.particles, b, o.steps);
     State s = make_state(m, cc.particles);
+    compute_initial_forces(m, s);
     s.profile = Profile{};
     const std::int64_t builds0 = s.nbr.builds;
     const std::size_t mem0 = state_bytes(s);

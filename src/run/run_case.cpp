@@ -17,6 +17,7 @@
 
 #include "config/load_config.h"
 #include "core/error.h"
+#include "core/stop_flag.h"
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
 #include "io/checkpoint_clock.h"
@@ -32,12 +33,10 @@
 #include "run/memory_check.h"
 #include "run/preflight.h"
 #include "state/state.h"
+#include "step/initial_forces.h"
 #include "step/step.h"
 
 namespace rheo {
-
-std::atomic<bool> g_stop_requested{false};
-std::atomic<bool> g_stop_cooperative{false};
 
 namespace {
 
@@ -492,6 +491,7 @@ int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& 
                                      ck_path, resume->kind));
     const auto wall_t0 = std::chrono::steady_clock::now();
     State s = resume ? restore_state(m, resume->state, ck_path) : make_state(m, l.compiled.particles);
+    if (!resume) compute_initial_forces(m, s);
 
     const double duration = m.steps * m.dt;
     const double row_dt = m.output.series_interval > 0 ? m.output.series_interval : duration / 200.0;

@@ -1,6 +1,7 @@
 // simulation.cpp: see simulation.h.
 #include "run/simulation.h"
 
+#include "step/initial_forces.h"
 #include "step/step.h"
 
 namespace rheo {
@@ -18,6 +19,7 @@ Simulation make_simulation(const Config& config) {
     Simulation sim;
     sim.compiled = compile(config);
     sim.state = make_state(sim.compiled.model, sim.compiled.particles);
+    compute_initial_forces(sim.compiled.model, sim.state);
     return sim;
 }
 

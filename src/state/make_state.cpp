@@ -1,17 +1,14 @@
-// make_state.cpp: allocates every array once (the step never allocates) and computes the
-// initial forces so that the first half kick is correct.
+// make_state.cpp: allocates every array once (the step never allocates). The first forces are
+// computed by step/initial_forces.h.
 #include <algorithm>
 #include <cmath>
 
 #include <omp.h>
 
-#include "collide/spatial_sort.h"
-#include "dynamics/mesh_forces.h"
-#include "dynamics/rigid_body.h"
 #include "mesh/sphere_mesh_contact.h"
+#include "state/clump_pose.h"
 #include "state/particle_arrays.h"
 #include "state/state.h"
-#include "step/step.h"
 
 namespace rheo {
 
@@ -97,6 +94,11 @@ void add_clumps(const Model& m, const ParticleSet& ps, State& s) {
 }
 
 }  // namespace
+
+bool spatial_sort_enabled(const Model& m, int n) {
+    return m.sort_interval > 0 && n >= kParallelMinParticles &&
+           m.history_stride <= SortScratch::kMaxHistory;
+}
 
 State make_state(const Model& m, const ParticleSet& ps) {
     State s;
@@ -215,9 +217,6 @@ State make_state(const Model& m, const ParticleSet& ps) {
         s.sort.inv.assign(n, 0);
         s.sort.block.assign(static_cast<std::size_t>(n) * widest, 0);
     }
-    update_kinematics(m, s, 0.0);
-
-    compute_forces(m, s);
     return s;
 }
 

@@ -129,6 +129,7 @@ struct MeshContacts {
 
 // Scratch of the spatial sort (collide/spatial_sort.h), allocated once by make_state.
 struct SortScratch {
+    static constexpr int kMaxHistory = 16;  // history doubles per pair the row sort can hold
     std::vector<std::uint64_t> key;   // (n) Morton code << 32 | index before the sort
     std::vector<int> order;           // (n) position after the sort -> index before it
     std::vector<int> inv;             // (n) index before the sort -> position after it
@@ -249,7 +250,13 @@ struct State {
     TeamSplit team;
 };
 
-// Allocates every array for the model and the initial particles; computes initial forces.
+// Allocates every array for the model and the initial particles. Forces are zero and the mesh
+// bodies unposed: a State to be stepped gets its first forces from compute_initial_forces()
+// (step/initial_forces.h).
 State make_state(const Model& m, const ParticleSet& particles);
+
+// True if the model re-sorts a system of n particles at all (collide/spatial_sort.h); only then
+// does make_state allocate SortScratch.
+bool spatial_sort_enabled(const Model& m, int n);
 
 }  // namespace rheo

@@ -9,9 +9,9 @@
 #include <fmt/ranges.h>
 
 #include "io/atomic_file.h"
-#include "study/pca.h"
+#include "stats/pca.h"
 #include "study/point_stats.h"
-#include "study/regression.h"
+#include "stats/regression.h"
 
 namespace rheo::study {
 
@@ -163,7 +163,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         Eigen::VectorXd y;
         observations(r, k, x, y);
         if (y.size() < 2) continue;
-        const SurfaceFit e = fit_surface(x, y, "interaction", NF);
+        const stats::SurfaceFit e = stats::fit_surface(x, y, "interaction", NF);
         for (std::size_t t = 0; t < e.terms.size(); ++t) {
             const double se = 2 * e.std_error[t], tval = e.coefficient[t] / e.std_error[t];
             eff += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", R[k], e.terms[t], kinds[e.kind[t]],
@@ -180,7 +180,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
             }
             j["effects"].push_back(ej);
         }
-        const SurfaceFit s = fit_surface(x, y, model, NF);
+        const stats::SurfaceFit s = stats::fit_surface(x, y, model, NF);
         surf += fmt::format("{},{},intercept,{},,{},{},,\n", R[k], model, g(s.intercept), g(s.r2), s.n);
         md_surf += md_row({R[k], "intercept", g(s.intercept), "", "", g(s.r2), std::to_string(s.n)});
         for (std::size_t t = 0; t < s.terms.size(); ++t) {
@@ -222,7 +222,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
             d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = r.analysis_value(f, rows[i]->factors[f]);
         for (double v : rows[i]->responses) d(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c++)) = v;
     }
-    const Pca p = principal_components(d, names);
+    const stats::Pca p = stats::principal_components(d, names);
     std::string var = "component,eigenvalue,explained,cumulative\n", load = "variable", sc = "case";
     const auto nc = p.eigenvalues.size();
     for (Eigen::Index c = 0; c < nc; ++c) {

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/stop_flag.h"
 #include "run/run_case.h"
 
 extern char** environ;

@@ -1,13 +1,16 @@
 // factor_level.h: a study factor's design value as text: the shortest round-trip decimal of a
-// numeric factor, the level text of a categorical one (design.h Factor::Type), and the
+// numeric factor, the level text of a categorical one (stats/design.h Factor::Type), and the
 // `--set key=value` override a case gets for it (a TOML string for a string factor).
 #pragma once
 
 #include <string>
 
-#include "study/design.h"
+#include "stats/design.h"
 
 namespace rheo::study {
+
+// A study factor is the design factor of stats/design.h.
+using stats::Factor;
 
 // "0.05" for a numeric factor, "cube" / "true" for a categorical one (value = level index).
 std::string level_text(const Factor& f, double value);

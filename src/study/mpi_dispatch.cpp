@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "run/run_case.h"
+#include "core/stop_flag.h"
 #include "study/study_dir.h"
 
 #ifdef RHEO_HAVE_MPI

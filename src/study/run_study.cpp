@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "run/run_case.h"
+#include "core/stop_flag.h"
 #include "study/case_runner.h"
 #include "study/mpi_dispatch.h"
 #include "study/results.h"

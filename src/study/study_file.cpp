@@ -171,10 +171,10 @@ std::vector<double> list_point(const Section& p, std::vector<Factor>& factors) {
 Matrix make_points(Study& st, const Section& d) {
     const int k = static_cast<int>(st.factors.size());
     const std::string where = fmt::format("{}: [design]", st.file);
-    if (st.design == "one-at-a-time") return design_one_at_a_time(st.factors);
-    if (st.design == "full-factorial") return design_full_factorial(st.factors);
+    if (st.design == "one-at-a-time") return stats::design_one_at_a_time(st.factors);
+    if (st.design == "full-factorial") return stats::design_full_factorial(st.factors);
     if (st.design == "fractional-factorial") {
-        const FractionalDesign fd = fractional_factorial(k, d.string_list("generators", {}), where);
+        const stats::FractionalDesign fd = stats::fractional_factorial(k, d.string_list("generators", {}), where);
         st.defining_relation = fd.defining_relation;
         st.resolution = fd.resolution;
         Matrix m;
@@ -198,12 +198,12 @@ Matrix make_points(Study& st, const Section& d) {
     if (n == 0) d.fail("points", fmt::format("required for a {} design (number of design points)", st.design));
     Matrix unit;
     if (st.design == "latin-hypercube")
-        unit = latin_hypercube(n, k, derive_seed(st.master_seed, 0x4c4853ULL /* "LHS" */, 0),
+        unit = stats::latin_hypercube(n, k, derive_seed(st.master_seed, 0x4c4853ULL /* "LHS" */, 0),
                                d.boolean("centred", false));
-    else if (st.design == "sobol") unit = sobol_sequence(n, k, where);
-    else unit = halton_sequence(n, k, where);
+    else if (st.design == "sobol") unit = stats::sobol_sequence(n, k, where);
+    else unit = stats::halton_sequence(n, k, where);
     for (auto& row : unit)
-        for (int j = 0; j < k; ++j) row[j] = to_factor_value(st.factors[j], row[j]);
+        for (int j = 0; j < k; ++j) row[j] = stats::to_factor_value(st.factors[j], row[j]);
     return unit;
 }
 

@@ -1,7 +1,7 @@
 // study_file.h: a parametric study file (TOML, docs/studies.md) -> the list of cases.
 //
 // The study file names a base case, the factors (any numeric case key by dotted name, or a
-// string or boolean key as a categorical factor: design.h Factor::Type) and a design; every design point is run `replicates` times with fill seeds from derive_seed().
+// string or boolean key as a categorical factor: stats/design.h Factor::Type) and a design; every design point is run `replicates` times with fill seeds from derive_seed().
 // load_study() reads and validates everything before anything runs: unknown keys, factor keys
 // that are not keys of the base case, and factor values the case would reject are all
 // InputError (exit 2) naming the file, key and value.
@@ -11,9 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "study/design.h"
+#include "stats/design.h"
 
 namespace rheo::study {
+
+// A study's factors and design matrix are the design vocabulary of stats/design.h.
+using stats::Factor;
+using stats::Matrix;
 
 struct Case {
     int index = 0;        // position in the study, 0-based (point-major, replicate-minor)

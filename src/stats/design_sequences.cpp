@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "study/design.h"
+#include "stats/design.h"
 
-namespace rheo::study {
+namespace rheo::stats {
 
 namespace {
 
@@ -91,4 +91,4 @@ Matrix halton_sequence(int n, int k, const std::string& where) {
     return m;
 }
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

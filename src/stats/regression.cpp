@@ -1,13 +1,13 @@
 // regression.cpp: see regression.h.
-#include "study/regression.h"
+#include "stats/regression.h"
 
 #include <cmath>
 #include <limits>
 #include <set>
 
-#include "study/student_t.h"
+#include "stats/student_t.h"
 
-namespace rheo::study {
+namespace rheo::stats {
 
 Eigen::MatrixXd code_factors(const Eigen::MatrixXd& x) {
     Eigen::MatrixXd c(x.rows(), x.cols());
@@ -98,4 +98,4 @@ SurfaceFit fit_surface(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const
     return f;
 }
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

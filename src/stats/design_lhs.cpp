@@ -3,9 +3,9 @@
 #include <utility>
 
 #include "core/rng.h"
-#include "study/design.h"
+#include "stats/design.h"
 
-namespace rheo::study {
+namespace rheo::stats {
 
 Matrix latin_hypercube(int n, int k, std::uint64_t seed, bool centred) {
     Matrix m(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(k)));
@@ -25,4 +25,4 @@ Matrix latin_hypercube(int n, int k, std::uint64_t seed, bool centred) {
     return m;
 }
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

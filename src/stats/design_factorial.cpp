@@ -1,9 +1,9 @@
 // design_factorial.cpp: one-at-a-time and full factorial designs (design.h).
-#include "study/design.h"
+#include "stats/design.h"
 
 #include <cmath>
 
-namespace rheo::study {
+namespace rheo::stats {
 
 Matrix design_one_at_a_time(const std::vector<Factor>& factors) {
     std::vector<double> base;
@@ -43,4 +43,4 @@ double to_factor_value(const Factor& f, double u) {
     return v;
 }
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

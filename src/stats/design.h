@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace rheo::study {
+namespace rheo::stats {
 
 using Matrix = std::vector<std::vector<double>>;  // [point][factor]
 
@@ -68,4 +68,4 @@ Matrix halton_sequence(int n, int k, const std::string& where);
 // rounded if integer).
 double to_factor_value(const Factor& f, double u);
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

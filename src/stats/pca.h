@@ -14,7 +14,7 @@
 
 #include <Eigen/Dense>
 
-namespace rheo::study {
+namespace rheo::stats {
 
 struct Pca {
     std::vector<std::string> variables;   // the non-constant columns used
@@ -27,4 +27,4 @@ struct Pca {
 // Needs at least 2 rows; InputError-free: returns an empty Pca when nothing varies.
 Pca principal_components(const Eigen::MatrixXd& data, const std::vector<std::string>& names);
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

@@ -11,7 +11,7 @@
 // Standardised coefficient = b sd(term column) / sd(y).
 // Significance: with dof = n - p > 0 residual degrees of freedom (p = intercept + kept terms),
 // s^2 = RSS / dof, SE(b_j) = sqrt(s^2 [(A^T A)^-1]_jj), t = b / SE and the two-sided p-value of
-// t(dof) (study/student_t.h): the classical t test of each coefficient, its error estimated
+// t(dof) (stats/student_t.h): the classical t test of each coefficient, its error estimated
 // from the residuals (pure replicate error plus lack of fit). With dof = 0 they are NaN.
 #pragma once
 
@@ -20,7 +20,7 @@
 
 #include <Eigen/Dense>
 
-namespace rheo::study {
+namespace rheo::stats {
 
 Eigen::MatrixXd code_factors(const Eigen::MatrixXd& x);
 
@@ -44,4 +44,4 @@ struct SurfaceFit {
 SurfaceFit fit_surface(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::string& model,
                        const std::vector<std::string>& names);
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

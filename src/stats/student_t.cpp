@@ -1,10 +1,10 @@
 // student_t.cpp: see student_t.h.
-#include "study/student_t.h"
+#include "stats/student_t.h"
 
 #include <cmath>
 #include <limits>
 
-namespace rheo::study {
+namespace rheo::stats {
 
 namespace {
 
@@ -59,4 +59,4 @@ double student_t_two_sided_p(double t, int dof) {
     return regularized_incomplete_beta(0.5 * v, 0.5, v / (v + t * t));
 }
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

@@ -1,10 +1,10 @@
 // pca.cpp: see pca.h.
-#include "study/pca.h"
+#include "stats/pca.h"
 
 #include <cmath>
 #include <numeric>
 
-namespace rheo::study {
+namespace rheo::stats {
 
 Pca principal_components(const Eigen::MatrixXd& data, const std::vector<std::string>& names) {
     Pca p;
@@ -43,4 +43,4 @@ Pca principal_components(const Eigen::MatrixXd& data, const std::vector<std::str
     return p;
 }
 
-}  // namespace rheo::study
+}  // namespace rheo::stats

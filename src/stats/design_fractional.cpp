@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "study/design.h"
+#include "stats/design.h"
 
-namespace rheo::study {
+namespace rheo::stats {
 
 namespace {
 
@@ -114,4 +114,4 @@ FractionalDesign fractional_factorial(int k, const std::vector<std::string>& gen
     return d;
 }
 
-}  // namespace rheo::study
+}  // namespace rheo::stats
