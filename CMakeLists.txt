@@ -98,9 +98,12 @@ foreach(layer io run)
 endforeach()
 
 # rheo_link_included_layers(TARGET FILE...): links TARGET to the layer of every `#include "X/..."`
-# of the files and of the tests/support headers they include (tests, benchmarks and fuzzers link
-# what they include; a test that includes a tests/support header with a .cpp links
-# rheo_test_support_code). The files are configure dependencies, so a new include relinks.
+# of the files and of the tests/support headers they include, and to the third-party libraries
+# they include directly (tests, benchmarks and fuzzers link what they include; a test that
+# includes a tests/support header with a .cpp links rheo_test_support_code). The files are
+# configure dependencies, so a new include relinks.
+set(RHEO_THIRD_PARTY_INCLUDES fmt fmt::fmt nlohmann nlohmann_json::nlohmann_json
+                              toml++ tomlplusplus::tomlplusplus Eigen Eigen3::Eigen)
 function(rheo_link_included_layers target)
   get_property(declared GLOBAL PROPERTY RHEO_LAYERS)
   set(todo ${ARGN})
@@ -113,8 +116,17 @@ function(rheo_link_included_layers target)
     endif()
     list(APPEND done ${f})
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
-    file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"[A-Za-z0-9_]+/")
+    file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<][A-Za-z0-9_+]+/")
     foreach(line IN LISTS includes)
+      if(line MATCHES "<([A-Za-z0-9_+]+)/")
+        list(FIND RHEO_THIRD_PARTY_INCLUDES ${CMAKE_MATCH_1} at)
+        if(at GREATER_EQUAL 0)
+          math(EXPR at "${at} + 1")
+          list(GET RHEO_THIRD_PARTY_INCLUDES ${at} lib)
+          list(APPEND libs ${lib})
+        endif()
+        continue()
+      endif()
       string(REGEX MATCH "\"([A-Za-z0-9_]+)/([^\"]*)\"" m "${line}")
       if(CMAKE_MATCH_1 IN_LIST declared)
         list(APPEND libs rheo_${CMAKE_MATCH_1})

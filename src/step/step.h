@@ -21,7 +21,8 @@ namespace rheo {
 void step(const Model& m, State& s);
 
 // Computes contact forces for the current positions without moving anything (used once after
-// make_state, so that the first half kick sees real forces).
+// make_state by compute_initial_forces, step/initial_forces.h, so that the first half kick sees
+// real forces).
 void compute_forces(const Model& m, State& s);
 
 // The checks after a step, in three parts. scan_rows: the lowest index in rows [begin, end) of
