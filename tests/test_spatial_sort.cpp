@@ -78,7 +78,7 @@ TEST(SpatialSort, EveryPerParticleFieldIsReorderedOrRebuilt) {
             if constexpr (!std::is_same_v<T, std::string>) {
                 for (const char* prefix : {"nbr.", "grid.", "clumps."})
                     if (key.rfind(prefix, 0) == 0) return;
-                if (key == "bodies") return;
+                if (key == "bodies" || key == "drives") return;
                 if (!moved.count(key)) missing.push_back(key);
             }
         }

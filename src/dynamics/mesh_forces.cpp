@@ -18,8 +18,8 @@ namespace rheo {
 void update_kinematics(const Model& m, State& s, double t) {
     for (std::size_t b = 0; b < m.meshes.size(); ++b) {
         MeshBodyState& bs = s.bodies[b];
-        m.meshes[b].motion.pose(t, bs.origin, bs.theta);
-        m.meshes[b].motion.velocity(t, bs.velocity, bs.omega);
+        s.drives[b].pose(t, bs.origin, bs.theta);
+        s.drives[b].velocity(t, bs.velocity, bs.omega);
         bs.cos_theta = std::cos(bs.theta);
         bs.sin_theta = std::sin(bs.theta);
         bs.cos_neg = std::cos(-bs.theta);
@@ -147,7 +147,7 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
         for (std::size_t b = 0; b < m.meshes.size(); ++b) {
             const MeshBody& mb = m.meshes[b];
             const MeshBodyState& bs = s.bodies[b];
-            const Vec3& a = mb.motion.axis;
+            const Vec3& a = mb.axis;
             if (!mb.profile.may_touch(x - bs.origin, r)) continue;  // rotation-free cull
             const Vec3 p = rotate_cs(a, bs.cos_neg, bs.sin_neg, x - bs.origin);  // body frame
             if (p.x < mb.box.lo.x - r || p.y < mb.box.lo.y - r || p.z < mb.box.lo.z - r ||
@@ -271,7 +271,7 @@ void sum_body_loads(const Model& m, State& s, bool accumulate) {
     for (std::size_t b = 0; b < m.meshes.size(); ++b) {
         MeshBodyState& bs = s.bodies[b];
         const MeshBody& mb = m.meshes[b];
-        const Vec3& a = mb.motion.axis;
+        const Vec3& a = mb.axis;
         const double v_ax = dot(bs.velocity, a);
         const double f_a = dot(bs.force, a), t_a = dot(bs.torque, a);
         bs.f_axial = v_ax > 0 ? -f_a : f_a;
@@ -279,10 +279,11 @@ void sum_body_loads(const Model& m, State& s, bool accumulate) {
         bs.power = -(dot(bs.force, bs.velocity) + t_a * bs.omega);
         if (!accumulate) continue;
         bs.work += bs.power * m.dt;
-        const int k = mb.motion.segment_at(s.time);
-        if (k >= 0 && mb.motion.segments[k].helix) {
+        const Motion& drive = s.drives[b];
+        const int k = drive.segment_at(s.time);
+        if (k >= 0 && drive.segments[k].helix) {
             // dE/dh = T/(R tan|alpha|) + F, with dh = |v_ax| dt (ft4.md section 3.2).
-            const double tan_a = std::tan(std::fabs(mb.motion.segments[k].helix_angle_deg) * M_PI / 180.0);
+            const double tan_a = std::tan(std::fabs(drive.segments[k].helix_angle_deg) * M_PI / 180.0);
             bs.ft4_energy += (bs.t_resist / (mb.tip_radius * tan_a) + bs.f_axial) * std::fabs(v_ax) * m.dt;
         }
     }

@@ -1,7 +1,7 @@
 // mesh_forces.h: contacts of particles with triangle-mesh bodies (the blade, mesh walls).
 //
 //   update_kinematics   pose and velocity of every mesh body at the state's time (from its
-//                       prescribed motion, in closed form);
+//                       drive, State::drives, in closed form);
 //   compute_mesh_forces per particle of a range of rows: the particle centre is taken into each body's
 //                       frame, candidate triangles come from the body's grid, the narrow phase
 //                       (mesh/sphere_mesh_contact.h) returns de-duplicated face/edge/vertex

@@ -6,7 +6,7 @@
 namespace rheo {
 
 bool jam_of_failure(const Model& m, const State& s, int blade, TraverseOverload& jam) {
-    if (blade < 0 || m.meshes[blade].motion.segments.empty()) return false;
+    if (blade < 0 || s.drives[blade].segments.empty()) return false;
     int i = 0;
     while (i < s.n && s.id[i] != s.diag.fail_particle) ++i;
     if (i == s.n) return false;
@@ -22,7 +22,7 @@ bool jam_of_failure(const Model& m, const State& s, int blade, TraverseOverload&
     const MeshBody& body = m.meshes[blade];
     const MeshBodyState& b = s.bodies[blade];
     if (b.contacts == 0) return false;  // the blade is not pressing on the bed
-    const MotionSegment& g = body.motion.segments.front();
+    const MotionSegment& g = s.drives[blade].segments.front();
     if (v > 2 * std::hypot(g.tip_speed, norm(g.velocity))) return false;  // thrown, not held
     const double d = 2 * s.radius[i];
     if (std::hypot(p.x - b.origin.x, p.y - b.origin.y) > body.tip_radius + d) return false;

@@ -36,7 +36,7 @@ struct TraverseOverload {
 };
 
 // Whether the guard trip of the step just taken (s.diag.failed) is a jam under the mesh body
-// `blade`, which is traversing in Model `m` (its motion's first segment): an overlap trip (the
+// `blade`, which is traversing (the first segment of its drive, s.drives): an overlap trip (the
 // particle's position and velocity finite, speed within checks.max_speed, inside the domain),
 // the blade touching the bed, the particle held (no faster than twice the blade's fastest point,
 // tip and axial speed together: a blow-up moves at metres per second) and in the blade's column

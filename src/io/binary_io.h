@@ -24,7 +24,7 @@ namespace rheo {
 
 enum class RecordType : std::uint8_t {
     i64 = 1, f64 = 2, vec3 = 3, str = 4, vec_f64 = 5, vec_i32 = 6, vec_i64 = 7, vec_char = 8,
-    bodies = 9,
+    bodies = 9, drives = 10, segments = 11,
 };
 
 template <class T> constexpr RecordType vector_tag();
@@ -87,6 +87,16 @@ public:
         head(name, RecordType::bodies);
         pod(static_cast<std::uint64_t>(v.size()));
         for (const auto& b : v) for_each_body_field(b, *this);
+    }
+    void operator()(const std::string& name, const std::vector<Motion>& v) {
+        head(name, RecordType::drives);
+        pod(static_cast<std::uint64_t>(v.size()));
+        for (const auto& d : v) for_each_drive_field(d, *this);
+    }
+    void operator()(const std::string& name, const std::vector<MotionSegment>& v) {
+        head(name, RecordType::segments);
+        pod(static_cast<std::uint64_t>(v.size()));
+        for (const auto& g : v) for_each_segment_field(g, *this);
     }
 
     const std::string& bytes() const { return buf_; }
@@ -154,6 +164,18 @@ public:
         const auto n = count(name, 8 * 12);  // a body is at least 12 records
         v.assign(n, MeshBodyState{});
         for (auto& b : v) for_each_body_field(b, *this);
+    }
+    void operator()(const std::string& name, std::vector<Motion>& v) {
+        head(name, RecordType::drives);
+        const auto n = count(name, 8 * 3);  // a drive is at least 3 records
+        v.assign(n, Motion{});
+        for (auto& d : v) for_each_drive_field(d, *this);
+    }
+    void operator()(const std::string& name, std::vector<MotionSegment>& v) {
+        head(name, RecordType::segments);
+        const auto n = count(name, 8 * 9);  // a segment is at least 9 records
+        v.assign(n, MotionSegment{});
+        for (auto& g : v) for_each_segment_field(g, *this);
     }
 
     std::size_t offset() const { return base_ + pos_; }

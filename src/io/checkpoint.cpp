@@ -163,6 +163,21 @@ void check_shape(const Model& m, const State& s, const std::string& where) {
     }
     if (s.bodies.size() != m.meshes.size())
         c.bad(fmt::format("checkpoint has {} mesh bodies, the case has {}", s.bodies.size(), m.meshes.size()));
+    if (s.drives.size() != m.meshes.size())
+        c.bad(fmt::format("checkpoint has {} mesh body drives, the case has {} mesh bodies", s.drives.size(),
+                          m.meshes.size()));
+    for (std::size_t b = 0; b < s.drives.size(); ++b) {
+        const Motion& d = s.drives[b];
+        bool ok = std::isfinite(d.origin0.x + d.origin0.y + d.origin0.z + d.theta0);
+        double end = 0.0;  // segments in time order from t >= 0, not overlapping
+        for (const MotionSegment& g : d.segments) {
+            ok = ok && std::isfinite(g.velocity.x + g.velocity.y + g.velocity.z + g.omega + g.t1) &&
+                 g.t0 >= end && g.t1 >= g.t0;
+            end = g.t1;
+        }
+        if (!ok) c.bad(fmt::format("checkpoint drive of mesh body {} has a non-finite pose or velocity, or "
+                                   "segments out of order", b));
+    }
     if (s.step < 0) c.bad("checkpoint step count is negative");
 }
 

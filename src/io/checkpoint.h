@@ -27,7 +27,9 @@
 
 namespace rheo {
 
-inline constexpr std::uint32_t kCheckpointFormat = 4;  // 2: nbr.result records; 3: boundary_max_overlap; 4: pair_sum, wall_near
+// 2: nbr.result records; 3: boundary_max_overlap; 4: pair_sum, wall_near; 5: the mesh bodies' drives
+// (State::drives) in the state, the run loop's counters in the driver records
+inline constexpr std::uint32_t kCheckpointFormat = 5;
 
 struct Checkpoint {
     std::string rheodem_version;

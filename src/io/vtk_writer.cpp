@@ -139,7 +139,7 @@ void write_mesh_vtp(const std::string& path, const MeshBody& body, const MeshBod
     const std::size_t nv = body.mesh.vertices.size(), nt = body.mesh.triangles.size();
     std::vector<double> pts(3 * nv);
     for (std::size_t v = 0; v < nv; ++v) {
-        const Vec3 w = pose.origin + rotate_about(body.motion.axis, pose.theta, body.mesh.vertices[v]);
+        const Vec3 w = pose.origin + rotate_about(body.axis, pose.theta, body.mesh.vertices[v]);
         pts[3 * v] = w.x;
         pts[3 * v + 1] = w.y;
         pts[3 * v + 2] = w.z;

@@ -25,9 +25,9 @@ double radius_about_axis(const TriangleMesh& mesh, const Vec3& axis) {
 Motion compile_motion(const MeshConfig& mc, double tip_radius, const std::string& where) {
     Motion m;
     m.origin0 = mc.position;
-    m.axis = normalized(mc.axis);
+    const Vec3 axis = normalized(mc.axis);
     double t = 0.0;
-    double height = dot(mc.position, m.axis);  // origin position along the axis
+    double height = dot(mc.position, axis);  // origin position along the axis
     for (std::size_t k = 0; k < mc.motion.size(); ++k) {
         const MotionSegmentConfig& c = mc.motion[k];
         MotionSegment s;
@@ -52,7 +52,7 @@ Motion compile_motion(const MeshConfig& mc, double tip_radius, const std::string
                         "{:.6g} m", where, mc.name, k, c.to_height, c.down ? "below" : "above", height));
             }
             if (distance > 0) duration = distance / v_ax;
-            s.velocity = (dir * v_ax) * m.axis;
+            s.velocity = (dir * v_ax) * axis;
             const double sign_alpha = alpha > 0 ? 1.0 : -1.0;
             s.omega = sign_alpha * dir * c.tip_speed / tip_radius;
             s.helix = true;
@@ -63,7 +63,7 @@ Motion compile_motion(const MeshConfig& mc, double tip_radius, const std::string
         s.t0 = t;
         s.t1 = t + duration;
         t = s.t1;
-        height += duration * dot(s.velocity, m.axis);
+        height += duration * dot(s.velocity, axis);
         m.segments.push_back(s);
     }
     return m;
@@ -104,8 +104,9 @@ MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& 
     b.grid = MeshGrid(b.mesh);
     b.box = bounding_box(b.mesh);
     b.tip_radius = radius_about_axis(b.mesh, normalized(mc.axis));
+    b.axis = normalized(mc.axis);
     b.motion = compile_motion(mc, b.tip_radius, case_name);
-    b.profile = RadialProfile(b.mesh, b.motion.axis, 5e-4);
+    b.profile = RadialProfile(b.mesh, b.axis, 5e-4);
     for (const auto& s : b.motion.segments)
         if (norm(s.velocity) > 0 || s.omega != 0) b.moving = true;
     return b;

@@ -1,6 +1,7 @@
 // mesh_body.h: a rigid triangle-mesh body with prescribed motion (the FT4 blade, a mesh vessel,
 // any STL). The triangles are stored once in the body frame with their topology (for contact
-// de-duplication) and a uniform grid (broad phase); the pose at time t comes from the Motion.
+// de-duplication) and a uniform grid (broad phase); the pose at time t comes from the body's
+// drive in the State (State::drives), which starts as the case's `motion`.
 #pragma once
 
 #include <string>
@@ -23,10 +24,11 @@ struct MeshBody {
     MeshGrid grid;
     MeshAabb box;             // body-frame bounding box of the triangles
     RadialProfile profile;    // axial slabs' largest radius about the motion axis (cull)
-    Motion motion;
+    Vec3 axis{0, 0, 1};       // unit rotation axis through the origin (world)
+    Motion motion;            // as the case prescribes it: the body's initial drive (State::drives)
     double tip_radius = 0;    // [m] largest distance of a vertex from the axis (helix R)
     bool two_sided = false;
-    bool moving = false;      // any segment with non-zero velocity
+    bool moving = false;      // any segment of the case's motion with non-zero velocity
     // Contact semantics ([contact] mesh_*, docs/config.md): LIGGGHTS's per-triangle rule with its
     // active edges and corners (`activity`, built only then) instead of sphere_mesh_contact.h's;
     // the rolling rate relative to the body's spin or the particle's own; the rolling couple's

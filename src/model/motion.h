@@ -1,7 +1,7 @@
 // motion.h: prescribed motion of mesh bodies as a timeline of segments.
 //
 // A body moves rigidly: its origin O(t) translates and it rotates by theta(t) about a fixed unit
-// axis a through O. Within a segment the velocities are constant, so the pose is integrated in
+// axis a through O (MeshBody::axis). Within a segment the velocities are constant, so the pose is integrated in
 // closed form (no drift, exact at segment ends):
 //   O(t) = O_0 + sum_k V_k * clamp(t - t0_k, 0, t1_k - t0_k),   theta(t) likewise with omega_k.
 // The FT4 helix is given the FT4 way (ft4.md section 3.1): tip speed v_tip and helix angle alpha,
@@ -32,10 +32,12 @@ struct MotionSegment {
     bool down = true;            // helix only
 };
 
+// The timeline of one body about its fixed axis (MeshBody::axis). The case's is compiled into
+// MeshBody::motion; the one a run follows is the body's drive in the State (State::drives), which
+// a program replaces between steps (run/program_run.cpp) while the Model stays as compiled.
 struct Motion {
     Vec3 origin0;                // [m] origin before the first segment
     double theta0 = 0;           // [rad] angle before the first segment
-    Vec3 axis{0, 0, 1};          // unit rotation axis
     std::vector<MotionSegment> segments;  // sorted, contiguous from t = 0
 
     // Pose at time t: origin and angle.

@@ -19,7 +19,7 @@
 #include "dynamics/contact_forces.h"
 #include "dynamics/mesh_forces.h"
 #include "ft4/helix_traverse.h"
-#include "ft4/program_runner.h"
+#include "run/program_run.h"
 #include "io/atomic_file.h"
 #include "io/bed_file.h"
 #include "measure/probes.h"

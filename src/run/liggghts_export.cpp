@@ -52,7 +52,7 @@ void write_liggghts_inputs(const std::string& dir, const Config& c, const Model&
 
     // Blade at its start pose (world frame).
     TriangleMesh mesh = body.mesh;
-    for (auto& v : mesh.vertices) v = body.motion.origin0 + rotate_about(body.motion.axis, body.motion.theta0, v);
+    for (auto& v : mesh.vertices) v = body.motion.origin0 + rotate_about(body.axis, body.motion.theta0, v);
     write_stl((d / "blade.stl").string(), mesh, false, 1.0, "rheodem_bench_blade");
     double blade_top = -INFINITY;
     for (const auto& v : mesh.vertices) blade_top = std::max(blade_top, v.z);

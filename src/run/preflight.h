@@ -9,7 +9,7 @@
 // and every height that is fixed before the run (absolute tip heights against each other, the
 // floor, the vessel rim and the split height; start_clearance against the rim) and a bounded
 // number of time steps per phase. Heights that depend on the settled bed top are checked when the
-// program gets there (ft4/program_runner.cpp).
+// program gets there (run/program_run.cpp).
 #pragma once
 
 #include <cstdint>

@@ -1,12 +1,9 @@
-// program_runner.cpp: see program_runner.h.
-#include "ft4/program_runner.h"
+// program_run.cpp: see program_run.h.
+#include "run/program_run.h"
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -18,14 +15,11 @@
 #include "ft4/overload.h"
 #include "ft4/traverse.h"
 #include "io/bed_file.h"
-#include "io/checkpoint_clock.h"
-#include "io/series_writer.h"
-#include "io/vtk_writer.h"
-#include "measure/probes.h"
 #include "io/clump_shapes_json.h"
-#include "particles/psd_stats.h"
+#include "measure/probes.h"
 #include "model/particle_sources.h"
-#include "run/run_case.h"
+#include "particles/psd_stats.h"
+#include "run/run_loop.h"
 #include "state/state.h"
 #include "step/step.h"
 
@@ -38,37 +32,45 @@ using json = nlohmann::ordered_json;
 
 struct Stop {};  // thrown inside the runner (never inside a step) to end the program early
 
-class ProgramRunner {
+// The Model the settle steps: the case's, or (fill.cohesion = false) a copy without cohesion,
+// made once per run.
+std::optional<Model> fill_model(const Model& full, const Config& c) {
+    if (c.fill.cohesion) return std::nullopt;
+    Model fill = full;
+    for (auto& p : fill.pair_params) {
+        p.cohesion_energy_density = 0;
+        p.surface_energy = 0;
+    }
+    return fill;
+}
+
+// The series row interval of a program: output.series_interval, else 1 ms.
+std::int64_t program_row_every(const Config& c, const Model& m) {
+    return std::llround((c.output.series_interval > 0 ? c.output.series_interval : 1e-3) / m.dt);
+}
+
+class ProgramRunner final : public RunKind {
 public:
     ProgramRunner(const Config& c, const CompiledCase& cc, const ProgramRunOptions& o)
-        : cfg_(c), full_(cc.model), opt_(o), dir_(o.out_dir),
-          series_((dir_ / "series.csv").string(), cc.model,
-                  o.resume ? SeriesWriter::saved_offset(driver_reader(*o.resume)) : -1),
-          clock_(cc.model.dt, cc.model.output) {
+        : cfg_(c), full_(cc.model), fill_copy_(fill_model(cc.model, c)),
+          fill_(fill_copy_ ? *fill_copy_ : cc.model), opt_(o), dir_(o.out_dir),
+          loop_(cc.model, {o.out_dir, o.case_hash, "program", "runs an FT4 program", o.quiet,
+                           program_row_every(c, cc.model)},
+                *this, o.resume) {
         for (std::size_t b = 0; b < full_.meshes.size(); ++b)
             if (full_.meshes[b].name == "blade") blade_ = static_cast<int>(b);
-        fill_ = full_;
-        if (!c.fill.cohesion)
-            for (auto& p : fill_.pair_params) {
-                p.cohesion_energy_density = 0;
-                p.surface_energy = 0;
-            }
         floor_z_ = c.vessel_floor_z;
         vessel_r_ = 0.5 * c.vessel_diameter;
         park_z_ = floor_z_ + 0.01;
         for (double z = 0; const auto& p : cc.particles.position) park_z_ = std::max(park_z_, (z = p.z) + 0.01);
         for (const ClumpInit& cl : cc.particles.clumps)
             park_z_ = std::max(park_z_, cl.position.z + full_.clump_shapes[cl.shape].bounding_radius + 0.01);
-        phase_ = full_;
-        set_blade_still(park_z_, 0.0);
-        tty_ = isatty(2) && !o.quiet;
-        t0_ = std::chrono::steady_clock::now();
         warnings_ = cc.warnings;  // the case's (printed by the caller); a checkpoint has them all
         if (o.resume) {
             load_checkpoint(*o.resume);
             return;
         }
-        s_ = make_state(phase_, cc.particles);
+        s_ = make_state(full_, cc.particles, parked_drives());
         // The bed as loaded ([[particles.files]], --from-bed) until a settle or split prepares one.
         prepared_bed_height_ = bed_top();
         if (o.from_bed) s_.time = 0.0;
@@ -101,10 +103,10 @@ public:
             warn_state();
         } catch (const Stop&) {
         } catch (const InputError&) {
-            series_.commit();  // what ran so far stays readable; the caller reports the error
+            loop_.series().commit();  // what ran so far stays readable; the caller reports the error
             throw;
         }
-        series_.commit();
+        loop_.series().commit();
         out["status"] = status_;
         if (!failure_.empty()) out["failure"] = failure_;
         write_summary_entries(out);
@@ -126,8 +128,7 @@ private:
 
     // A warning: on stderr now and in summary.json `warnings`.
     void warn(const std::string& w) {
-        if (tty_) std::cerr << "\r\033[K";
-        std::cerr << "warning: " << w << "\n";
+        loop_.note("warning: " + w);
         warnings_.push_back(w);
     }
 
@@ -137,35 +138,47 @@ private:
     }
 
     void announce(const std::string& line) {
-        if (opt_.quiet) return;
-        if (tty_) std::cerr << "\r\033[K";
-        std::cerr << line << "\n";
+        if (!opt_.quiet) loop_.note(line);
     }
 
-    void progress(const std::string& what, double frac) {
-        if (opt_.quiet) return;
-        const auto now = std::chrono::steady_clock::now();
-        const double since = std::chrono::duration<double>(now - last_progress_).count();
-        if (since < (tty_ ? 0.5 : 10.0)) return;
-        last_progress_ = now;
-        if (what != phase_name_ || frac < phase_frac_) {  // a new phase: restart its clock
-            phase_name_ = what;
-            phase_t0_ = now;
-        }
-        phase_frac_ = frac;
-        const double el = std::chrono::duration<double>(now - t0_).count();
-        const double el_phase = std::chrono::duration<double>(now - phase_t0_).count();
-        // ETA of the current phase from its own rate (the phases have known lengths).
-        const std::string eta = frac > 0.01 ? fmt::format("{:.0f} s", el_phase / frac - el_phase) : "?";
-        if (tty_) {
-            const int w = 30, fill = static_cast<int>(frac * w);
-            std::cerr << fmt::format("\r\033[K  {} [{}{}] {:5.1f}%  t = {:.4f} s  blade {:.2f} mm  "
-                                     "elapsed {:.0f} s  ETA {}", what, std::string(fill, '#'),
-                                     std::string(w - fill, '.'), 100 * frac, s_.time,
-                                     blade_height() * 1e3, el, eta);
-        } else {
-            std::cerr << fmt::format("  {} {:5.1f}%  t = {:.4f} s  blade {:.2f} mm  elapsed {:.0f} s  "
-                                     "ETA {}\n", what, 100 * frac, s_.time, blade_height() * 1e3, el, eta);
+    // ---- the run loop's hooks (run/run_loop.h)
+    // A guard trip under the traversing blade is a jam: the traverse ends on this step (an
+    // overload, docs/ft4.md section 10), with a snapshot of the jammed state.
+    bool take_failure(State& s) override {
+        if (!recording_ || !jam_of_failure(model(), s, blade_, jam_)) return false;
+        jammed_ = true;
+        loop_.write_snapshot("overload", s);
+        return true;
+    }
+    void save(ByteWriter& w, std::int64_t done) const override;
+    void describe(json& info, std::int64_t done) const override {
+        info["steps_done"] = loop_.steps();
+        info["time_s"] = time_base_ + s_.time;
+        info["program_step"] = program_step_;
+        info["loop"] = current_loop_;
+        info["iterations_done"] = done;
+        info["traverse"] = recording_ ? static_cast<int>(traverses_.size()) + 1 : 0;
+    }
+    std::string progress_note(const State&) const override {
+        return fmt::format("blade {:.2f} mm", blade_height() * 1e3);
+    }
+
+    // The Model stepped now: the fill's while settling, else the case's.
+    const Model& model() const { return phase_fill_ ? fill_ : full_; }
+
+    // Runs one segment of the program on the run loop; a failure or an interruption ends the
+    // program (its snapshot or checkpoint is written).
+    void advance(Segment seg) {
+        seg.model = &model();
+        switch (loop_.run(s_, seg)) {
+            case RunLoop::End::failed:
+                status_ = "failed";
+                failure_ = s_.diag.failure;
+                throw Stop{};
+            case RunLoop::End::interrupted:
+                status_ = "interrupted";
+                throw Stop{};
+            default: return;
         }
     }
 
@@ -173,52 +186,23 @@ private:
         return blade_ >= 0 ? s_.bodies[blade_].origin.z - floor_z_ : 0.0;
     }
 
-    // Blade held at tip height z (absolute) with angle theta, from now on.
-    void set_blade_still(double z, double theta) {
-        if (blade_ < 0) return;
-        Motion& mo = phase_.meshes[blade_].motion;
+    // The blade's drive held at tip height z (absolute) with angle theta.
+    static Motion held(double z, double theta) {
+        Motion mo;
         mo.origin0 = {0, 0, z};
         mo.theta0 = theta;
-        mo.segments.clear();
+        return mo;
     }
-
-    // One step of the phase model with series output and the run's stop conditions.
-    void advance(const Model& m) {
-        step(m, s_);
-        ++steps_done_;
-        particle_steps_ += s_.n;
-        if (s_.diag.failed) {
-            // A jam under the traversing blade ends the traverse on this step (an overload).
-            if (recording_ && jam_of_failure(phase_, s_, blade_, jam_)) {
-                jammed_ = true;
-                write_particles_snapshot("overload");
-            } else {
-                status_ = "failed";
-                failure_ = s_.diag.failure;
-                write_particles_snapshot("failure");
-                throw Stop{};
-            }
-        }
-        series_.accumulate(s_);
-        if (++since_row_ >= row_every_) {
-            series_.row(s_);
-            since_row_ = 0;
-        }
+    // Blade held at tip height z with angle theta, from now on.
+    void set_blade_still(double z, double theta) {
+        if (blade_ >= 0) s_.drives[blade_] = held(z, theta);
     }
-
-    // After each iteration of a loop that advances time (`done` iterations of it so far): an
-    // interruption or a due checkpoint writes the checkpoint here, where the program position is
-    // well defined. `rec`: the traverse being recorded, if any.
-    void tick(std::int64_t done, TraverseRecorder* rec) {
-        const bool stop = g_stop_requested.load(std::memory_order_relaxed);
-        if (stop || clock_.due(steps_done_)) {
-            save_checkpoint(done, rec);
-            clock_.written();
-        }
-        if (stop) {
-            status_ = "interrupted";
-            throw Stop{};
-        }
+    // The drives of a new state: the case's, the blade parked above the bed.
+    std::vector<Motion> parked_drives() const {
+        std::vector<Motion> d;
+        for (const MeshBody& b : full_.meshes) d.push_back(b.motion);
+        if (blade_ >= 0) d[blade_] = held(park_z_, 0.0);
+        return d;
     }
 
     // A value the program step computes from the state before its loops (a start height, the
@@ -244,13 +228,7 @@ private:
         return resume_done_;
     }
 
-    void save_checkpoint(std::int64_t done, TraverseRecorder* rec);
     void load_checkpoint(const Checkpoint& c);
-    static ByteReader driver_reader(const Checkpoint& c) {
-        return ByteReader(c.driver.data(), c.driver.size(), "checkpoint driver records");
-    }
-
-    void write_particles_snapshot(const std::string& prefix);
     void stop_on_overload(const TraverseResult& t);
 
     void settle() {
@@ -258,27 +236,28 @@ private:
         bool resumed = false;
         const std::int64_t k0 = enter_loop(resumed);
         if (!resumed) {
-            phase_ = fill_;
             phase_fill_ = true;
             set_blade_still(park_z_, 0.0);
         }
         double rms = INFINITY;
-        for (std::int64_t k = k0;; ++k) {
-            advance(phase_);
-            if ((k + 1) % 100 == 0) {  // the settle test every 100 steps
-                const double el = s_.time - t_start;
-                double sum = 0;
-                for (int i = 0; i < s_.n; ++i) sum += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i] + s_.vz[i] * s_.vz[i];
-                rms = s_.n ? std::sqrt(sum / s_.n) : 0.0;
-                progress("settle", std::min(1.0, el / cfg_.fill.settle_max_time));
-                if (el >= cfg_.fill.settle_min_time && rms < cfg_.fill.settle_speed) break;
-                if (el >= cfg_.fill.settle_max_time) {
-                    settle_reached_ = false;
-                    break;
-                }
+        Segment seg;
+        seg.first = k0;
+        seg.label = "settle";
+        seg.after_step = [&](std::int64_t done) {
+            if (done % 100 != 0) return true;  // the settle test every 100 steps
+            const double el = s_.time - t_start;
+            double sum = 0;
+            for (int i = 0; i < s_.n; ++i) sum += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i] + s_.vz[i] * s_.vz[i];
+            rms = s_.n ? std::sqrt(sum / s_.n) : 0.0;
+            if (el >= cfg_.fill.settle_min_time && rms < cfg_.fill.settle_speed) return false;
+            if (el >= cfg_.fill.settle_max_time) {
+                settle_reached_ = false;
+                return false;
             }
-            tick(k + 1, nullptr);
-        }
+            return true;
+        };
+        seg.fraction = [&](std::int64_t) { return (s_.time - t_start) / cfg_.fill.settle_max_time; };
+        advance(seg);
         settle_time_ = s_.time - t_start;
         settle_rms_ = rms;
         settled_once_ = true;
@@ -303,13 +282,11 @@ private:
             throw InputError(fmt::format("{}: unknown clump shape '{}' ({} m)", where, n, d));
         };
         read_particle_file(path, 1.0, lookup, 0, ps, shapes);
-        phase_ = full_;
         phase_fill_ = false;
-        set_blade_still(park_z_, 0.0);
         const Profile kept = s_.profile;  // stage timings continue across the reload
         time_base_ += s_.time;
-        series_.set_time_offset(time_base_);
-        s_ = make_state(phase_, ps);
+        loop_.series().set_time_offset(time_base_);
+        s_ = make_state(full_, ps, parked_drives());
         s_.profile = kept;
         s_.time = 0.0;
         prepared_bed_height_ = std::max(0.0, bed_top());
@@ -367,13 +344,11 @@ private:
         seg.label = kind;
         if (!resumed) {
             // Place the blade at the start height (it is clear of the bed between traverses).
-            phase_ = full_;
             phase_fill_ = false;
-            Motion& mo = phase_.meshes[blade_].motion;
-            mo.origin0 = {0, 0, floor_z_ + h0};
-            mo.theta0 = theta0;
+            Motion& mo = s_.drives[blade_];
+            mo = held(floor_z_ + h0, theta0);
             mo.segments.assign(1, seg);
-            update_kinematics(phase_, s_, s_.time);
+            update_kinematics(full_, s_, s_.time);
         }
 
         TraverseResult meta;
@@ -395,14 +370,17 @@ private:
             rec.begin(s_.bodies[blade_]);
         const double t_start = t0;
         recording_ = &rec;
-        for (std::int64_t k = k0; k < n; ++k) {
-            advance(phase_);
+        Segment loop;
+        loop.first = k0;
+        loop.count = n;
+        loop.label = kind;
+        loop.after_step = [&](std::int64_t) {
             rec.sample(s_.bodies[blade_], s_.time);
             if (jammed_) rec.stop_on_jam(jam_);
-            if (rec.overloaded()) break;  // the instrument stops here (no checkpoint after it)
-            progress(kind, static_cast<double>(k + 1) / n);
-            tick(k + 1, &rec);
-        }
+            return !rec.overloaded();  // the instrument stops here (no checkpoint after it)
+        };
+        loop.fraction = [n](std::int64_t done) { return static_cast<double>(done) / n; };
+        advance(loop);
         recording_ = nullptr;
         TraverseResult res;
         rec.finish(s_.bodies[blade_], res);
@@ -444,10 +422,11 @@ private:
         bool resumed = false;
         const std::int64_t k0 = enter_loop(resumed);
         if (k0 < 0) return;
-        for (std::int64_t k = k0; k < n; ++k) {
-            advance(phase_);
-            tick(k + 1, nullptr);
-        }
+        Segment seg;
+        seg.first = k0;
+        seg.count = n;
+        seg.label = "pause";
+        advance(seg);
     }
 
     void split() {
@@ -473,7 +452,7 @@ private:
             if (c.position.z - floor_z_ > h) ++removed;
             else keep.clumps.push_back(c);
         }
-        s_ = make_state(phase_, keep);
+        s_ = make_state(model(), keep, s_.drives);
         const double mass = total_mass(s_);
         split_mass_ = mass;
         split_volume_ = M_PI * vessel_r_ * vessel_r_ * h;
@@ -486,12 +465,13 @@ private:
     IndexPlan index_plan() const;
 
     const Config& cfg_;
-    Model full_, fill_, phase_;
-    bool phase_fill_ = false;  // phase_ derives from fill_ (settling), else from full_
+    const Model& full_;               // the case's
+    const std::optional<Model> fill_copy_;
+    const Model& fill_;               // the settle's: fill_copy_, or the case's
+    bool phase_fill_ = false;         // settling: the fill's Model is stepped
     ProgramRunOptions opt_;
     fs::path dir_;
-    SeriesWriter series_;
-    CheckpointClock clock_;
+    RunLoop loop_;
     // Program position (checkpoints): step (1-based), loop within it, memo values.
     int program_step_ = 0, loop_no_ = 0, current_loop_ = 0;
     std::vector<double> memo_;
@@ -504,15 +484,9 @@ private:
     State s_;
     int blade_ = -1;
     double floor_z_ = 0, vessel_r_ = 0, park_z_ = 0;
-    bool tty_ = false;
-    std::chrono::steady_clock::time_point t0_, last_progress_{}, phase_t0_{};
-    std::string phase_name_;
-    double phase_frac_ = 0;
     std::string status_ = "running", failure_;
-    std::int64_t steps_done_ = 0, since_row_ = 0, row_every_ = 100;
-    std::int64_t particle_steps_ = 0;
     std::vector<TraverseResult> traverses_;
-    // The open traverse's recorder (a guard trip in it may be a jam), and a jam found by advance().
+    // The open traverse's recorder (a guard trip in it may be a jam), and a jam take_failure found.
     TraverseRecorder* recording_ = nullptr;
     bool jammed_ = false;
     TraverseOverload jam_;
@@ -523,17 +497,7 @@ private:
     int split_removed_ = 0, particles_lost_ = 0;
     double prepared_bed_height_ = -1;
     double time_base_ = 0;
-
-public:
-    void set_row_every(std::int64_t n) { row_every_ = std::max<std::int64_t>(1, n); }
 };
-
-void ProgramRunner::write_particles_snapshot(const std::string& prefix) {
-    // A diagnostic snapshot of the failing (or jammed) state next to the run's outputs (VTK for
-    // ParaView, the full state in checkpoint format for `rheodem` tools and debugging).
-    write_particles_vtp((dir_ / (prefix + "_snapshot.vtp")).string(), s_, full_.output.vtk_binary);
-    write_checkpoint((dir_ / (prefix + "_state.ckpt")).string(), opt_.case_hash, "failure", s_, ByteWriter{});
-}
 
 // The instrument stops the test on an overload: the program ends here, complete (exit 0).
 void ProgramRunner::stop_on_overload(const TraverseResult& t) {
@@ -551,28 +515,15 @@ void ProgramRunner::stop_on_overload(const TraverseResult& t) {
     throw Stop{};
 }
 
-void ProgramRunner::save_checkpoint(std::int64_t done, TraverseRecorder* rec) {
-    ByteWriter w;
-    series_.save(w);  // first: the constructor of a resumed runner reads its offset
+// The program's records of a checkpoint (after the run loop's): the program position, the
+// runner's values, the finished traverses, the open traverse's recorder.
+void ProgramRunner::save(ByteWriter& w, std::int64_t done) const {
     w("program.step", program_step_);
     w("program.loop", current_loop_);
     w("program.done", done);
     w("program.memo", memo_);
     w("runner.phase_fill", phase_fill_);
-    if (blade_ >= 0) {
-        const Motion& mo = phase_.meshes[blade_].motion;
-        w("blade.origin0", mo.origin0);
-        w("blade.theta0", mo.theta0);
-        w("blade.segments", static_cast<int>(mo.segments.size()));
-        for (const MotionSegment& g : mo.segments) {
-            w("seg.times", std::vector<double>{g.t0, g.t1, g.omega, g.helix_angle_deg, g.tip_speed});
-            w("seg.velocity", g.velocity);
-            w("seg.label", g.label);
-            w("seg.flags", std::vector<char>{static_cast<char>(g.helix), static_cast<char>(g.down)});
-        }
-    }
-    w("runner.counts", std::vector<std::int64_t>{steps_done_, since_row_, particle_steps_, split_removed_,
-                                                 particles_lost_});
+    w("runner.counts", std::vector<std::int64_t>{split_removed_, particles_lost_});
     w("runner.values", std::vector<double>{settle_time_, settle_rms_, split_mass_, split_volume_,
                                            prepared_bed_height_, time_base_});
     w("runner.flags", std::vector<char>{settled_once_, settle_reached_, split_done_});
@@ -588,22 +539,12 @@ void ProgramRunner::save_checkpoint(std::int64_t done, TraverseRecorder* rec) {
         w("t.kind", t.kind);
         w("t.file", t.file);
     }
-    w("runner.recording", rec != nullptr);
-    if (rec) rec->save(w);
-    write_checkpoint((dir_ / "checkpoint.ckpt").string(), opt_.case_hash, "program", s_, w);
-    nlohmann::ordered_json info = {{"kind", "program"}, {"step", s_.step}, {"steps_done", steps_done_},
-                                   {"time_s", time_base_ + s_.time}, {"program_step", program_step_},
-                                   {"loop", current_loop_}, {"iterations_done", done},
-                                   {"traverse", rec ? static_cast<int>(traverses_.size()) + 1 : 0}};
-    write_file_atomic((dir_ / "checkpoint.json").string(), info.dump(2) + "\n");
+    w("runner.recording", recording_ != nullptr);
+    if (recording_) recording_->save(w);
 }
 
 void ProgramRunner::load_checkpoint(const Checkpoint& c) {
-    if (c.kind != "program")
-        throw InputError(fmt::format("{}: the checkpoint is of a '{}' run, this case runs an FT4 program",
-                                     (dir_ / "checkpoint.ckpt").string(), c.kind));
-    ByteReader r = driver_reader(c);
-    series_.load(r);
+    ByteReader& r = loop_.resume_records();  // the kind was checked and the loop's records read
     r("program.step", resume_step_);
     r("program.loop", resume_loop_);
     r("program.done", resume_done_);
@@ -612,37 +553,14 @@ void ProgramRunner::load_checkpoint(const Checkpoint& c) {
         resume_done_ < 0)
         r.fail("the program position is outside this case's program");
     r("runner.phase_fill", phase_fill_);
-    phase_ = phase_fill_ ? fill_ : full_;
-    if (blade_ >= 0) {
-        Motion& mo = phase_.meshes[blade_].motion;
-        r("blade.origin0", mo.origin0);
-        r("blade.theta0", mo.theta0);
-        int segs = 0;
-        r("blade.segments", segs);
-        if (segs < 0 || segs > 1) r.fail("a blade motion of more than one segment");
-        mo.segments.assign(segs, MotionSegment{});
-        for (MotionSegment& g : mo.segments) {
-            std::vector<double> v;
-            r("seg.times", v);
-            if (v.size() != 5) r.fail("a motion segment of the wrong size");
-            g.t0 = v[0], g.t1 = v[1], g.omega = v[2], g.helix_angle_deg = v[3], g.tip_speed = v[4];
-            r("seg.velocity", g.velocity);
-            r("seg.label", g.label);
-            std::vector<char> f;
-            r("seg.flags", f);
-            if (f.size() != 2) r.fail("a motion segment of the wrong size");
-            g.helix = f[0], g.down = f[1];
-        }
-    }
     std::vector<std::int64_t> counts;
     r("runner.counts", counts);
     std::vector<double> values;
     r("runner.values", values);
     std::vector<char> flags;
     r("runner.flags", flags);
-    if (counts.size() != 5 || values.size() != 6 || flags.size() != 3) r.fail("runner records of the wrong size");
-    steps_done_ = counts[0], since_row_ = counts[1], particle_steps_ = counts[2];
-    split_removed_ = static_cast<int>(counts[3]), particles_lost_ = static_cast<int>(counts[4]);
+    if (counts.size() != 2 || values.size() != 6 || flags.size() != 3) r.fail("runner records of the wrong size");
+    split_removed_ = static_cast<int>(counts[0]), particles_lost_ = static_cast<int>(counts[1]);
     settle_time_ = values[0], settle_rms_ = values[1], split_mass_ = values[2], split_volume_ = values[3];
     prepared_bed_height_ = values[4], time_base_ = values[5];
     settled_once_ = flags[0], settle_reached_ = flags[1], split_done_ = flags[2];
@@ -674,7 +592,7 @@ void ProgramRunner::load_checkpoint(const Checkpoint& c) {
     bool recording = false;
     r("runner.recording", recording);
     if (recording) resume_recorder_ = r;  // the open traverse reads its records from here
-    series_.set_time_offset(time_base_);
+    loop_.series().set_time_offset(time_base_);
     s_ = restore_state(full_, c.state, (dir_ / "checkpoint.ckpt").string());
     resuming_ = true;
 }
@@ -695,7 +613,7 @@ IndexPlan ProgramRunner::index_plan() const {
 }
 
 void ProgramRunner::write_summary_entries(json& out) {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double wall = loop_.wall_seconds();
     out["program"] = cfg_.program.preset;
     Ft4Indices idx = compute_indices(traverses_, split_done_ ? split_mass_ : 0.0, split_volume_,
                                      cfg_.program.preset == "specific-energy", index_plan());
@@ -737,14 +655,10 @@ void ProgramRunner::write_summary_entries(json& out) {
     out["beds"] = beds_;
     out["warnings"] = warnings_;
     out["wall_time_s"] = wall;
-    out["steps"] = steps_done_;
+    out["steps"] = loop_.steps();
     out["dt_s"] = full_.dt;
-    out["particle_steps_per_s"] = wall > 0 ? static_cast<double>(particle_steps_) / wall : 0.0;
-    const Profile& p = s_.profile;
-    out["profile_s"] = {{"neighbor", p.neighbor}, {"pair_forces", p.pair_forces},
-                        {"wall_forces", p.wall_forces}, {"mesh_forces", p.mesh_forces},
-                        {"kinematics", p.kinematics}, {"gather", p.gather}, {"integrate", p.integrate},
-                        {"checks", p.checks}, {"step_total", p.total}};
+    out["particle_steps_per_s"] = wall > 0 ? static_cast<double>(loop_.particle_steps()) / wall : 0.0;
+    out["profile_s"] = profile_json(s_.profile);
 }
 
 }  // namespace
@@ -752,8 +666,6 @@ void ProgramRunner::write_summary_entries(json& out) {
 json run_program(const Config& config, const CompiledCase& compiled, const ProgramRunOptions& options,
                  int& exit_code) {
     ProgramRunner runner(config, compiled, options);
-    const double row_dt = config.output.series_interval > 0 ? config.output.series_interval : 1e-3;
-    runner.set_row_every(std::llround(row_dt / compiled.model.dt));
     json out = runner.run();
     exit_code = runner.exit_code();
     return out;

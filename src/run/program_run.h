@@ -1,9 +1,17 @@
-// program_runner.h: runs an FT4 test program (docs/ft4.md): fill, settle, conditioning, split,
+// program_run.h: runs an FT4 test program (docs/ft4.md): fill, settle, conditioning, split,
 // test traverses, pauses; records every traverse and computes the FT4 indices.
 //
-// The blade is the mesh body named "blade". For each phase the runner derives a Model whose
-// blade motion is that phase's segment (the Model stays immutable within a phase). Between
-// phases the blade, clear of the bed, is placed directly at the next start height.
+// Design: the program is a run kind of the one run loop (run/run_loop.h). It supplies the
+// segments (settle, each traverse, each pause) and what it records (traverses, beds, the program
+// position); stepping, the stop request, checkpoints, failure snapshots, series.csv, progress
+// lines and the profile are the loop's. The instrument itself (presets, the helix of a traverse,
+// the traverse records, the indices, the overload rules) is ft4/, which steps nothing.
+//
+// The blade is the mesh body named "blade". The Model is never changed: a phase sets the blade's
+// drive in the State (State::drives): held still at a height, or on the helix of one traverse.
+// Between phases the blade, clear of the bed, is placed directly at the next start height. The
+// settle steps a second Model made once at the start, without cohesion unless fill.cohesion
+// (only the pair parameters differ; a copy per phase is never made).
 // The prepared bed (after settling, after the split) is written as a particle file and the run
 // continues from that file, exactly as `--from-bed` does: a bed is positions, velocities and
 // spins (contact history is not part of it), so starting from a saved bed is bit-identical to
@@ -14,7 +22,7 @@
 // loop number within it, iterations done) plus the values the program step computed from the
 // state before that point (start heights, start time, blade angle: "memo"), so a resumed runner
 // replays the step's control flow with the same values, skips the loops that had finished and
-// enters the interrupted one at the saved iteration.
+// enters the interrupted one at the saved iteration. The blade's drive is part of the State.
 #pragma once
 
 #include <string>

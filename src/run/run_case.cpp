@@ -19,10 +19,8 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
-#include "io/checkpoint_clock.h"
 #include "io/run_directory.h"
 #include "io/series_writer.h"
-#include "ft4/program_runner.h"
 #include "io/vtk_writer.h"
 #include "measure/probes.h"
 #include "io/clump_shapes_json.h"
@@ -31,13 +29,12 @@
 #include "rheo_version.h"
 #include "run/memory_check.h"
 #include "run/preflight.h"
+#include "run/program_run.h"
+#include "run/run_loop.h"
 #include "state/state.h"
 #include "step/step.h"
 
 namespace rheo {
-
-std::atomic<bool> g_stop_requested{false};
-std::atomic<bool> g_stop_cooperative{false};
 
 namespace {
 
@@ -483,119 +480,103 @@ int run_case(const RunOptions& opt_in) {
 
 namespace {
 
+// A plain run: one segment of m.steps steps on the run loop; it records the VTK frame lists.
+class PlainRun final : public RunKind {
+public:
+    PlainRun(const Model& m, const fs::path& dir, const State& s) : m_(m), dir_(dir), s_(s), meshes_(m.meshes.size()) {}
+
+    void save(ByteWriter& w, std::int64_t) const override {
+        save_frames(w, frames_);
+        for (const auto& f : meshes_) save_frames(w, f);
+    }
+    void load(ByteReader& r) {
+        load_frames(r, frames_);
+        for (auto& f : meshes_) load_frames(r, f);
+    }
+    void describe(json& info, std::int64_t) const override { info["time_s"] = s_.time; }
+    std::string progress_note(const State& s) const override { return fmt::format("step {}/{}", s.step, m_.steps); }
+
+    // The particles (clumps, mesh bodies) now, as VTK frames listed in their .pvd files.
+    void write_frame() {
+        const fs::path vtk = dir_ / "vtk";
+        const bool binary = m_.output.vtk_binary;
+        const std::string name = fmt::format("particles_{:06d}.vtp", frames_.size());
+        write_particles_vtp((vtk / name).string(), s_, binary);
+        frames_.emplace_back(s_.time, "vtk/" + name);
+        write_pvd((dir_ / "particles.pvd").string(), frames_);
+        if (s_.clumps.nb > 0) {
+            const std::string cname = fmt::format("clumps_{:06d}.vtp", frames_.size() - 1);
+            write_clumps_vtp((vtk / cname).string(), s_, binary);
+            clumps_.emplace_back(s_.time, "vtk/" + cname);
+            write_pvd((dir_ / "clumps.pvd").string(), clumps_);
+        }
+        for (std::size_t b = 0; b < m_.meshes.size(); ++b) {
+            const std::string mesh_name = fmt::format("{}_{:06d}.vtp", m_.meshes[b].name, frames_.size() - 1);
+            write_mesh_vtp((vtk / mesh_name).string(), m_.meshes[b], s_.bodies[b], binary);
+            meshes_[b].emplace_back(s_.time, "vtk/" + mesh_name);
+            write_pvd((dir_ / (m_.meshes[b].name + ".pvd")).string(), meshes_[b]);
+        }
+    }
+
+private:
+    const Model& m_;
+    const fs::path dir_;
+    const State& s_;
+    FrameList frames_, clumps_;
+    std::vector<FrameList> meshes_;
+};
+
 int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
                    std::uint64_t hash, const Checkpoint* resume) {
     const Model& m = l.compiled.model;
     const std::string ck_path = (dir / "checkpoint.ckpt").string();
-    if (resume && resume->kind != "run")
-        throw InputError(fmt::format("{}: the checkpoint is of a '{}' run, this case is a plain run",
-                                     ck_path, resume->kind));
-    const auto wall_t0 = std::chrono::steady_clock::now();
-    State s = resume ? restore_state(m, resume->state, ck_path) : make_state(m, l.compiled.particles);
-
     const double duration = m.steps * m.dt;
     const double row_dt = m.output.series_interval > 0 ? m.output.series_interval : duration / 200.0;
-    const std::int64_t row_every = std::max<std::int64_t>(1, std::llround(row_dt / m.dt));
+    State s;
+    PlainRun run(m, dir, s);
+    RunLoop loop(m, {dir.string(), hash, "run", "is a plain run", opt.quiet, std::llround(row_dt / m.dt)}, run,
+                 resume);
+    s = resume ? restore_state(m, resume->state, ck_path) : make_state(m, l.compiled.particles);
     const std::int64_t vtk_every =
         m.output.vtk_interval > 0 ? std::max<std::int64_t>(1, std::llround(m.output.vtk_interval / m.dt)) : 0;
-    std::vector<std::pair<double, std::string>> frames, clump_frames;
-    std::vector<std::vector<std::pair<double, std::string>>> mesh_frames(m.meshes.size());
     if (vtk_every) fs::create_directories(dir / "vtk");
-    auto write_frame = [&]() {
-        const std::string name = fmt::format("particles_{:06d}.vtp", frames.size());
-        write_particles_vtp((dir / "vtk" / name).string(), s, m.output.vtk_binary);
-        frames.emplace_back(s.time, "vtk/" + name);
-        write_pvd((dir / "particles.pvd").string(), frames);
-        if (s.clumps.nb > 0) {
-            const std::string cname = fmt::format("clumps_{:06d}.vtp", frames.size() - 1);
-            write_clumps_vtp((dir / "vtk" / cname).string(), s, m.output.vtk_binary);
-            clump_frames.emplace_back(s.time, "vtk/" + cname);
-            write_pvd((dir / "clumps.pvd").string(), clump_frames);
-        }
-        for (std::size_t b = 0; b < m.meshes.size(); ++b) {
-            const std::string mesh_name =
-                fmt::format("{}_{:06d}.vtp", m.meshes[b].name, frames.size() - 1);
-            write_mesh_vtp((dir / "vtk" / mesh_name).string(), m.meshes[b], s.bodies[b],
-                           m.output.vtk_binary);
-            mesh_frames[b].emplace_back(s.time, "vtk/" + mesh_name);
-            write_pvd((dir / (m.meshes[b].name + ".pvd")).string(), mesh_frames[b]);
-        }
-    };
-
-    std::optional<ByteReader> driver;
-    if (resume) driver.emplace(resume->driver.data(), resume->driver.size(), ck_path + " (driver records)");
-    SeriesWriter series((dir / "series.csv").string(), m,
-                        driver ? SeriesWriter::saved_offset(*driver) : -1);
-    std::int64_t k0 = 0;
-    if (driver) {
-        series.load(*driver);
-        (*driver)("run.k", k0);
-        load_frames(*driver, frames);
-        for (auto& f : mesh_frames) load_frames(*driver, f);
-        if (k0 < 0 || k0 > m.steps) driver->fail("the step loop position is outside this case");
+    if (resume) {
+        run.load(loop.resume_records());
+        if (loop.steps() > m.steps) loop.resume_records().fail("the step loop position is outside this case");
     } else {
-        series.accumulate(s);
-        series.row(s);
-        if (vtk_every) write_frame();
+        loop.series().accumulate(s);
+        loop.series().row(s);
+        if (vtk_every) run.write_frame();
     }
-    CheckpointClock clock(m.dt, m.output);
-    auto save = [&](std::int64_t done) {
-        ByteWriter w;
-        series.save(w);
-        w("run.k", done);
-        save_frames(w, frames);
-        for (const auto& f : mesh_frames) save_frames(w, f);
-        write_checkpoint(ck_path, hash, "run", s, w);
-        write_file_atomic((dir / "checkpoint.json").string(),
-                          json{{"kind", "run"}, {"step", s.step}, {"time_s", s.time}}.dump(2) + "\n");
-        clock.written();
+    Segment seg;
+    seg.model = &m;
+    seg.first = loop.steps();
+    seg.count = m.steps;
+    seg.checkpoint_after_last = false;  // the run ends there
+    seg.row_after_last = true;
+    seg.label = "run";
+    seg.after_step = [&](std::int64_t) {
+        if (vtk_every && s.step % vtk_every == 0) run.write_frame();
+        return true;
     };
-
-    auto last_print = wall_t0;
-    bool interrupted = false;
-    for (std::int64_t k = k0; k < m.steps; ++k) {
-        step(m, s);
-        if (s.diag.failed) break;
-        series.accumulate(s);
-        if (s.step % row_every == 0 || k + 1 == m.steps) series.row(s);
-        if (vtk_every && s.step % vtk_every == 0) write_frame();
-        const bool stop = g_stop_requested.load(std::memory_order_relaxed);
-        if (stop || (k + 1 < m.steps && clock.due(k + 1))) save(k + 1);
-        if (stop) {
-            interrupted = true;
-            break;
-        }
-        if (!opt.quiet && (k & 255) == 0) {
-            const auto now = std::chrono::steady_clock::now();
-            if (std::chrono::duration<double>(now - last_print).count() > 5.0) {
-                last_print = now;
-                const double el = std::chrono::duration<double>(now - wall_t0).count();
-                const double frac = static_cast<double>(k + 1) / m.steps;
-                std::cerr << fmt::format("  {:5.1f}%  t = {:.4g} s  step {}/{}  elapsed {:.0f} s  "
-                                         "ETA {:.0f} s\n", 100 * frac, s.time, k + 1, m.steps, el,
-                                         el / frac - el);
-            }
-        }
-    }
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_t0).count();
-    series.commit();
+    seg.fraction = [&](std::int64_t done) { return static_cast<double>(done) / m.steps; };
+    const RunLoop::End end = loop.run(s, seg);
+    const double wall_s = loop.wall_seconds();
+    loop.series().commit();
     manifest["end_time"] = utc_now();
     manifest["wall_time_s"] = wall_s;
     manifest["steps_done"] = s.step;
 
-    if (s.diag.failed) {
+    if (end == RunLoop::End::failed) {  // the loop wrote the snapshot
         manifest["status"] = "failed";
         manifest["failure"] = s.diag.failure;
-        write_particles_vtp((dir / "failure_snapshot.vtp").string(), s, m.output.vtk_binary);
-        write_checkpoint((dir / "failure_state.ckpt").string(), hash, "failure", s, ByteWriter{});
         write_manifest(dir, manifest);
         std::cerr << "error: " << s.diag.failure << "\n"
                   << fmt::format("  diagnostic snapshot: {} and {}\n", (dir / "failure_snapshot.vtp").string(),
                                  (dir / "failure_state.ckpt").string());
         return kExitNumerical;
     }
-    if (interrupted) {
+    if (end == RunLoop::End::interrupted) {
         manifest["status"] = "interrupted";
         write_manifest(dir, manifest);
         std::cerr << fmt::format("interrupted at step {} (t = {:.6g} s); partial series in {}; continue "
@@ -634,12 +615,7 @@ int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& 
         std::cerr << "warning: " << w << "\n";
         summary["warnings"].push_back(w);
     }
-    summary["profile_s"] = {{"neighbor", s.profile.neighbor}, {"pair_forces", s.profile.pair_forces},
-                            {"wall_forces", s.profile.wall_forces},
-                            {"mesh_forces", s.profile.mesh_forces},
-                            {"kinematics", s.profile.kinematics}, {"gather", s.profile.gather},
-                            {"integrate", s.profile.integrate}, {"checks", s.profile.checks},
-                            {"step_total", s.profile.total}};
+    summary["profile_s"] = profile_json(s.profile);
     write_file_atomic((dir / "summary.json").string(), summary.dump(2) + "\n");
     manifest["status"] = "complete";
     write_manifest(dir, manifest);

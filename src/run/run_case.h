@@ -13,10 +13,11 @@
 // run's outputs are identical to an uninterrupted run's (wall-time fields aside).
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "core/stop_flag.h"  // g_stop_requested, g_stop_cooperative (the CLI and study set them)
 
 namespace rheo {
 
@@ -31,16 +32,6 @@ struct RunOptions {
     bool overwrite = false;              // --overwrite: replace the earlier run in out_dir
     std::uint64_t max_memory = 0;        // --max-memory: the memory limit (0 = MemAvailable)
 };
-
-// Set by the CLI's signal handler; the run stops after the current step.
-extern std::atomic<bool> g_stop_requested;
-
-// Whether SIGINT/SIGTERM stop cleanly (the handler sets g_stop_requested and the step loop
-// writes a checkpoint and marks the manifest "interrupted"): set by run_case once its run
-// directory is locked, and by `rheodem study` while it runs. Before that (reading, compiling,
-// placing particles, loading a checkpoint, validate) the handler ends the process at once with
-// exit 130: nothing has been written that could look complete.
-extern std::atomic<bool> g_stop_cooperative;
 
 // Directory (run or study) policy and I/O errors (docs/reliability.md):
 // - `run CASE -o DIR` refuses (exit 2) a DIR that is not empty unless `overwrite`, which first

@@ -99,6 +99,12 @@ void add_clumps(const Model& m, const ParticleSet& ps, State& s) {
 }  // namespace
 
 State make_state(const Model& m, const ParticleSet& ps) {
+    std::vector<Motion> drives;
+    for (const MeshBody& b : m.meshes) drives.push_back(b.motion);
+    return make_state(m, ps, std::move(drives));
+}
+
+State make_state(const Model& m, const ParticleSet& ps, std::vector<Motion> drives) {
     State s;
     const int n_free = static_cast<int>(ps.size());
     int n = n_free;
@@ -171,6 +177,8 @@ State make_state(const Model& m, const ParticleSet& ps) {
 
     // Mesh bodies and per-particle mesh contact slots.
     s.bodies.assign(m.meshes.size(), MeshBodyState{});
+    drives.resize(m.meshes.size());  // one per body (callers pass exactly that many)
+    s.drives = std::move(drives);
     MeshContacts& mc = s.mesh;
     mc.slots = m.mesh_slots;
     const std::size_t ms = m.meshes.empty() ? 0 : static_cast<std::size_t>(n) * mc.slots;

@@ -234,6 +234,10 @@ struct State {
                                                     // passes run at once, step/step.cpp)
     MeshContacts mesh;
     std::vector<MeshBodyState> bodies;              // (meshes)
+    // (meshes) The prescribed motion each mesh body follows (its drive): make_state starts it as
+    // the case's (MeshBody::motion) or as given; a run driver may replace it between steps (an
+    // FT4 program moves the blade this way), never during one. The Model stays as compiled.
+    std::vector<Motion> drives;
     SortScratch sort;                               // spatial re-ordering scratch
 
     //---- rigid clumps (their members are particles with body >= 0)
@@ -250,6 +254,8 @@ struct State {
 };
 
 // Allocates every array for the model and the initial particles; computes initial forces.
+// The mesh bodies' drives are the case's (MeshBody::motion), or `drives` (one per mesh body).
 State make_state(const Model& m, const ParticleSet& particles);
+State make_state(const Model& m, const ParticleSet& particles, std::vector<Motion> drives);
 
 }  // namespace rheo

@@ -2,7 +2,8 @@
 //
 // for_each_field(s, f) calls f(name, field) for each field, in a fixed order, with field one of
 // int, std::int64_t, double, bool, Vec3, std::string, std::vector<T> (T = double, int,
-// std::int64_t, char) or std::vector<MeshBodyState>. The checkpoint writer and reader
+// std::int64_t, char), std::vector<MeshBodyState> or std::vector<Motion> (the bodies' drives,
+// whose segments are a std::vector<MotionSegment>). The checkpoint writer and reader
 // (io/checkpoint.cpp) are two such visitors, so a field added to State is saved and restored by
 // adding one line here. Left out on purpose: the per-thread mesh scratch (MeshContacts::scratch,
 // sized for the thread count of the process, rebuilt by make_state; it holds nothing between
@@ -35,6 +36,28 @@ void for_each_body_field(B& b, F&& f) {
     f("power", b.power);
     f("work", b.work);
     f("ft4_energy", b.ft4_energy);
+}
+
+// The fields of one segment of a body's drive (model/motion.h).
+template <class G, class F>
+void for_each_segment_field(G& g, F&& f) {
+    f("t0", g.t0);
+    f("t1", g.t1);
+    f("velocity", g.velocity);
+    f("omega", g.omega);
+    f("label", g.label);
+    f("helix", g.helix);
+    f("helix_angle_deg", g.helix_angle_deg);
+    f("tip_speed", g.tip_speed);
+    f("down", g.down);
+}
+
+// The fields of one body's drive: the start pose, then the segments (a record of their own).
+template <class D, class F>
+void for_each_drive_field(D& d, F&& f) {
+    f("origin0", d.origin0);
+    f("theta0", d.theta0);
+    f("segments", d.segments);
 }
 
 template <class S, class F>
@@ -113,6 +136,7 @@ void for_each_field(S& s, F&& f) {
     f("mesh.slots", s.mesh.slots);
     for_each_particle_mesh_array(s, f);
     f("bodies", s.bodies);
+    f("drives", s.drives);
     //---- time
     f("time", s.time);
     f("step", s.step);
