@@ -8,10 +8,14 @@ fuzz/corpus/fuzz_checkpoint/ from a real checkpoint of tests/corpus/checkpoint_b
 Each variant damages one thing (header, checksum, a record, a value); where the point is to reach
 a check behind the checksum, the checksum is recomputed. Format: src/io/checkpoint.h."""
 import os
+import re
 import struct
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The format version this rheodem reads (a corpus file of another version only trips that check).
+FORMAT = int(re.search(r"kCheckpointFormat = (\d+);",
+                       open(os.path.join(ROOT, "src", "io", "checkpoint.h")).read()).group(1))
 SCALAR, VEC3, STR = {1, 2}, 3, 4
 ELEM = {5: 8, 6: 4, 7: 8, 8: 1}
 
@@ -38,7 +42,7 @@ def records(payload):
         elif tag == STR or tag in ELEM:
             (k,) = struct.unpack_from("<Q", payload, v)
             e = v + 8 + k * (1 if tag == STR else ELEM[tag])
-        elif tag == 9:  # bodies: count + 12 records each (none in the base case)
+        elif tag in (9, 10):  # bodies, drives: count + records each (none in the base case)
             (k,) = struct.unpack_from("<Q", payload, v)
             assert k == 0, "the base case has no mesh bodies"
             e = v + 8
@@ -49,7 +53,7 @@ def records(payload):
     return out
 
 
-def pack(payload, fmt=1):
+def pack(payload, fmt=FORMAT):
     return b"RHEOCKPT" + struct.pack("<IIQQ", fmt, 0x01020304, len(payload), fnv(payload)) + payload
 
 
@@ -80,6 +84,7 @@ def main():
         "truncated_last_byte.ckpt": good[:-1],
         "wrong_magic.ckpt": b"RHEOCKPX" + good[8:],
         "future_format_version.ckpt": pack(payload, fmt=99),
+        "older_format_version.ckpt": pack(payload, fmt=FORMAT - 1),
         "other_byte_order.ckpt": good[:12] + struct.pack(">I", 0x01020304) + good[16:],
         "bad_checksum.ckpt": good[:-100] + bytes([good[-100] ^ 0x40]) + good[-99:],
         "other_rheodem_version.ckpt": pack(replaced_string("rheodem_version", "9.9.9")),

@@ -8,8 +8,11 @@
 #include <fstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "io/checkpoint.h"
+#include "rheo_version.h"
 #include "run/simulation.h"
 #include "state/state_fields.h"
 #include "step/step.h"
@@ -113,6 +116,40 @@ TEST(Checkpoint, ResumedRunIsBitIdentical) {
     EXPECT_EQ(bytes_of(c.state), bytes_of(a.state));
 }
 
+// A run driver changes a mesh body's drive in the State, never the Model (an FT4 program moves
+// the blade this way): the changed drive is carried by a checkpoint, so the run resumed from it
+// follows the new motion bit for bit, and the Model's motion is still the case's.
+TEST(Checkpoint, ChangedDriveIsCarriedAndTheModelIsNot) {
+    auto redrive = [](Simulation& sim) {
+        Motion& d = sim.state.drives[0];
+        d.origin0 = sim.state.bodies[0].origin;
+        d.theta0 = 0.0;
+        MotionSegment g;
+        g.t0 = sim.state.time;
+        g.t1 = sim.state.time + 0.02;
+        g.velocity = {0, 0, -0.2};
+        g.omega = 3.0;
+        g.label = "test";
+        d.segments = {g};
+    };
+    Simulation a = make();
+    ASSERT_TRUE(a.advance(300)) << a.state.diag.failure;
+    redrive(a);
+    const std::string file = encode_checkpoint(1, "run", a.state, ByteWriter{});
+    ASSERT_TRUE(a.advance(1200)) << a.state.diag.failure;
+    Simulation c = make();
+    c.state = restore_state(c.model(), decode_checkpoint(file, "mem").state, "mem");
+    ASSERT_EQ(c.state.drives.size(), 1u);
+    ASSERT_EQ(c.state.drives[0].segments.size(), 1u);
+    EXPECT_EQ(c.state.drives[0].segments[0].omega, 3.0);
+    EXPECT_EQ(c.state.drives[0].segments[0].label, "test");
+    ASSERT_TRUE(c.advance(1200));
+    EXPECT_NE(a.state.bodies[0].theta, 0.0) << "the new drive turns the plate";
+    EXPECT_EQ(bytes_of(c.state), bytes_of(a.state));
+    EXPECT_EQ(a.model().meshes[0].motion.segments.at(0).velocity.z, -0.1);  // the case's
+    EXPECT_EQ(a.model().meshes[0].motion.segments.at(0).omega, 0.0);
+}
+
 // The peaks behind the run's warnings (step/checks.cpp) are state: a run resumed from a
 // checkpoint taken after the deepest overlap (0.033 of the radius at step 1554, above half of
 // checks.max_overlap = 0.05 here) reports
@@ -178,6 +215,12 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
     std::string version = good;
     version[8] = 9;  // format version 9
     EXPECT_NE(message(version).find("format version 9"), std::string::npos);
+    version[8] = 4;  // the format before the drives were State fields
+    EXPECT_NE(message(version).find(fmt::format("format version 4; this rheodem ({}) reads version {} only",
+                                                RHEO_VERSION, kCheckpointFormat)),
+              std::string::npos)
+        << message(version);
+    EXPECT_EQ(kCheckpointFormat, 5u);
     // A checkpoint of another case: the particle count does not match.
     Simulation other = make_simulation_from_toml("[run]\ndt = 1e-5\nsteps = 10\n[[particles.spheres]]\n"
                                                  "position = [0, 0, 0.01]\nradius = 0.001\n");
