@@ -3,7 +3,6 @@
 
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
