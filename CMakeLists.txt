@@ -79,8 +79,8 @@ rheo_layer(io PUBLIC config core measure model state)
 target_link_libraries(rheo_io PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
 rheo_layer(ft4 PUBLIC config core io model state PRIVATE dynamics measure particles step)
 target_link_libraries(rheo_ft4 PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
-rheo_layer(run PUBLIC config model state
-               PRIVATE contact core dynamics ft4 io measure mesh particles step)
+rheo_layer(run PUBLIC config core io model state
+               PRIVATE contact dynamics ft4 measure mesh particles step)
 target_link_libraries(rheo_run PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 rheo_layer(stats PRIVATE core)
 target_link_libraries(rheo_stats PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
@@ -187,6 +187,8 @@ if(RHEO_BUILD_TESTS)
     add_executable(${test_name} ${test_src})
     target_link_libraries(${test_name} PRIVATE rheo_test_support GTest::gtest_main)
     rheo_link_included_layers(${test_name} ${test_src})
+    # (rheodem, a dependency, generates rheo_version.h first)
+    target_include_directories(${test_name} PRIVATE ${CMAKE_BINARY_DIR}/generated)
     target_compile_definitions(${test_name} PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>"
                                                     RHEO_MPIEXEC="${RHEO_MPIEXEC}"
                                                     RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

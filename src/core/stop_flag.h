@@ -1,7 +1,9 @@
-// stop_flag.h: the process's stop request (SIGINT/SIGTERM), read by every loop that must stop
-// cleanly: the run drivers' step loops (run/, ft4/) and the study's dispatch (study/). The CLI's
-// signal handler (app/main.cpp) writes them; nothing else does, except `run_case` and `rheodem
-// study`, which switch on cooperative stopping once stopping cleanly is possible.
+// stop_flag.h: the process's cooperative stop request (SIGINT/SIGTERM, docs/reliability.md).
+//
+// The CLI's signal handler (app/main.cpp) sets g_stop_requested when g_stop_cooperative is set;
+// the run loop (run/run_loop.h) reads it after every step and stops there with a checkpoint, and
+// a study (study/) stops its cases. In core/ so that every layer may read it without depending
+// on the run driver.
 #pragma once
 
 #include <atomic>

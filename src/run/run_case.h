@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "core/stop_flag.h"  // g_stop_requested, g_stop_cooperative (the CLI and study set them)
+
 namespace rheo {
 
 struct RunOptions {

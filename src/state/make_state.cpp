@@ -101,6 +101,12 @@ bool spatial_sort_enabled(const Model& m, int n) {
 }
 
 State make_state(const Model& m, const ParticleSet& ps) {
+    std::vector<Motion> drives;
+    for (const MeshBody& b : m.meshes) drives.push_back(b.motion);
+    return make_state(m, ps, std::move(drives));
+}
+
+State make_state(const Model& m, const ParticleSet& ps, std::vector<Motion> drives) {
     State s;
     const int n_free = static_cast<int>(ps.size());
     int n = n_free;
@@ -173,6 +179,8 @@ State make_state(const Model& m, const ParticleSet& ps) {
 
     // Mesh bodies and per-particle mesh contact slots.
     s.bodies.assign(m.meshes.size(), MeshBodyState{});
+    drives.resize(m.meshes.size());  // one per body (callers pass exactly that many)
+    s.drives = std::move(drives);
     MeshContacts& mc = s.mesh;
     mc.slots = m.mesh_slots;
     const std::size_t ms = m.meshes.empty() ? 0 : static_cast<std::size_t>(n) * mc.slots;

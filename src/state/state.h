@@ -235,6 +235,10 @@ struct State {
                                                     // passes run at once, step/step.cpp)
     MeshContacts mesh;
     std::vector<MeshBodyState> bodies;              // (meshes)
+    // (meshes) The prescribed motion each mesh body follows (its drive): make_state starts it as
+    // the case's (MeshBody::motion) or as given; a run driver may replace it between steps (an
+    // FT4 program moves the blade this way), never during one. The Model stays as compiled.
+    std::vector<Motion> drives;
     SortScratch sort;                               // spatial re-ordering scratch
 
     //---- rigid clumps (their members are particles with body >= 0)
@@ -252,8 +256,10 @@ struct State {
 
 // Allocates every array for the model and the initial particles. Forces are zero and the mesh
 // bodies unposed: a State to be stepped gets its first forces from compute_initial_forces()
-// (step/initial_forces.h).
+// (step/initial_forces.h). The mesh bodies' drives are the case's (MeshBody::motion), or
+// `drives` (one per mesh body).
 State make_state(const Model& m, const ParticleSet& particles);
+State make_state(const Model& m, const ParticleSet& particles, std::vector<Motion> drives);
 
 // True if the model re-sorts a system of n particles at all (collide/spatial_sort.h); only then
 // does make_state allocate SortScratch.
