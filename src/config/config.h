@@ -25,16 +25,16 @@ struct MaterialConfig {
     double density = 0;         // [kg/m^3] > 0
 };
 
-// Per material pair; no mixing (the paper's Table 1 gives each pair).
-struct PairConfig {
+// Per material pair; no mixing (the paper's Table 1 gives each pair). The values are the
+// [pairs.A-B] keys of the contact model table (contact/models.h kPairKeys), at its defaults
+// unless the case or the default pair table (config/load_config.h default_pairs) says otherwise.
+struct PairConfig : PairKeys {
     std::string a, b;                     // material names (order-insensitive)
-    double restitution = 0.5;             // [-]      0 < e <= 1
-    double friction = 0.5;                // [-]      mu >= 0
-    double rolling_friction = 0.0;        // [-]      mu_r >= 0
-    double rolling_damping = 0.3;         // [-]      eta_r >= 0 (epsd, epsd3)
-    double rolling_stiffness = 2.25;      // [-]      k_rs > 0 (epsd3)
-    double cohesion_energy_density = 0.0; // [J/m^3]  k >= 0 (sjkr, sjkr2)
-    double surface_energy = 0.0;          // [J/m^2]  gamma >= 0 (jkr)
+    PairConfig() : PairKeys(contact_table().defaults()) {}
+    PairConfig(std::string name_a, std::string name_b) : PairConfig() {
+        a = std::move(name_a);
+        b = std::move(name_b);
+    }
 };
 
 enum class WallKind { plane, cylinder };
@@ -298,6 +298,9 @@ struct Config {
     double vessel_floor_z = 0;     // [m]
     double vessel_nominal_height = 0;  // [m] split height of the preset (25 mL / 160 mL)
     bool vessel_height_given = false;
+    // Suspicious but valid input found while reading (a [pairs] key no selected model reads):
+    // compile() passes them on with its own (CompiledCase::warnings, summary.json "warnings").
+    std::vector<std::string> warnings;
 };
 
 }  // namespace rheo

@@ -2,6 +2,7 @@
 // through TomlReader, with its default, unit and allowed range. docs/config.md mirrors this file.
 #include "config/load_config.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,10 +31,18 @@ std::vector<PairConfig> default_pairs() {
     // Table 1: e_pp = 0.85, e_pb = e_pv = 0.7; mu_s-pb = mu_s-pv = 0.30, mu_s-pp = 0.05 (baseline of
     // the varied 0.05-0.50); mu_r-pb = mu_r-pv = 0.05, mu_r-pp = 0.05 (baseline of 0.05-0.45);
     // k_pb = k_pv = 50 J/m^3, k_pp = 1e5 J/m^3 (baseline of 10-1e5).
-    PairConfig pp{"particle", "particle", 0.85, 0.05, 0.05, 0.3, 2.25, 1.0e5, 0.0};
-    PairConfig pb{"particle", "blade", 0.7, 0.30, 0.05, 0.3, 2.25, 50.0, 0.0};
-    PairConfig pv{"particle", "vessel", 0.7, 0.30, 0.05, 0.3, 2.25, 50.0, 0.0};
-    return {pp, pb, pv};
+    // The other keys are at the table's defaults (contact/models.h kPairKeys).
+    auto pair = [](const char* a, const char* b, double e, double mu, double mu_r, double k) {
+        PairConfig p(a, b);
+        p.restitution = e;
+        p.friction = mu;
+        p.rolling_friction = mu_r;
+        p.cohesion_energy_density = k;
+        return p;
+    };
+    return {pair("particle", "particle", 0.85, 0.05, 0.05, 1.0e5),
+            pair("particle", "blade", 0.7, 0.30, 0.05, 50.0),
+            pair("particle", "vessel", 0.7, 0.30, 0.05, 50.0)};
 }
 
 namespace {
@@ -41,8 +50,22 @@ namespace {
 // Ranges of this schema beyond config/range.h's plausible ones.
 const Range kSegmentTime = Range::open_closed(0.0, 1e5);          // a motion segment or settling, s
 
-std::vector<std::string_view> names_of(const auto& arr) {
-    return std::vector<std::string_view>(arr.begin(), arr.end());
+Range range_of(const Bounds& b) {
+    Range r;
+    if (std::isfinite(b.lo)) r.lo = b.lo;
+    if (std::isfinite(b.hi)) r.hi = b.hi;
+    r.lo_open = b.lo_open;
+    r.hi_open = b.hi_open;
+    return r;
+}
+
+// "normal = \"hertz\", tangential = \"history\", ..." for messages.
+std::string selected_models(const ContactModels& m) {
+    std::string out;
+    for (Family f : {Family::normal, Family::tangential, Family::cohesion, Family::rolling})
+        out += fmt::format("{}{} = \"{}\"", out.empty() ? "" : ", ", family_name(f),
+                           contact_table().name_of(m, f));
+    return out;
 }
 
 void read_run(const Section& s, RunConfig& run) {
@@ -64,15 +87,17 @@ void read_run(const Section& s, RunConfig& run) {
     run.simd = s.boolean("simd", true);
 }
 
+// One sub-model name per family, from the contact model table (contact/models.h).
 void read_contact(const Section& s, ContactConfig& c) {
-    const std::string normal = s.choice("normal", "hertz", names_of(kNormalNames));
-    const std::string tang = s.choice("tangential", "history", names_of(kTangentialNames));
-    const std::string coh = s.choice("cohesion", "none", names_of(kCohesionNames));
-    const std::string roll = s.choice("rolling", "none", names_of(kRollingNames));
-    c.models.normal = *model_from_name<NormalModel>(kNormalNames, normal);
-    c.models.tangential = *model_from_name<TangentialModel>(kTangentialNames, tang);
-    c.models.cohesion = *model_from_name<CohesionModel>(kCohesionNames, coh);
-    c.models.rolling = *model_from_name<RollingModel>(kRollingNames, roll);
+    const ContactTable& table = contact_table();
+    auto model = [&](Family f, const char* def) {
+        const std::string name = s.choice(family_name(f), def, table.names(f));
+        return table.model(f, name)->id;
+    };
+    c.models.normal = static_cast<NormalModel>(model(Family::normal, "hertz"));
+    c.models.tangential = static_cast<TangentialModel>(model(Family::tangential, "history"));
+    c.models.cohesion = static_cast<CohesionModel>(model(Family::cohesion, "none"));
+    c.models.rolling = static_cast<RollingModel>(model(Family::rolling, "none"));
     c.limit_force = s.boolean("limit_force", false);
     c.tangential_damping = s.boolean("tangential_damping", true);
     c.tangential_reduce = s.boolean("tangential_reduce", false);
@@ -136,8 +161,11 @@ void read_materials(const Section& root, std::vector<MaterialConfig>& mats) {
     }
 }
 
-void read_pairs(const Section& root, const std::vector<MaterialConfig>& mats,
-                std::vector<PairConfig>& pairs) {
+// Every [pairs] key of the contact model table, in its order; a key the case gives that no
+// selected sub-model reads is a warning (docs/config.md).
+void read_pairs(const Section& root, const std::vector<MaterialConfig>& mats, const ContactModels& models,
+                std::vector<PairConfig>& pairs, std::vector<std::string>& warnings) {
+    const ContactTable& table = contact_table();
     pairs = default_pairs();
     const Section s = root.section("pairs");
     auto known_material = [&](const std::string& n) {
@@ -161,37 +189,23 @@ void read_pairs(const Section& root, const std::vector<MaterialConfig>& mats,
             if ((p.a == a && p.b == b) || (p.a == b && p.b == a)) pc = &p;
         const bool is_default = pc != nullptr;
         if (!pc) {
-            pairs.push_back({a, b});
+            pairs.emplace_back(a, b);
             pc = &pairs.back();
         }
         const Section p = s.section(key);
-        pc->restitution = is_default
-            ? p.number("restitution", pc->restitution, Range::open_closed(0, 1), "restitution")
-            : p.required_number("restitution", Range::open_closed(0, 1), "restitution");
-        pc->friction = is_default
-            ? p.number("friction", pc->friction, Range::non_negative(), "sliding friction")
-            : p.required_number("friction", Range::non_negative(), "sliding friction");
-        pc->rolling_friction = p.number("rolling_friction", is_default ? pc->rolling_friction : 0,
-                                        Range::non_negative(), "rolling friction");
-        pc->rolling_damping = p.number("rolling_damping", pc->rolling_damping,
-                                       Range::non_negative(), "viscous rolling damping ratio");
-        pc->rolling_stiffness = p.number("rolling_stiffness", pc->rolling_stiffness,
-                                         Range::positive(), "epsd3 stiffness prefactor");
-        pc->cohesion_energy_density =
-            p.number("cohesion_energy_density", is_default ? pc->cohesion_energy_density : 0,
-                     Range::non_negative(), "cohesion energy density in J/m^3");
-        pc->surface_energy = p.number("surface_energy", pc->surface_energy, Range::non_negative(),
-                                      "JKR surface energy in J/m^2");
+        for (const PairKey& k : table.keys) {
+            double& v = k.of(*pc);
+            v = k.required && !is_default ? p.required_number(k.name, range_of(k.range), k.what)
+                                          : p.number(k.name, v, range_of(k.range), k.what);
+            if (p.has(k.name) && !table.used(models, k.name))
+                warnings.push_back(fmt::format(
+                    "{}: key '{}' = {} has no effect: it is read by {}, and the case has {}", p.where(k.name),
+                    p.key_path(k.name), v, table.users(k.name), selected_models(models)));
+        }
     }
     for (const auto& pc : pairs) {  // resolved configuration shows every pair
         const Section p = s.section(pc.a + "-" + pc.b);
-        p.number("restitution", pc.restitution);
-        p.number("friction", pc.friction);
-        p.number("rolling_friction", pc.rolling_friction);
-        p.number("rolling_damping", pc.rolling_damping);
-        p.number("rolling_stiffness", pc.rolling_stiffness);
-        p.number("cohesion_energy_density", pc.cohesion_energy_density);
-        p.number("surface_energy", pc.surface_energy);
+        for (const PairKey& k : table.keys) p.number(k.name, k.of(pc));
     }
 }
 
@@ -604,7 +618,7 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
     read_run(root.section("run"), c.run);
     read_contact(root.section("contact"), c.contact);
     read_materials(root, c.materials);
-    read_pairs(root, c.materials, c.pairs);
+    read_pairs(root, c.materials, c.contact.models, c.pairs, c.warnings);
     read_vessel(root, c);
     read_walls(root, c.walls);
     read_meshes(root, c.meshes);

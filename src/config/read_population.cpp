@@ -213,7 +213,8 @@ void apply_coarse_grain(Config& c) {
     c.particles.random.radius *= f;
     for (PairConfig& pair : c.pairs)
         if (pair.a == c.particles.material || pair.b == c.particles.material)
-            pair.cohesion_energy_density *= kf;
+            for (const PairKey& key : contact_table().keys)  // contact/models.h coarse_grain
+                if (key.coarse_grain == CoarseGrainRule::cohesion) key.of(pair) *= kf;
 }
 
 }  // namespace rheo

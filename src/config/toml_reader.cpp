@@ -88,10 +88,13 @@ void Section::record(std::string_view key, nlohmann::json value) const {
     json_set(reader_->resolved_, key_path(key), std::move(value));
 }
 
-void Section::fail(std::string_view key, const std::string& msg) const {
+std::string Section::where(std::string_view key) const {
     const toml::node* n = table_ ? table_->get(key) : nullptr;
-    const toml::node* at = n ? n : static_cast<const toml::node*>(table_);
-    throw InputError(fmt::format("{}: key '{}': {}", reader_->where(at), key_path(key), msg));
+    return reader_->where(n ? n : static_cast<const toml::node*>(table_));
+}
+
+void Section::fail(std::string_view key, const std::string& msg) const {
+    throw InputError(fmt::format("{}: key '{}': {}", where(key), key_path(key), msg));
 }
 
 double Section::number(std::string_view key, double def, const Range& range,

@@ -78,6 +78,9 @@ public:
     std::vector<std::string> table_keys() const;           // keys of sub-tables, file order
     std::vector<Section> array_of_tables(std::string_view key) const;
 
+    // "FILE:LINE" of this key (of the table if the key is absent), as errors name it.
+    std::string where(std::string_view key) const;
+
     // An error at this key: "FILE:LINE: key 'a.b.c' ...". Throws InputError.
     [[noreturn]] void fail(std::string_view key, const std::string& msg) const;
 

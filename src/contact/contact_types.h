@@ -21,18 +21,29 @@
 
 namespace rheo {
 
-// Per material pair, precomputed in compile() (model/material_table.cpp). Units SI.
-struct PairParams {
-    double y_eff = 0.0;            // [Pa] Y* = 1/((1-nu_i^2)/Y_i + (1-nu_j^2)/Y_j)
-    double g_eff = 0.0;            // [Pa] G* = 1/(2(2-nu_i)(1+nu_i)/Y_i + 2(2-nu_j)(1+nu_j)/Y_j)
+// The per-pair values a case gives ([pairs.A-B] keys). Each is declared once, with unit, range,
+// default and the models that read it, in contact/models.h (the contact model table); a key of
+// a model whose kernel has no named field here lives in `extra`, at the slot the table gives it.
+// These member defaults are those of a bare PairParams (kernel tests); a case's defaults are the
+// table's (config/config.h PairConfig).
+inline constexpr int kExtraPairKeys = 4;
+
+struct PairKeys {
     double restitution = 1.0;      // [-] e, given per pair (no mixing)
-    double beta = 0.0;             // [-] ln e / sqrt(ln^2 e + pi^2), <= 0
     double friction = 0.0;         // [-] mu, sliding (Coulomb) friction
     double rolling_friction = 0.0; // [-] mu_r
     double rolling_damping = 0.0;  // [-] eta_r, viscous rolling damping ratio (epsd, epsd3)
     double rolling_stiffness = 0.0;// [-] k_rs, stiffness prefactor (epsd3)
     double cohesion_energy_density = 0.0;  // [J/m^3] k of F = k A (sjkr, sjkr2)
     double surface_energy = 0.0;   // [J/m^2] gamma per surface (jkr); work of adhesion w = 2 gamma
+    double extra[kExtraPairKeys] = {};  // keys without a named field (contact/models.h PairKey::slot)
+};
+
+// Per material pair, precomputed in compile() (model/compile.cpp make_pair_params). Units SI.
+struct PairParams : PairKeys {
+    double y_eff = 0.0;            // [Pa] Y* = 1/((1-nu_i^2)/Y_i + (1-nu_j^2)/Y_j)
+    double g_eff = 0.0;            // [Pa] G* = 1/(2(2-nu_i)(1+nu_i)/Y_i + 2(2-nu_j)(1+nu_j)/Y_j)
+    double beta = 0.0;             // [-] ln e / sqrt(ln^2 e + pi^2), <= 0
     bool limit_force = false;      // clamp elastic+damping normal force at >= 0 (LIGGGHTS limitForce)
     bool tangential_damping = true;// tangential dashpot while sticking (LIGGGHTS default on)
     bool tangential_reduce = false;// Coulomb/rolling limits see the cohesive force

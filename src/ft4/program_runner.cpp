@@ -50,10 +50,7 @@ public:
             if (full_.meshes[b].name == "blade") blade_ = static_cast<int>(b);
         fill_ = full_;
         if (!c.fill.cohesion)
-            for (auto& p : fill_.pair_params) {
-                p.cohesion_energy_density = 0;
-                p.surface_energy = 0;
-            }
+            for (auto& p : fill_.pair_params) without_cohesion(p);
         floor_z_ = c.vessel_floor_z;
         vessel_r_ = 0.5 * c.vessel_diameter;
         park_z_ = floor_z_ + 0.01;

@@ -23,28 +23,26 @@ double rayleigh_time(double radius, double youngs, double poisson, double densit
 
 namespace {
 
+}  // namespace
+
 PairParams make_pair_params(const MaterialConfig& a, const MaterialConfig& b, const PairConfig& pc,
                             const ContactConfig& cc) {
     PairParams p;
+    static_cast<PairKeys&>(p) = pc;  // every [pairs] key of the table (contact/models.h)
     const double na = a.poisson_ratio, nb = b.poisson_ratio;
     // Mixing of the elastic constants as LIGGGHTS (contact-models.md section 1.1).
     p.y_eff = 1.0 / ((1.0 - na * na) / a.youngs_modulus + (1.0 - nb * nb) / b.youngs_modulus);
     p.g_eff = 1.0 / (2.0 * (2.0 - na) * (1.0 + na) / a.youngs_modulus +
                      2.0 * (2.0 - nb) * (1.0 + nb) / b.youngs_modulus);
-    p.restitution = pc.restitution;
     const double le = std::log(pc.restitution);
     p.beta = le / std::sqrt(le * le + M_PI * M_PI);
-    p.friction = pc.friction;
-    p.rolling_friction = pc.rolling_friction;
-    p.rolling_damping = pc.rolling_damping;
-    p.rolling_stiffness = pc.rolling_stiffness;
-    p.cohesion_energy_density = pc.cohesion_energy_density;
-    p.surface_energy = pc.surface_energy;
     p.limit_force = cc.limit_force;
     p.tangential_damping = cc.tangential_damping;
     p.tangential_reduce = cc.tangential_reduce;
     return p;
 }
+
+namespace {
 
 // Every sphere of the initial particles: the free spheres, then the clumps' members at their
 // initial poses (the order make_state uses). body = clump index or -1.
@@ -189,6 +187,7 @@ void warn_fast_spins(const Config& config, const Model& m, const ParticleSet& ps
 // compile() below: the work, whose messages compile() makes name the case file.
 static CompiledCase compile_case(const Config& config) {
     CompiledCase out;
+    out.warnings = config.warnings;  // the reader's, then compile's own
     Model& m = out.model;
 
     // ---- materials
@@ -238,8 +237,8 @@ static CompiledCase compile_case(const Config& config) {
     if (!has_kernels(m.models))
         throw InputError(fmt::format(
             "{}: [contact] cohesion = \"{}\", rolling = \"{}\": no kernel is registered for this "
-            "combination in this build", config.source,
-            model_name(kCohesionNames, m.models.cohesion), model_name(kRollingNames, m.models.rolling)));
+            "combination in this build", config.source, contact_table().name_of(m.models, Family::cohesion),
+            contact_table().name_of(m.models, Family::rolling)));
     m.history_stride = history_slots(m.models);
     m.history_mirror = history_mirror_signs(m.models);
     m.limit_force = config.contact.limit_force;

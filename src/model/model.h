@@ -128,6 +128,11 @@ CompiledCase compile(const Config& config);
 // (and would overflow the step counters' arithmetic).
 inline constexpr double kMaxRunSteps = plausible::kMaxSteps;  // config/range.h
 
+// The contact constants of one material pair: the pair's [pairs] keys (contact/models.h) and
+// the mixed elastic constants, beta from the restitution, the [contact] switches.
+PairParams make_pair_params(const MaterialConfig& a, const MaterialConfig& b, const PairConfig& pc,
+                            const ContactConfig& cc);
+
 // Rayleigh time step T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2 (1 + nu)).
 double rayleigh_time(double radius, double youngs, double poisson, double density);
 

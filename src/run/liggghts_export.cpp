@@ -23,17 +23,17 @@ const MaterialConfig& material_named(const Config& c, const std::string& name) {
     throw InputError(fmt::format("{}: material '{}' not found", c.source, name));
 }
 
-// A per-type-pair table, row-major, from the case's [pairs] (missing pairs: `fallback`).
-template <class F>
-std::string pair_table(const Config& c, const Model& m, F&& value, double fallback) {
+// A per-type-pair table of one [pairs] key, row-major, from the case's [pairs] (missing pairs:
+// the key's default).
+std::string pair_table(const Config& c, const Model& m, const PairKey& key) {
     std::string s = fmt::format("{}", m.n_materials);
     for (int a = 0; a < m.n_materials; ++a)
         for (int b = 0; b < m.n_materials; ++b) {
-            double v = fallback;
+            double v = key.def;
             for (const auto& p : c.pairs)
                 if ((p.a == m.material_name[a] && p.b == m.material_name[b]) ||
                     (p.b == m.material_name[a] && p.a == m.material_name[b]))
-                    v = value(p);
+                    v = key.of(p);
             s += fmt::format(" {:.17g}", v);
         }
     return s;
@@ -92,14 +92,11 @@ void write_liggghts_inputs(const std::string& dir, const Config& c, const Model&
     mat << ")\n";
     mat << "fix m1 all property/global youngsModulus peratomtype" << youngs << "\n";
     mat << "fix m2 all property/global poissonsRatio peratomtype" << poisson << "\n";
-    mat << "fix m3 all property/global coefficientRestitution peratomtypepair "
-        << pair_table(c, m, [](const PairConfig& p) { return p.restitution; }, 0.5) << "\n";
-    mat << "fix m4 all property/global coefficientFriction peratomtypepair "
-        << pair_table(c, m, [](const PairConfig& p) { return p.friction; }, 0.5) << "\n";
-    mat << "fix m5 all property/global coefficientRollingFriction peratomtypepair "
-        << pair_table(c, m, [](const PairConfig& p) { return p.rolling_friction; }, 0.0) << "\n";
-    mat << "fix m6 all property/global cohesionEnergyDensity peratomtypepair "
-        << pair_table(c, m, [](const PairConfig& p) { return p.cohesion_energy_density; }, 0.0) << "\n";
+    int fix = 3;  // every key the contact model table gives a LIGGGHTS name (contact/models.h)
+    for (const PairKey& key : contact_table().keys)
+        if (!key.liggghts.empty())
+            mat << "fix m" << fix++ << " all property/global " << key.liggghts << " peratomtypepair "
+                << pair_table(c, m, key) << "\n";
     write_file_atomic((d / "materials.in").string(), mat.str());
 
     // Run variables.

@@ -219,10 +219,12 @@ std::string read_text(const std::string& path) {
 }  // namespace
 
 bool bed_relevant_key(const std::string& key, bool fill_cohesion) {
-    const std::string coh = ".cohesion_energy_density";
-    if (!fill_cohesion && key.rfind("pairs.", 0) == 0 && key.size() > coh.size() &&
-        key.compare(key.size() - coh.size(), coh.size(), coh) == 0)
-        return false;
+    // pairs.A-B.KEY: the contact model table says whether the fill's without_cohesion() keeps
+    // KEY from changing the bed (contact/models.h PairKey::bed).
+    if (!fill_cohesion && key.rfind("pairs.", 0) == 0) {
+        const PairKey* k = contact_table().key(std::string_view(key).substr(key.rfind('.') + 1));
+        if (k && k->bed == BedEffect::unless_fill_off) return false;
+    }
     for (const char* p : {"blade.", "pairs.particle-blade.", "pairs.blade-particle.", "materials.blade.",
                           "output.", "program."})
         if (key.rfind(p, 0) == 0) return key == "program.preset";

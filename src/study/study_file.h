@@ -50,9 +50,11 @@ struct Study {
 Study load_study(const std::string& path);
 
 // True when a --set key can change the prepared bed (fill and settle); false only for the
-// blade, the program's test settings (not program.preset), outputs and run.threads, and for
-// pairs.*.cohesion_energy_density when the fill settles without cohesion (`fill_cohesion`
-// false, the default of particles.fill.cohesion: the fill zeroes it until settling has ended).
+// blade, the program's test settings (not program.preset), outputs and run.threads, and for a
+// pairs.*.KEY whose contact model table entry has bed = unless_fill_off (the cohesion energy
+// density: contact/models.h) when the fill settles without cohesion (`fill_cohesion` false,
+// the default of particles.fill.cohesion: the fill's without_cohesion() zeroes it until
+// settling has ended).
 bool bed_relevant_key(const std::string& key, bool fill_cohesion = true);
 
 }  // namespace rheo::study
