@@ -59,15 +59,6 @@ Range range_of(const Bounds& b) {
     return r;
 }
 
-// "normal = \"hertz\", tangential = \"history\", ..." for messages.
-std::string selected_models(const ContactModels& m) {
-    std::string out;
-    for (Family f : {Family::normal, Family::tangential, Family::cohesion, Family::rolling})
-        out += fmt::format("{}{} = \"{}\"", out.empty() ? "" : ", ", family_name(f),
-                           contact_table().name_of(m, f));
-    return out;
-}
-
 void read_run(const Section& s, RunConfig& run) {
     run.seed = static_cast<std::uint64_t>(
         s.integer("seed", 1, Range::non_negative(), "random seed"));
@@ -200,7 +191,7 @@ void read_pairs(const Section& root, const std::vector<MaterialConfig>& mats, co
             if (p.has(k.name) && !table.used(models, k.name))
                 warnings.push_back(fmt::format(
                     "{}: key '{}' = {} has no effect: it is read by {}, and the case has {}", p.where(k.name),
-                    p.key_path(k.name), v, table.users(k.name), selected_models(models)));
+                    p.key_path(k.name), v, table.users(k.name), table.selected(models, k.name)));
         }
     }
     for (const auto& pc : pairs) {  // resolved configuration shows every pair

@@ -85,6 +85,19 @@ std::string ContactTable::users(std::string_view key) const {
     return out.empty() ? "no model" : out;
 }
 
+std::string ContactTable::selected(const ContactModels& m, std::string_view key) const {
+    std::string out;
+    for (Family f : {Family::normal, Family::tangential, Family::cohesion, Family::rolling}) {
+        bool reads = false;
+        for (const SubModelInfo& info : models)
+            for (std::string_view k : info.keys) reads = reads || (info.family == f && k == key);
+        if (reads)
+            out += (out.empty() ? "" : ", ") + std::string(family_name(f)) + " = \"" +
+                   std::string(name_of(m, f)) + "\"";
+    }
+    return out;
+}
+
 PairKeys ContactTable::defaults() const {
     PairKeys k;
     for (const PairKey& p : keys) p.of(k) = p.def;

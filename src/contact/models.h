@@ -288,6 +288,8 @@ struct ContactTable {
     bool used(const ContactModels& m, std::string_view key) const;
     // The models that read `key`, as `family = "name"` items ("rolling = \"epsd\", ...").
     std::string users(std::string_view key) const;
+    // The models m selects in the families that have a model reading `key`, as above.
+    std::string selected(const ContactModels& m, std::string_view key) const;
     // Every key at its default (a pair the case adds).
     PairKeys defaults() const;
 };
