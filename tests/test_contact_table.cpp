@@ -125,8 +125,7 @@ TEST(ContactTable, WithoutCohesionZeroesTheFillOffKeysOnly) {
 }
 
 // The study's "does this key change the bed" and the fill's without_cohesion() read one table:
-// a key the fill zeroes shares beds unless its table entry says it reaches the bed another way
-// (surface_energy: the JKR range sizes the neighbour search of the fill too).
+// the keys the fill zeroes (both cohesion keys) share a bed when the fill settles without them.
 TEST(ContactTable, BedRelevanceFollowsTheTable) {
     for (const PairKey& k : contact_table().keys) {
         const std::string key = "pairs.particle-particle." + std::string(k.name);
@@ -137,7 +136,8 @@ TEST(ContactTable, BedRelevanceFollowsTheTable) {
         }
     }
     EXPECT_FALSE(study::bed_relevant_key("pairs.particle-particle.cohesion_energy_density", false));
-    EXPECT_TRUE(study::bed_relevant_key("pairs.particle-particle.surface_energy", false));
+    EXPECT_FALSE(study::bed_relevant_key("pairs.particle-particle.surface_energy", false));
+    EXPECT_TRUE(study::bed_relevant_key("pairs.particle-particle.rolling_friction", false));
 }
 
 TEST(ContactTable, CoarseGrainingScalesTheKeysTheTableMarks) {
@@ -194,6 +194,44 @@ TEST(ContactTable, UnusedKeyWarningReachesValidateAndSummary) {
     const auto summary = nlohmann::json::parse(rheo::test::slurp(d / "run" / "summary.json"));
     ASSERT_EQ(summary["warnings"].size(), 1u) << summary["warnings"].dump();
     EXPECT_TRUE(mentions(summary["warnings"][0].get<std::string>(), "pairs.particle-particle.surface_energy"));
+}
+
+// What BedRelevanceFollowsTheTable relies on for surface_energy: with the fill's cohesion off,
+// a JKR bed settles to the same bits whatever the surface energy (its range still widens the
+// neighbour search), and with it on the bed differs (the comparison can fail).
+TEST(ContactTable, JkrSurfaceEnergyDoesNotChangeABedFilledWithoutCohesion) {
+    const auto d = rheo::test::temp_dir("contact_table_jkr_bed");
+    const std::string text = R"([run]
+rayleigh_fraction = 0.25
+threads = 2
+[contact]
+cohesion = "jkr"
+[vessel]
+preset = "ft4-25mm"
+[particles.fill]
+count = 40
+diameter = 0.0025
+settle_min_time = 0.01
+settle_max_time = 0.05
+[program]
+preset = "custom"
+[[program.step]]
+kind = "fill"
+[[program.step]]
+kind = "settle"
+)";
+    std::string log;
+    auto bed = [&](const std::string& name, const std::string& gamma, bool fill_cohesion) {
+        const std::string set = " --set pairs.particle-particle.surface_energy=" + gamma +
+                                " --set pairs.particle-vessel.surface_energy=" + gamma +
+                                (fill_cohesion ? " --set particles.fill.cohesion=true" : "");
+        EXPECT_EQ(rheo::test::run_case_cli(d, name, text, "-q" + set, &log), 0) << log;
+        return rheo::test::slurp(d / name / "bed_settled.csv");
+    };
+    const std::string none = bed("g0", "0", false);
+    ASSERT_FALSE(none.empty());
+    EXPECT_EQ(bed("g1", "1", false), none);
+    EXPECT_NE(bed("g1c", "1", true), none);
 }
 #endif
 

@@ -176,7 +176,8 @@ TEST(StudyFile, CasesSeedsAndBedGroups) {
     // Cohesion is zero while a fill settles without cohesion (the default).
     EXPECT_FALSE(rheo::study::bed_relevant_key("pairs.particle-particle.cohesion_energy_density", false));
     EXPECT_TRUE(rheo::study::bed_relevant_key("pairs.particle-particle.cohesion_energy_density", true));
-    EXPECT_TRUE(rheo::study::bed_relevant_key("pairs.particle-particle.surface_energy", false));
+    EXPECT_FALSE(rheo::study::bed_relevant_key("pairs.particle-particle.surface_energy", false));
+    EXPECT_TRUE(rheo::study::bed_relevant_key("pairs.particle-particle.surface_energy", true));
     // Per-point seeds differ between points.
     const auto pp = rheo::study::load_study(write_study("plan2", study_text("seeds = \"per-point\"\n")).string());
     EXPECT_NE(pp.cases[0].seed, pp.cases[2].seed);

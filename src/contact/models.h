@@ -130,12 +130,12 @@ inline constexpr PairKey kPairKeys[] = {
      .def = 0.0, .range = Bounds::non_negative(), .field = &PairKeys::cohesion_energy_density,
      .coarse_grain = CoarseGrainRule::cohesion, .fill_off = true, .bed = BedEffect::unless_fill_off,
      .liggghts = "cohesionEnergyDensity"},
-    // Not scaled by coarse-graining (no rule for JKR yet). Its JKR interaction range sizes the
-    // neighbour search of the whole run, the fill included, so a change can alter a settled bed
-    // even though the fill zeroes the force.
+    // Not scaled by coarse-graining (no rule for JKR yet). Its JKR range still widens the
+    // neighbour search of the fill, but only touching entries enter the sums, in row order
+    // (docs/step.md), so the settled bed does not depend on it.
     {.name = "surface_energy", .unit = "J/m^2", .what = "JKR surface energy in J/m^2", .def = 0.0,
      .range = Bounds::non_negative(), .field = &PairKeys::surface_energy, .fill_off = true,
-     .liggghts = {}},
+     .bed = BedEffect::unless_fill_off, .liggghts = {}},
 };
 
 // ---- sub-models
