@@ -58,7 +58,7 @@ include(cmake/layers.cmake)
 rheo_layer(core)
 rheo_layer(particles PUBLIC core)
 target_link_libraries(rheo_particles PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
-rheo_layer(contact INTERFACE PUBLIC core)
+rheo_layer(contact PUBLIC core)  # contact/models.cpp: the runtime view of the model table
 rheo_layer(mesh PUBLIC core)
 rheo_layer(config PUBLIC contact core particles)
 target_link_libraries(rheo_config PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
