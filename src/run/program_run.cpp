@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "config/program_presets.h"
+#include "contact/models.h"
 #include "core/error.h"
 #include "core/stop_flag.h"
 #include "dynamics/mesh_forces.h"
@@ -39,10 +40,7 @@ struct Stop {};  // thrown inside the runner (never inside a step) to end the pr
 std::optional<Model> fill_model(const Model& full, const Config& c) {
     if (c.fill.cohesion) return std::nullopt;
     Model fill = full;
-    for (auto& p : fill.pair_params) {
-        p.cohesion_energy_density = 0;
-        p.surface_energy = 0;
-    }
+    for (auto& p : fill.pair_params) without_cohesion(p);
     return fill;
 }
 
