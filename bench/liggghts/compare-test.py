@@ -47,7 +47,7 @@ CORNERS = {  # name -> (mu_s, mu_r, k [J/m^3]) between particles: Figure 1's fou
 # test runs go to rheodem-NAME/ (the default's to rheodem/) and are labelled so in the results.
 MODES = {
     "default": [],
-    "liggghts": ["contact.mesh_semantics=liggghts"],
+    "liggghts": ["contact.mesh_semantics=liggghts", "neighbor.mesh_contacts_per_particle=16"],
 }
 BLADES = {
     "coarse": (24, 3, 24),     # radial, chord, circumferential segments: 1,528 triangles
