@@ -41,8 +41,9 @@ TriangleMesh fold(double fold_deg, bool ridge, double L = 2e-3) {
     return m;
 }
 
-// The case of a frozen sphere at `c` over the mesh `stl`, with extra [contact] lines.
-Simulation scene(const fs::path& stl, const Vec3& c, const std::string& contact, const std::string& extra = "") {
+// The case of a frozen sphere at `c` over the mesh `stl`, with extra [contact] lines and extra
+// lines of the mesh (its axis, its motion).
+Simulation scene(const fs::path& stl, const Vec3& c, const std::string& contact, const std::string& mesh_extra = "") {
     return make_simulation_from_toml(fmt::format(R"(
 [run]
 dt = 1e-5
@@ -55,13 +56,13 @@ rolling = "epsd2"
 position = [{:.17g}, {:.17g}, {:.17g}]
 radius = {}
 material = "particle"
-{}
 [[meshes]]
 name = "m"
 stl = "{}"
 material = "blade"
 two_sided = true
-)", contact, c.x, c.y, c.z, kR, extra, stl.string()));
+{}
+)", contact, c.x, c.y, c.z, kR, stl.string(), mesh_extra));
 }
 
 double hertz(const Model& m, double delta) {
@@ -277,24 +278,7 @@ angular_velocity = {}
                           Mode{"mesh_rolling_spin = \"particle\"", false, false},
                           Mode{"mesh_rolling_reaction = false", true, false}}) {
         const Vec3 c{0.2e-3, 0.3e-3, kR - delta};  // over triangle 0 away from the diagonal
-        Simulation sim = make_simulation_from_toml(fmt::format(R"(
-[run]
-dt = 1e-5
-steps = 1
-gravity = [0, 0, 0]
-[contact]
-rolling = "epsd2"
-{}
-[[particles.spheres]]
-position = [{:.17g}, {:.17g}, {:.17g}]
-radius = {}
-material = "particle"
-[[meshes]]
-name = "m"
-stl = "{}"
-material = "blade"
-{}
-)", md.keys, c.x, c.y, c.z, kR, (d / "plate.stl").string(), spin));
+        Simulation sim = scene(d / "plate.stl", c, md.keys, spin);
         const Model& m = sim.model();
         State& s = sim.state;
         s.mesh.count[0] = 0;
