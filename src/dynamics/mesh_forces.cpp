@@ -249,7 +249,7 @@ void compute_mesh_forces(const Model& m, State& s, int begin, int end) {
     fn(m, s, begin, end);
 }
 
-void sum_body_loads(const Model& m, State& s, bool accumulate) {
+void sum_body_loads(const Model& m, State& s) {
     for (auto& bs : s.bodies) {
         bs.force = {};
         bs.torque = {};
@@ -270,18 +270,24 @@ void sum_body_loads(const Model& m, State& s, bool accumulate) {
     }
     for (std::size_t b = 0; b < m.meshes.size(); ++b) {
         MeshBodyState& bs = s.bodies[b];
-        const MeshBody& mb = m.meshes[b];
-        const Vec3& a = mb.motion.axis;
+        const Vec3& a = m.meshes[b].motion.axis;
         const double v_ax = dot(bs.velocity, a);
         const double f_a = dot(bs.force, a), t_a = dot(bs.torque, a);
         bs.f_axial = v_ax > 0 ? -f_a : f_a;
         bs.t_resist = bs.omega < 0 ? t_a : -t_a;
         bs.power = -(dot(bs.force, bs.velocity) + t_a * bs.omega);
-        if (!accumulate) continue;
+    }
+}
+
+void integrate_body_energy(const Model& m, State& s) {
+    for (std::size_t b = 0; b < m.meshes.size(); ++b) {
+        MeshBodyState& bs = s.bodies[b];
+        const MeshBody& mb = m.meshes[b];
         bs.work += bs.power * m.dt;
         const int k = mb.motion.segment_at(s.time);
         if (k >= 0 && mb.motion.segments[k].helix) {
             // dE/dh = T/(R tan|alpha|) + F, with dh = |v_ax| dt (ft4.md section 3.2).
+            const double v_ax = dot(bs.velocity, mb.motion.axis);
             const double tan_a = std::tan(std::fabs(mb.motion.segments[k].helix_angle_deg) * M_PI / 180.0);
             bs.ft4_energy += (bs.t_resist / (mb.tip_radius * tan_a) + bs.f_axial) * std::fabs(v_ax) * m.dt;
         }

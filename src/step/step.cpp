@@ -1,11 +1,6 @@
-// step.cpp: the pipeline, one parallel region per step (docs/step.md). Each stage is timed into
-// s.profile by the team's first thread.
+// step.cpp: the pipeline, one parallel region per step (docs/step.md). The stages are functions
+// of a TeamMember (step/step_context.h); each is timed into s.profile by the team's first thread.
 #include "step/step.h"
-
-#include <omp.h>
-
-#include <algorithm>
-#include <chrono>
 
 #include "collide/neighbor_list.h"
 #include "collide/spatial_sort.h"
@@ -13,207 +8,153 @@
 #include "dynamics/integrate.h"
 #include "dynamics/mesh_forces.h"
 #include "dynamics/rigid_body.h"
-#include "state/team_rows.h"
-#include "step/team_balance.h"
+#include "step/step_context.h"
 
 namespace rheo {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
+// Kick + drift with last step's forces (clumps: their bodies, then a barrier).
+void first_half_kick(TeamMember& t) {
+    integrate_first_half(t.m, t.s);
+    if (t.s.clumps.nb > 0) t.barrier();
+    t.lap(t.s.profile.integrate);
 }
 
-// Stage times as seen by the team's first thread (outside a region: the calling thread): each
-// lap adds the time since its previous lap to a stage's slot, so a stage that a barrier closes
-// also carries that thread's wait at the barrier, and the stages add up to the step. The other
-// threads' laps are no-ops.
-class Laps {
-public:
-    Laps() : last_(Clock::now()) {}
-    void lap(double& slot) {
-        if (omp_get_thread_num() != 0) return;
-        const Clock::time_point now = Clock::now();
-        slot += std::chrono::duration<double>(now - last_).count();
-        last_ = now;
-    }
-
-private:
-    Clock::time_point last_;
-};
-
-// Threads for the step's region: one below kParallelMinParticles (a region costs microseconds),
-// and never more than the per-thread scratch that make_state allocated.
-int team_size(const State& s) {
-    if (s.n < kParallelMinParticles) return 1;
-    const int nt = std::min(omp_get_max_threads(), s.team.capacity);
-    return std::max(1, std::min(nt, static_cast<int>(s.mesh.scratch.size())));
-}
-
-// The split of the rows (remade after a sort, which re-orders them) and the work queues of the
-// force passes. One thread.
-void prepare_rows(State& s, int nt) {
-    prepare_team_split(s, nt);
-    for (int q = 0; q < TeamSplit::kQueues; ++q) fill_team_queue(s, q, nt);
-}
-
-// Team code: sorts and rebuilds when due, else rebuilds if `stale`.
-void refresh_neighbor_list(const Model& m, State& s, bool sort, bool stale) {
-    if (sort) {
+// Has any particle left its skin? Then (or when a spatial sort is due, sorting first) the
+// neighbour list is rebuilt and the particles near walls marked; after a sort the rows are
+// split again.
+void neighbor_stage(TeamMember& t) {
+    StepContext& c = t.step;
+    flag_stale_neighbor_list(t.m, t.s, c.stale);
+    t.barrier();
+    t.lap(t.s.profile.neighbor);
+    if (c.sort) {
 #pragma omp single
-        spatial_sort(m, s);
+        spatial_sort(t.m, t.s);
     }
-    if (sort || stale) {
-        build_neighbor_list(m, s);
-        mark_particles_near_walls(m, s);
+    if (c.sort || c.stale != 0) {
+        build_neighbor_list(t.m, t.s);
+        mark_particles_near_walls(t.m, t.s);
     }
+    if (c.sort) {
+#pragma omp single
+        prepare_rows(t.s, c.threads);
+    }
+    t.lap(t.s.profile.neighbor);
 }
 
-// The pair entries, walls and mesh bodies of each chunk of rows from the team's queue
+// The pair entries, walls and mesh bodies of each chunk of rows from the team's queue 0
 // (state/team_rows.h): the work of a row is its pair entries, and where the blade is, its mesh
 // contacts; a thread that finished its own chunks early takes chunks another has not reached.
 // Each chunk writes only its rows' entries and slots (walls before mesh, as in one thread): the
-// same bits for any split. Returns the seconds spent on other threads' rows.
-double force_pass(const Model& m, State& s, Laps& laps) {
-    return for_each_team_chunk(s, 0, [&](int begin, int end) {
-        compute_pair_forces(m, s, begin, end);
-        laps.lap(s.profile.pair_forces);
-        compute_wall_forces(m, s, begin, end);
-        laps.lap(s.profile.wall_forces);
-        compute_mesh_forces(m, s, begin, end);
-        laps.lap(s.profile.mesh_forces);
+// same bits for any split. Ends on a barrier.
+void force_pass(TeamMember& t) {
+    t.for_each_chunk(0, [&](int begin, int end) {
+        compute_pair_forces(t.m, t.s, begin, end);
+        t.lap(t.s.profile.pair_forces);
+        compute_wall_forces(t.m, t.s, begin, end);
+        t.lap(t.s.profile.wall_forces);
+        compute_mesh_forces(t.m, t.s, begin, end);
+        t.lap(t.s.profile.mesh_forces);
     });
+    t.barrier();
+    t.lap(t.s.profile.mesh_forces);
 }
 
-// What the team does after the forces of a step (Tail::none in compute_forces).
-enum class Tail { none, kick_and_scan };
+// The loads on the mesh bodies, on the team's last thread (a fixed one, so that the balance
+// learns their cost); the others go on to the gather.
+bool on_last_thread() { return omp_get_thread_num() == omp_get_num_threads() - 1; }
 
-// Team code: the force stages for a current neighbour list: the force pass, one barrier, then
-// the gather of each chunk of rows from the team's second queue, with (Tail::kick_and_scan)
-// the second half kick and the checks of the same rows while they are in cache; the body loads
-// on the team's last thread (a fixed one, so that the balance learns their cost). With clumps,
-// their loads and second half after a barrier, and then the checks of each thread's own rows.
-// Adds to `helped` this thread's time on other threads' rows (their cost, credited to them by
-// for_each_team_chunk) and to `waited` its time at barriers; `scan` gets this thread's checks.
-void force_stages(const Model& m, State& s, bool accumulate, Tail tail, Laps& laps, double& helped,
-                  double& waited, StateScan& scan) {
-    const auto barrier = [&] {
-        const Clock::time_point at = Clock::now();
-#pragma omp barrier
-        waited += seconds_since(at);
-    };
-    helped += force_pass(m, s, laps);
-    barrier();
-    laps.lap(s.profile.mesh_forces);
-    if (omp_get_thread_num() == omp_get_num_threads() - 1) sum_body_loads(m, s, accumulate);
-    const bool kick = tail == Tail::kick_and_scan;
-    const bool members = s.clumps.nb > 0;
-    helped += for_each_team_chunk(s, 1, [&](int begin, int end) {
-        gather_forces(s, begin, end);
-        laps.lap(s.profile.gather);
-        if (!kick) return;
-        kick_second_half(m, s, begin, end);  // clump members wait for their clump
-        laps.lap(s.profile.integrate);
-        if (members) return;
-        scan_rows(m, s, begin, end, scan);
-        laps.lap(s.profile.checks);
+void body_loads(TeamMember& t) {
+    if (on_last_thread()) sum_body_loads(t.m, t.s);
+}
+
+void body_loads_and_energy(TeamMember& t) {
+    if (!on_last_thread()) return;
+    sum_body_loads(t.m, t.s);
+    integrate_body_energy(t.m, t.s);
+}
+
+// Clump members' loads into their bodies, after a barrier (ends on the team's barrier).
+void clump_loads(TeamMember& t) {
+    t.barrier();
+    reduce_clump_loads(t.m, t.s);
+    t.lap(t.s.profile.gather);
+}
+
+// The gather of each chunk of rows from the team's queue 1, then the clumps' loads.
+void gather(TeamMember& t) {
+    t.for_each_chunk(1, [&](int begin, int end) {
+        gather_forces(t.s, begin, end);
+        t.lap(t.s.profile.gather);
     });
-    if (!members) return;
-    barrier();
-    reduce_clump_loads(m, s);  // ends on the team's barrier
-    laps.lap(s.profile.gather);
-    if (!kick) return;
-    integrate_clumps_second_half(m, s);
-    barrier();
-    laps.lap(s.profile.integrate);
-    const Rows rows = team_rows(s);
-    scan_rows(m, s, rows.begin, rows.end, scan);
-    laps.lap(s.profile.checks);
+    if (t.s.clumps.nb > 0) clump_loads(t);
+}
+
+// The gather of each chunk of rows from queue 1 with the second half kick and the checks of the
+// same rows while they are in cache. With clumps, their loads and second half after a barrier
+// (members wait for their clump), then the checks of this thread's own rows.
+void gather_kick_and_check(TeamMember& t) {
+    const bool members = t.s.clumps.nb > 0;
+    t.for_each_chunk(1, [&](int begin, int end) {
+        gather_forces(t.s, begin, end);
+        t.lap(t.s.profile.gather);
+        kick_second_half(t.m, t.s, begin, end);
+        t.lap(t.s.profile.integrate);
+        if (members) return;
+        scan_rows(t.m, t.s, begin, end, t.scan);
+        t.lap(t.s.profile.checks);
+    });
+    if (members) {
+        clump_loads(t);
+        integrate_clumps_second_half(t.m, t.s);
+        t.barrier();
+        t.lap(t.s.profile.integrate);
+        const Rows rows = team_rows(t.s);
+        scan_rows(t.m, t.s, rows.begin, rows.end, t.scan);
+        t.lap(t.s.profile.checks);
+    }
+    merge_scan(t.step.scan, t.scan);
 }
 
 }  // namespace
 
 void compute_forces(const Model& m, State& s) {
-    const int nt = team_size(s);
-    prepare_rows(s, nt);
-    int stale = 0;
-    bool sort = false;
-    Laps laps;
-#pragma omp parallel num_threads(nt)
-    {
-        flag_stale_neighbor_list(m, s, stale);
-#pragma omp single
-        sort = spatial_sort_due(m, s);
-        refresh_neighbor_list(m, s, sort, stale != 0);
-        if (sort) {
-#pragma omp single
-            prepare_rows(s, nt);
-        }
-        laps.lap(s.profile.neighbor);
-        double helped = 0, waited = 0;
-        StateScan unused;
-        force_stages(m, s, false, Tail::none, laps, helped, waited, unused);
-    }
-    laps.lap(s.profile.gather);
+    StepContext c(m, s);
+    c.sort = spatial_sort_due(m, s);
+    run_team(c, [](TeamMember& t) {
+        neighbor_stage(t);
+        force_pass(t);
+        body_loads(t);
+        gather(t);
+    });
+    c.laps.lap(s.profile.gather);
 }
 
 void step(const Model& m, State& s) {
-    const Clock::time_point t0 = Clock::now();
-    const int nt = team_size(s);
-    prepare_rows(s, nt);
-    alignas(64) Laps outside;
+    const StepClock::time_point t0 = StepClock::now();
+    StepContext c(m, s);
     // The mesh bodies at the new time (their motion is prescribed: nothing below changes it).
     // The forces are for the new positions and time; the body loads' power is integrated with
     // the time of the new state, so the step's segment is the one containing t_{n+1}.
     update_kinematics(m, s, s.time + m.dt);
     s.time += m.dt;
-    const bool sort = spatial_sort_due(m, s);
-    outside.lap(s.profile.kinematics);
-    // Shared by the team: each on its own cache line, away from the first thread's stack.
-    alignas(64) int stale = 0;
-    alignas(64) StateScan scan;
-    scan.bad = s.n;
-#pragma omp parallel num_threads(nt)
-    {
-        Laps laps = outside;  // own copy: the team's first thread writes it at every stage
-        // Kick + drift with last step's forces; has any particle left its skin?
-        integrate_first_half(m, s);
-        if (s.clumps.nb > 0) {
-#pragma omp barrier
-        }
-        laps.lap(s.profile.integrate);
-        flag_stale_neighbor_list(m, s, stale);
-#pragma omp barrier
-        laps.lap(s.profile.neighbor);
-        refresh_neighbor_list(m, s, sort, stale != 0);
-        if (sort) {
-#pragma omp single
-            prepare_rows(s, nt);
-        }
-        laps.lap(s.profile.neighbor);
-        // Forces, the kick with them and the checks.
-        const Clock::time_point begin = Clock::now();
-        double helped = 0, waited = 0;
-        StateScan mine;
-        mine.bad = s.n;
-        force_stages(m, s, true, Tail::kick_and_scan, laps, helped, waited, mine);
-        merge_scan(scan, mine);
-        const double own = seconds_since(begin) - helped - waited;
-        if (s.team.threads == nt) {
-            double* slot = s.team.busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * TeamSplit::kStride;
-            slot[TeamSplit::kBusy] += own;
-            slot[TeamSplit::kOwnTotal] += own;
-            slot[TeamSplit::kHelpTotal] += helped;
-            slot[TeamSplit::kWaitTotal] += waited;
-        }
-        if (omp_get_thread_num() == 0) outside = laps;
-    }
+    c.sort = spatial_sort_due(m, s);
+    c.laps.lap(s.profile.kinematics);
+    run_team(c, [](TeamMember& t) {
+        first_half_kick(t);
+        neighbor_stage(t);
+        t.start_busy_time();
+        force_pass(t);
+        body_loads_and_energy(t);
+        gather_kick_and_check(t);
+        t.credit_busy_time();
+    });
     rebalance_team_split(s);
     ++s.step;
-    report_state(m, s, scan);
-    outside.lap(s.profile.checks);
+    report_state(m, s, c.scan);
+    c.laps.lap(s.profile.checks);
     s.profile.total += seconds_since(t0);
 }
 
