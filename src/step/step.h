@@ -4,8 +4,9 @@
 // build_neighbor_list, the clump stages, mark_particles_near_walls) are
 // written to be called by every thread of an OpenMP parallel region that step() opens, sharing
 // their loops with orphaned work-sharing directives (`omp for`), or by one thread outside any
-// region (then each loop runs whole). Each says whether it ends on a barrier; step() places the
-// barriers the data flow needs, two regions and one or two barriers per step.
+// region (then each loop runs whole). Each says whether it ends on a barrier; the stages of
+// step.cpp (functions of a TeamMember, step/step_context.h) place the barriers the data flow
+// needs, in one region per step.
 #pragma once
 
 #include <string>

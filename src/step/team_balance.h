@@ -18,7 +18,7 @@ namespace rheo {
 
 // Before a region of `nt` threads: (re)makes s.team for nt threads if it was made for another
 // size or before the last spatial sort. Never allocates: nt is at most the capacity make_state
-// gave it (step.cpp's team_size).
+// gave it (step/step_context.h's team_size).
 void prepare_team_split(State& s, int nt);
 
 // After the step's second region, with each thread's busy time added to s.team.busy: counts
