@@ -15,13 +15,18 @@
 
 namespace rheo {
 
-struct CohesionNone {
+// What the models that act only while the surfaces overlap share (none, sjkr, sjkr2): no
+// history, no range beyond touching, in contact while delta > 0.
+struct CohesionWhileOverlapping {
     static constexpr int kHistorySlots = 0;
     static constexpr bool kLongRange = false;
     static double interaction_range(const PairParams&, double) noexcept { return 0.0; }
     static bool in_contact(const PairParams&, const ContactGeometry& g, const double*) noexcept {
         return g.overlap > 0.0;
     }
+};
+
+struct CohesionNone : CohesionWhileOverlapping {
     static void normal(const PairParams& p, const ContactGeometry& g, double v_n, double*,
                        NormalState& ns) noexcept {
         HertzNormal::evaluate(p, g, v_n, ns);

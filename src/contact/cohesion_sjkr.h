@@ -29,10 +29,8 @@
 namespace rheo {
 
 struct CohesionSjkr : CohesionByArea<CohesionSjkr> {
-    // [m^2] intersection disc area for the geometry g; 0 when not overlapping.
-    static double contact_area(const ContactGeometry& g) noexcept {
-        const double d = g.overlap;
-        if (!(d > 0.0)) return 0.0;
+    // [m^2] the intersection disc area for the geometry g at overlap d > 0.
+    static double lens_area(const ContactGeometry& g, double d) noexcept {
         constexpr double pi = std::numbers::pi;
         if (g.wall) return pi * d * (2.0 * g.r_i - d);
         const double r = g.r_i + g.r_j - d;
@@ -40,7 +38,6 @@ struct CohesionSjkr : CohesionByArea<CohesionSjkr> {
                             (2.0 * (g.r_i + g.r_j) - d) / (r * r);
         return area > 0.0 ? area : 0.0;
     }
-
 };
 
 }  // namespace rheo

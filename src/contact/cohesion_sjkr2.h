@@ -19,14 +19,11 @@
 namespace rheo {
 
 struct CohesionSjkr2 : CohesionByArea<CohesionSjkr2> {
-    // [m^2] the sjkr2 area for the geometry g; 0 when not overlapping.
-    static double contact_area(const ContactGeometry& g) noexcept {
-        const double d = g.overlap;
-        if (!(d > 0.0)) return 0.0;
+    // [m^2] the sjkr2 area for the geometry g at overlap d > 0.
+    static double lens_area(const ContactGeometry& g, double d) noexcept {
         constexpr double two_pi = 2.0 * std::numbers::pi;
         return g.wall ? two_pi * g.r_i * d : two_pi * d * (2.0 * g.r_eff);
     }
-
 };
 
 }  // namespace rheo

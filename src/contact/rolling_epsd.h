@@ -1,5 +1,5 @@
 // rolling_epsd.h: elastic-plastic spring-dashpot rolling resistance (LIGGGHTS `rolling_friction
-// epsd`), and the spring/limit/dashpot step shared with epsd2 and epsd3.
+// epsd`), the spring/limit/dashpot step shared with epsd2, and the model family of epsd3.
 //
 // Design note. Ai et al. (2011) model C, as LIGGGHTS 3.8 implements it (contact-models.md
 // section 1.5, benchmarks.md section 3). History: the spring torque M_old (3 doubles).
@@ -63,30 +63,32 @@ inline Vec3 spring_limit_dashpot(const PairParams& p, const ContactGeometry& g,
 
 }  // namespace rolling_detail
 
-struct RollingEpsd {
+// The EPSD model with k_r = c k_n mu_r^2 R*^2, the prefactor c = Model::prefactor(p) (epsd:
+// 2.25; epsd3: the user's rolling_stiffness), and the viscous part C_r = eta_r 2 sqrt(I_r k_r).
+template <class Model>
+struct RollingEpsdFamily {
     static constexpr int kHistorySlots = 3;
     static constexpr double kHistoryMirror = -1.0;  // M grows along w_i - w_j
 
-    // [N m/rad] k_r = 2.25 k_n mu_r^2 R*^2.
+    // [N m/rad] k_r.
     static double stiffness(const PairParams& p, const ContactGeometry& g,
                             const NormalState& ns) noexcept {
         const double mr = p.rolling_friction * g.r_eff;
-        return 2.25 * ns.k_n * mr * mr;
+        return Model::prefactor(p) * ns.k_n * mr * mr;
     }
 
     static Vec3 torque(const PairParams& p, const ContactGeometry& g, const NormalState& ns,
                        double dt, double* hist) noexcept {
-        return damped_torque(p, g, ns, dt, hist, stiffness(p, g, ns));
-    }
-
-    // The EPSD step for a given rolling stiffness k_r, with the viscous part
-    // C_r = eta_r 2 sqrt(I_r k_r) (shared with epsd3, which differs only in k_r).
-    static Vec3 damped_torque(const PairParams& p, const ContactGeometry& g, const NormalState& ns,
-                              double dt, double* hist, double k_r) noexcept {
+        const double k_r = stiffness(p, g, ns);
         const double c_r =
             p.rolling_damping * 2.0 * std::sqrt(rolling_detail::rolling_inertia(g) * k_r);
         return rolling_detail::spring_limit_dashpot(p, g, ns, dt, hist, k_r, c_r);
     }
+};
+
+struct RollingEpsd : RollingEpsdFamily<RollingEpsd> {
+    // k_r = 2.25 k_n mu_r^2 R*^2.
+    static constexpr double prefactor(const PairParams&) noexcept { return 2.25; }
 };
 
 }  // namespace rheo

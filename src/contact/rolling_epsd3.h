@@ -19,21 +19,9 @@
 
 namespace rheo {
 
-struct RollingEpsd3 {
-    static constexpr int kHistorySlots = 3;
-    static constexpr double kHistoryMirror = -1.0;  // M grows along w_i - w_j
-
-    // [N m/rad] k_r = k_rs k_n mu_r^2 R*^2.
-    static double stiffness(const PairParams& p, const ContactGeometry& g,
-                            const NormalState& ns) noexcept {
-        const double mr = p.rolling_friction * g.r_eff;
-        return p.rolling_stiffness * ns.k_n * mr * mr;
-    }
-
-    static Vec3 torque(const PairParams& p, const ContactGeometry& g, const NormalState& ns,
-                       double dt, double* hist) noexcept {
-        return RollingEpsd::damped_torque(p, g, ns, dt, hist, stiffness(p, g, ns));
-    }
+struct RollingEpsd3 : RollingEpsdFamily<RollingEpsd3> {
+    // k_r = k_rs k_n mu_r^2 R*^2.
+    static double prefactor(const PairParams& p) noexcept { return p.rolling_stiffness; }
 };
 
 }  // namespace rheo

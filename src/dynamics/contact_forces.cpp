@@ -38,58 +38,6 @@ inline void add_to_row_sum(double* sum, const Vec3& force, const Vec3& torque_i)
     sum[5] += torque_i.z;
 }
 
-template <class Law>
-void pair_batch(const Model& m, State& s, int begin, int end) {
-    NeighborList& nl = s.nbr;
-    const int stride = Law::kHistorySlots;
-    const double range = m.interaction_range;
-    const double dt = m.dt;
-    for (int i = begin; i < end; ++i) {
-        const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
-        double worst = 0.0;
-        double* sum = start_row_sum(m, s, i);
-        for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-            const int j = nl.j[k];
-            double* hist = nl.hist.data() + k * stride;
-            const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            const double rsum = ri + s.radius[j];
-            const double reach = rsum + range;
-            if (!(r2 < reach * reach && r2 > 0.0)) {  // the common case: out of reach
-                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-                nl.touching[k] = 0;  // results of this entry are not read (gather skips it)
-                continue;
-            }
-            bool touching = false;
-            ContactResult res;
-            {
-                const double r = std::sqrt(r2);
-                ContactGeometry g;
-                g.n = Vec3{dx, dy, dz} / r;
-                g.overlap = rsum - r;
-                g.r_i = ri;
-                g.r_j = s.radius[j];
-                g.r_eff = ri * g.r_j / rsum;
-                g.m_i = s.mass[i];
-                g.m_j = s.mass[j];
-                g.m_eff = g.m_i * g.m_j / (g.m_i + g.m_j);
-                g.v_rel = {s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]};
-                g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
-                g.w_j = {s.wx[j], s.wy[j], s.wz[j]};
-                g.wall = false;
-                const PairParams& p = m.pair(s.material[i], s.material[j]);
-                touching = Law::evaluate(p, g, dt, hist, res);
-                if (g.overlap > 0.0) worst = std::max(worst, g.overlap / std::min(ri, g.r_j));
-            }
-            nl.touching[k] = touching ? 1 : 0;
-            if (!touching) continue;
-            nl.set_result(k, res.force, res.torque_i, res.torque_j);
-            add_to_row_sum(sum, res.force, res.torque_i);
-        }
-        s.row_max_overlap[i] = worst;
-    }
-}
-
 // Reach test of particle (x, r) against analytic wall `wall`: false when out of reach (the
 // common case), else the normal, the overlap and the wall velocity at the contact.
 inline bool wall_reach(const Model& m, const Wall& wall, const Vec3& x, double ri, Vec3& n,
@@ -118,56 +66,199 @@ inline bool wall_reach(const Model& m, const Wall& wall, const Vec3& x, double r
     return true;
 }
 
-// Analytic walls for particles [begin, end).
+// ---- The walk that the four batches (pair and wall, scalar and four lanes) share.
+//
+// A Source is what the rows meet: the entries of their half-list rows (PairSource) or the
+// analytic walls (WallSource). For each row start_row says whether anything can be in reach
+// (and starts the row's sums), the candidates c are [first(i), last(i)), reach tests one and
+// fills its Candidate, clear(i, c) zeroes the history of one out of reach (the common case) and marks
+// it not touching (its results are not read: the gather skips it). The in-reach candidates go,
+// in row and candidate order, to an evaluator: a scalar one evaluates each at once, a four-lane
+// one (LaneQueue) queues them across rows and evaluates them four at a time; each entry or slot
+// gets the same results either way.
+template <class Source, class Eval>
+RHEO_SIMD_INLINE void walk_rows(Source& src, Eval& eval, int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+        if (!src.start_row(i)) continue;
+        const auto last = src.last(i);
+        for (auto c = src.first(i); c < last; ++c) {
+            typename Source::Candidate cand;
+            if (src.reach(i, c, cand)) {
+                eval.add(cand);
+            } else {
+                src.clear(i, c);
+            }
+        }
+    }
+    eval.finish();
+}
+
+// The pair entries of rows of the half list. A row starts its sum (start_row_sum) and its
+// deepest overlap at zero.
+struct PairSource {
+    struct Candidate {
+        std::int64_t k;
+        int i, j;
+        double dx, dy, dz, r2;
+    };
+    const Model& m;
+    State& s;
+    const int stride;
+    double xi = 0, yi = 0, zi = 0, ri = 0;
+
+    RHEO_SIMD_INLINE bool start_row(int i) {
+        xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
+        s.row_max_overlap[i] = 0.0;
+        start_row_sum(m, s, i);
+        return true;
+    }
+    RHEO_SIMD_INLINE std::int64_t first(int i) const { return s.nbr.start[i]; }
+    RHEO_SIMD_INLINE std::int64_t last(int i) const { return s.nbr.start[i + 1]; }
+    RHEO_SIMD_INLINE bool reach(int i, std::int64_t k, Candidate& c) const {
+        const int j = s.nbr.j[k];
+        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        const double reach = ri + s.radius[j] + m.interaction_range;
+        if (!(r2 < reach * reach && r2 > 0.0)) return false;
+        c = Candidate{k, i, j, dx, dy, dz, r2};
+        return true;
+    }
+    RHEO_SIMD_INLINE void clear(int, std::int64_t k) const {
+        double* hist = s.nbr.hist.data() + k * stride;
+        for (int h = 0; h < stride; ++h) hist[h] = 0.0;
+        s.nbr.touching[k] = 0;
+    }
+};
+
+// The analytic walls of the rows near one (State::wall_near; the others have every slot clear
+// and every wall out of reach). A candidate is a (particle, wall) slot.
+struct WallSource {
+    struct Candidate {
+        std::int64_t slot;
+        int i, w;
+        Vec3 n, v_wall;
+        double overlap;
+    };
+    const Model& m;
+    State& s;
+    const int stride;
+    Vec3 x{};
+    double ri = 0;
+
+    RHEO_SIMD_INLINE bool start_row(int i) {
+        if (!s.wall_near[i]) return false;
+        x = Vec3{s.x[i], s.y[i], s.z[i]};
+        ri = s.radius[i];
+        return true;
+    }
+    RHEO_SIMD_INLINE int first(int) const { return 0; }
+    RHEO_SIMD_INLINE int last(int) const { return s.n_walls; }
+    RHEO_SIMD_INLINE bool reach(int i, int w, Candidate& c) const {
+        c.slot = static_cast<std::int64_t>(i) * s.n_walls + w;
+        c.i = i;
+        c.w = w;
+        c.overlap = 0.0;
+        return wall_reach(m, m.walls[w], x, ri, c.n, c.overlap, c.v_wall);
+    }
+    RHEO_SIMD_INLINE void clear(int i, int w) const {
+        const std::int64_t slot = static_cast<std::int64_t>(i) * s.n_walls + w;
+        double* hist = s.wall_hist.data() + slot * stride;
+        for (int h = 0; h < stride; ++h) hist[h] = 0.0;
+        s.wall_touch[slot] = 0;
+    }
+};
+
+// A touching pair entry's results: the entry's record and row i's sum (in entry order).
+RHEO_SIMD_INLINE void store_pair_result(State& s, std::int64_t k, int i, const Vec3& force, const Vec3& torque_i,
+                                        const Vec3& torque_j) {
+    s.nbr.set_result(k, force, torque_i, torque_j);
+    add_to_row_sum(s.pair_sum.data() + 6 * static_cast<std::size_t>(i), force, torque_i);
+}
+
+// A touching wall slot's results.
+RHEO_SIMD_INLINE void store_wall_result(State& s, std::int64_t slot, const Vec3& force, const Vec3& torque_i) {
+    s.wall_fx[slot] = force.x;
+    s.wall_fy[slot] = force.y;
+    s.wall_fz[slot] = force.z;
+    s.wall_tx[slot] = torque_i.x;
+    s.wall_ty[slot] = torque_i.y;
+    s.wall_tz[slot] = torque_i.z;
+}
+
+// Scalar evaluators: each in-reach candidate through Law::evaluate at once.
+template <class Law>
+struct ScalarPairEval {
+    const Model& m;
+    State& s;
+    void add(const PairSource::Candidate& c) {
+        const int i = c.i, j = c.j;
+        const double r = std::sqrt(c.r2);
+        ContactGeometry g;
+        g.n = Vec3{c.dx, c.dy, c.dz} / r;
+        g.r_i = s.radius[i];
+        g.r_j = s.radius[j];
+        const double rsum = g.r_i + g.r_j;
+        g.overlap = rsum - r;
+        g.r_eff = g.r_i * g.r_j / rsum;
+        g.m_i = s.mass[i];
+        g.m_j = s.mass[j];
+        g.m_eff = g.m_i * g.m_j / (g.m_i + g.m_j);
+        g.v_rel = {s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]};
+        g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
+        g.w_j = {s.wx[j], s.wy[j], s.wz[j]};
+        g.wall = false;
+        double* hist = s.nbr.hist.data() + c.k * Law::kHistorySlots;
+        ContactResult res;
+        const bool touching = Law::evaluate(m.pair(s.material[i], s.material[j]), g, m.dt, hist, res);
+        if (g.overlap > 0.0)
+            s.row_max_overlap[i] = std::max(s.row_max_overlap[i], g.overlap / std::min(g.r_i, g.r_j));
+        s.nbr.touching[c.k] = touching ? 1 : 0;
+        if (touching) store_pair_result(s, c.k, i, res.force, res.torque_i, res.torque_j);
+    }
+    void finish() {}
+};
+
+template <class Law>
+struct ScalarWallEval {
+    const Model& m;
+    State& s;
+    void add(const WallSource::Candidate& c) {
+        const int i = c.i;
+        ContactGeometry g;
+        g.n = c.n;
+        g.overlap = c.overlap;
+        g.r_i = s.radius[i];
+        g.r_j = 0.0;
+        g.r_eff = g.r_i;
+        g.m_i = s.mass[i];
+        g.m_j = 0.0;
+        g.m_eff = g.m_i;
+        g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - c.v_wall;
+        g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
+        g.w_j = {};
+        g.wall = true;
+        double* hist = s.wall_hist.data() + c.slot * Law::kHistorySlots;
+        ContactResult res;
+        const bool touching = Law::evaluate(m.pair(s.material[i], m.walls[c.w].material), g, m.dt, hist, res);
+        if (g.overlap > 0.0) s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], g.overlap / g.r_i);
+        s.wall_touch[c.slot] = touching ? 1 : 0;
+        if (touching) store_wall_result(s, c.slot, res.force, res.torque_i);
+    }
+    void finish() {}
+};
+
+template <class Law>
+void pair_batch(const Model& m, State& s, int begin, int end) {
+    PairSource src{m, s, Law::kHistorySlots};
+    ScalarPairEval<Law> eval{m, s};
+    walk_rows(src, eval, begin, end);
+}
+
 template <class Law>
 void wall_batch(const Model& m, State& s, int begin, int end) {
-    const int stride = Law::kHistorySlots;
-    const int nw = s.n_walls;
-    const double dt = m.dt;
-    for (int i = begin; i < end; ++i) {
-        if (!s.wall_near[i]) continue;  // every slot clear, every wall out of reach
-        const Vec3 x{s.x[i], s.y[i], s.z[i]};
-        const double ri = s.radius[i];
-        double worst = s.boundary_max_overlap[i];
-        for (int w = 0; w < nw; ++w) {
-            const Wall& wall = m.walls[w];
-            const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
-            double* hist = s.wall_hist.data() + slot * stride;
-            Vec3 n, v_wall;
-            double overlap = 0.0;
-            if (!wall_reach(m, wall, x, ri, n, overlap, v_wall)) {
-                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-                s.wall_touch[slot] = 0;  // results are not read (gather)
-                continue;
-            }
-            ContactGeometry g;
-            g.n = n;
-            g.overlap = overlap;
-            g.r_i = ri;
-            g.r_j = 0.0;
-            g.r_eff = ri;
-            g.m_i = s.mass[i];
-            g.m_j = 0.0;
-            g.m_eff = g.m_i;
-            g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - v_wall;
-            g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
-            g.w_j = {};
-            g.wall = true;
-            ContactResult res;
-            const bool touching =
-                Law::evaluate(m.pair(s.material[i], wall.material), g, dt, hist, res);
-            if (g.overlap > 0.0) worst = std::max(worst, g.overlap / ri);
-            s.wall_touch[slot] = touching ? 1 : 0;
-            if (!touching) continue;
-            s.wall_fx[slot] = res.force.x;
-            s.wall_fy[slot] = res.force.y;
-            s.wall_fz[slot] = res.force.z;
-            s.wall_tx[slot] = res.torque_i.x;
-            s.wall_ty[slot] = res.torque_i.y;
-            s.wall_tz[slot] = res.torque_i.z;
-        }
-        s.boundary_max_overlap[i] = worst;
-    }
+    WallSource src{m, s, Law::kHistorySlots};
+    ScalarWallEval<Law> eval{m, s};
+    walk_rows(src, eval, begin, end);
 }
 
 // The material-pair parameters of four lanes. All four lanes share one material pair in the
@@ -190,34 +281,60 @@ struct ParamsCache {
     }
 };
 
-// Rows [begin, end) of the half list, four contacts at a time (contact/pair_law_x4.h): the
-// reach test as pair_batch, then the in-reach entries are queued across rows and evaluated in
-// groups of four lanes; each entry gets exactly pair_batch's results. Forced inline into the
-// AVX2 entry point below (on plain SSE2 the four lanes are slower than the scalar kernel).
-template <class Law>
-RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end) {
-    using X4 = PairLawX4<Law>;
-    static_assert(X4::kHistorySlots == Law::kHistorySlots);
-    constexpr int stride = Law::kHistorySlots;
-    NeighborList& nl = s.nbr;
-    const double range = m.interaction_range;
-    const double dt = m.dt;
-    std::int64_t lane_k[kLanes];
-    int lane_i[kLanes], lane_j[kLanes];
-    double lane_dx[kLanes], lane_dy[kLanes], lane_dz[kLanes], lane_r2[kLanes];
+// The four-lane evaluators (contact/pair_law_x4.h): the in-reach candidates are queued across
+// rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
+// not stored). Forced inline into the AVX2 entry points below (on plain SSE2 the four lanes are
+// slower than the scalar kernel).
+template <class Lanes>
+struct LaneQueue {
+    Lanes lanes;
+    typename Lanes::Candidate queue[kLanes]{};
     int queued = 0;
+
+    RHEO_SIMD_INLINE void add(const typename Lanes::Candidate& c) {
+        queue[queued] = c;
+        if (++queued == kLanes) {
+            lanes.evaluate(queue, kLanes);
+            queued = 0;
+        }
+    }
+    RHEO_SIMD_INLINE void finish() {
+        if (queued > 0) lanes.evaluate(queue, queued);
+    }
+};
+
+// A lane's tangential and rolling history, in and out.
+RHEO_SIMD_INLINE void load_history(const double* h, int l, V4& hist_t, V4& hist_r) {
+    set_lane(hist_t, l, h[0], h[1], h[2]);
+    set_lane(hist_r, l, h[3], h[4], h[5]);
+}
+
+RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, double* h) {
+    get_lane(hist_t, l, h);
+    get_lane(hist_r, l, h + 3);
+}
+
+RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], v.z[l]}; }
+
+template <class Law>
+struct PairLanes {
+    using X4 = PairLawX4<Law>;
+    using Candidate = PairSource::Candidate;
+    static_assert(X4::kHistorySlots == Law::kHistorySlots);
+    static constexpr int kStride = Law::kHistorySlots;
+    const Model& m;
+    State& s;
     ParamsCache params;
 
-    // Evaluates the `count` queued entries (idle lanes repeat lane 0 and are not stored).
-    const auto evaluate_queued = [&](int count) __attribute__((always_inline)) {
+    RHEO_SIMD_INLINE void evaluate(const Candidate* q, int count) {
         PairInputX4 in;
         const PairParams* pp[kLanes];
         V4 hist_t, hist_r;
         for (int l = 0; l < kLanes; ++l) {
-            const int q = l < count ? l : 0;
-            const int i = lane_i[q], j = lane_j[q];
-            set_lane(in.d, l, lane_dx[q], lane_dy[q], lane_dz[q]);
-            in.r2[l] = lane_r2[q];
+            const Candidate& c = q[l < count ? l : 0];
+            const int i = c.i, j = c.j;
+            set_lane(in.d, l, c.dx, c.dy, c.dz);
+            in.r2[l] = c.r2;
             in.r_i[l] = s.radius[i];
             in.r_j[l] = s.radius[j];
             in.m_i[l] = s.mass[i];
@@ -225,150 +342,80 @@ RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end
             set_lane(in.v_rel, l, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]);
             set_lane(in.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
             set_lane(in.w_j, l, s.wx[j], s.wy[j], s.wz[j]);
-            const double* h = nl.hist.data() + lane_k[q] * stride;
-            set_lane(hist_t, l, h[0], h[1], h[2]);
-            set_lane(hist_r, l, h[3], h[4], h[5]);
+            load_history(s.nbr.hist.data() + c.k * kStride, l, hist_t, hist_r);
             pp[l] = &m.pair(s.material[i], s.material[j]);
         }
         PairOutputX4 out;
-        X4::evaluate(params.lanes(pp), in, dt, hist_t, hist_r, out);
+        X4::evaluate(params.lanes(pp), in, m.dt, hist_t, hist_r, out);
         for (int l = 0; l < count; ++l) {
-            const std::int64_t k = lane_k[l];
-            double* h = nl.hist.data() + k * stride;
-            get_lane(hist_t, l, h);
-            get_lane(hist_r, l, h + 3);
+            const std::int64_t k = q[l].k;
+            store_history(hist_t, hist_r, l, s.nbr.hist.data() + k * kStride);
             const bool touching = out.touching[l] != 0;
-            nl.touching[k] = touching ? 1 : 0;
+            s.nbr.touching[k] = touching ? 1 : 0;
             if (!touching) continue;
-            const int i = lane_i[l];
+            const int i = q[l].i;
             const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
             s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
-            const Vec3 force{out.force.x[l], out.force.y[l], out.force.z[l]};
-            const Vec3 torque_i{out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l]};
-            nl.set_result(k, force, torque_i, {out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]});
-            // Queued in entry order, evaluated in lane order: row i's sum in entry order.
-            add_to_row_sum(s.pair_sum.data() + 6 * static_cast<std::size_t>(i), force, torque_i);
-        }
-    };
-
-    for (int i = begin; i < end; ++i) {
-        const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
-        s.row_max_overlap[i] = 0.0;
-        start_row_sum(m, s, i);
-        for (std::int64_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-            const int j = nl.j[k];
-            const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            const double rsum = ri + s.radius[j];
-            const double reach = rsum + range;
-            if (!(r2 < reach * reach && r2 > 0.0)) {  // the common case: out of reach
-                double* hist = nl.hist.data() + k * stride;
-                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-                nl.touching[k] = 0;
-                continue;
-            }
-            lane_k[queued] = k;
-            lane_i[queued] = i;
-            lane_j[queued] = j;
-            lane_dx[queued] = dx;
-            lane_dy[queued] = dy;
-            lane_dz[queued] = dz;
-            lane_r2[queued] = r2;
-            if (++queued == kLanes) {
-                evaluate_queued(kLanes);
-                queued = 0;
-            }
+            store_pair_result(s, k, i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
         }
     }
-    if (queued > 0) evaluate_queued(queued);
-}
+};
 
-// Analytic walls for particles [begin, end), four contacts at a time (contact/pair_law_x4.h):
-// the reach test as wall_batch, the candidates queued and evaluated in groups of four lanes;
-// each (particle, wall) slot gets exactly wall_batch's results.
 template <class Law>
-RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end) {
+struct WallLanes {
     using X4 = PairLawX4<Law>;
-    constexpr int stride = Law::kHistorySlots;
-    const int nw = s.n_walls;
-    const double dt = m.dt;
-    std::int64_t lane_slot[kLanes];
-    int lane_i[kLanes], lane_w[kLanes];
-    Vec3 lane_n[kLanes], lane_v_wall[kLanes];
-    double lane_overlap[kLanes];
-    int queued = 0;
+    using Candidate = WallSource::Candidate;
+    static constexpr int kStride = Law::kHistorySlots;
+    const Model& m;
+    State& s;
     ParamsCache params;
 
-    const auto evaluate_queued = [&](int count) __attribute__((always_inline)) {
+    RHEO_SIMD_INLINE void evaluate(const Candidate* q, int count) {
         LawInputX4 g;
         const PairParams* pp[kLanes];
         V4 hist_t, hist_r;
         for (int l = 0; l < kLanes; ++l) {
-            const int q = l < count ? l : 0;  // idle lanes repeat lane 0 and are not stored
-            const int i = lane_i[q];
-            set_lane(g.n, l, lane_n[q].x, lane_n[q].y, lane_n[q].z);
-            g.overlap[l] = lane_overlap[q];
+            const Candidate& c = q[l < count ? l : 0];
+            const int i = c.i;
+            set_lane(g.n, l, c.n.x, c.n.y, c.n.z);
+            g.overlap[l] = c.overlap;
             g.r_i[l] = s.radius[i];
             g.r_j[l] = 0.0;
             g.r_eff[l] = s.radius[i];
             g.m_eff[l] = s.mass[i];
-            const Vec3& vw = lane_v_wall[q];
-            set_lane(g.v_rel, l, s.vx[i] - vw.x, s.vy[i] - vw.y, s.vz[i] - vw.z);
+            set_lane(g.v_rel, l, s.vx[i] - c.v_wall.x, s.vy[i] - c.v_wall.y, s.vz[i] - c.v_wall.z);
             set_lane(g.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
             set_lane(g.w_j, l, 0.0, 0.0, 0.0);
-            const double* h = s.wall_hist.data() + lane_slot[q] * stride;
-            set_lane(hist_t, l, h[0], h[1], h[2]);
-            set_lane(hist_r, l, h[3], h[4], h[5]);
-            pp[l] = &m.pair(s.material[i], m.walls[lane_w[q]].material);
+            load_history(s.wall_hist.data() + c.slot * kStride, l, hist_t, hist_r);
+            pp[l] = &m.pair(s.material[i], m.walls[c.w].material);
         }
         PairOutputX4 out;
-        X4::evaluate_wall(params.lanes(pp), g, dt, hist_t, hist_r, out);
+        X4::evaluate_wall(params.lanes(pp), g, m.dt, hist_t, hist_r, out);
         for (int l = 0; l < count; ++l) {
-            const std::int64_t slot = lane_slot[l];
-            double* h = s.wall_hist.data() + slot * stride;
-            get_lane(hist_t, l, h);
-            get_lane(hist_r, l, h + 3);
+            const std::int64_t slot = q[l].slot;
+            store_history(hist_t, hist_r, l, s.wall_hist.data() + slot * kStride);
             const bool touching = out.touching[l] != 0;
             s.wall_touch[slot] = touching ? 1 : 0;
             if (!touching) continue;
-            const int i = lane_i[l];
+            const int i = q[l].i;
             s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], out.overlap[l] / g.r_i[l]);
-            s.wall_fx[slot] = out.force.x[l];
-            s.wall_fy[slot] = out.force.y[l];
-            s.wall_fz[slot] = out.force.z[l];
-            s.wall_tx[slot] = out.torque_i.x[l];
-            s.wall_ty[slot] = out.torque_i.y[l];
-            s.wall_tz[slot] = out.torque_i.z[l];
-        }
-    };
-
-    for (int i = begin; i < end; ++i) {
-        if (!s.wall_near[i]) continue;  // every slot clear, every wall out of reach
-        const Vec3 x{s.x[i], s.y[i], s.z[i]};
-        const double ri = s.radius[i];
-        for (int w = 0; w < nw; ++w) {
-            const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
-            Vec3 n, v_wall;
-            double overlap = 0.0;
-            if (!wall_reach(m, m.walls[w], x, ri, n, overlap, v_wall)) {
-                double* hist = s.wall_hist.data() + slot * stride;
-                for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-                s.wall_touch[slot] = 0;
-                continue;
-            }
-            lane_slot[queued] = slot;
-            lane_i[queued] = i;
-            lane_w[queued] = w;
-            lane_n[queued] = n;
-            lane_v_wall[queued] = v_wall;
-            lane_overlap[queued] = overlap;
-            if (++queued == kLanes) {
-                evaluate_queued(kLanes);
-                queued = 0;
-            }
+            store_wall_result(s, slot, lane_of(out.force, l), lane_of(out.torque_i, l));
         }
     }
-    if (queued > 0) evaluate_queued(queued);
+};
+
+template <class Law>
+RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end) {
+    PairSource src{m, s, Law::kHistorySlots};
+    LaneQueue<PairLanes<Law>> eval{{m, s, {}}};
+    walk_rows(src, eval, begin, end);
+}
+
+template <class Law>
+RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end) {
+    WallSource src{m, s, Law::kHistorySlots};
+    LaneQueue<WallLanes<Law>> eval{{m, s, {}}};
+    walk_rows(src, eval, begin, end);
 }
 
 // The AVX2 entry points: the four-lane batches compiled for AVX2, chosen at run time.
