@@ -41,6 +41,19 @@ void flag_stale_neighbor_list(const Model& m, const State& s, int& stale) {
 
 namespace {
 
+// A build that cannot complete (one thread): the run stops with `why` in s.diag, and the
+// previous list is left in place.
+void abandon_build(State& s, std::string why) {
+    NeighborList& nl = s.nbr;
+    s.diag.failed = true;
+    s.diag.fail_step = s.step;
+    s.diag.failure = std::move(why);
+    std::swap(nl.start, nl.start_old);
+    std::swap(nl.j, nl.j_old);
+    std::swap(nl.hist, nl.hist_old);
+    nl.overflowed = true;
+}
+
 // The cell of coordinate v on an axis of `n` cells from `lo`, in [0, n): computed in double and
 // clamped before the conversion, so a position far outside the grid or not a number (the
 // checks stage reports it after this step) gives an edge cell, never an out-of-range index.
@@ -136,13 +149,7 @@ void build_neighbor_list(const Model& m, State& s) {
         for (int i = 0; i < n; ++i) r_max = std::max(r_max, s.radius[i]);
         std::string why;
         if (!bin_particles(s, std::max(2.0 * r_max + reach, 1e-12), why)) {
-            s.diag.failed = true;
-            s.diag.fail_step = s.step;
-            s.diag.failure = "neighbour list: " + why;
-            std::swap(nl.start, nl.start_old);  // leave the previous list in place
-            std::swap(nl.j, nl.j_old);
-            std::swap(nl.hist, nl.hist_old);
-            nl.overflowed = true;
+            abandon_build(s, "neighbour list: " + why);
         }
     }
     if (nl.overflowed) return;  // every thread sees it after the single's barrier
@@ -158,16 +165,10 @@ void build_neighbor_list(const Model& m, State& s) {
         nl.start[0] = 0;
         for (int i = 0; i < n; ++i) nl.start[i + 1] = nl.start[i] + nl.row_count[i];
         if (nl.start[n] > nl.capacity) {
-            s.diag.failed = true;
-            s.diag.fail_step = s.step;
-            s.diag.failure = fmt::format(
+            abandon_build(s, fmt::format(
                 "the neighbour list needs {} entries but has capacity {} ({} per particle): raise "
                 "neighbor.capacity_per_particle (the bed is denser or more polydisperse than the "
-                "capacity assumes)", nl.start[n], nl.capacity, m.capacity_per_particle);
-            std::swap(nl.start, nl.start_old);  // leave the previous list in place
-            std::swap(nl.j, nl.j_old);
-            std::swap(nl.hist, nl.hist_old);
-            nl.overflowed = true;
+                "capacity assumes)", nl.start[n], nl.capacity, m.capacity_per_particle));
         }
     }
     if (nl.overflowed) return;  // every thread sees it after the single's barrier

@@ -3,6 +3,10 @@
 
 #include <sys/stat.h>
 
+#include <fstream>
+#include <sstream>
+#include <utility>
+
 #include "core/error.h"
 
 namespace rheo {
@@ -27,6 +31,21 @@ void require_regular_file(const std::string& path, const std::string& what) {
     throw InputError(path + ": " + what + " is " + kind_of(st.st_mode) +
                      ": give a regular file (a FIFO would block the reader, a device or directory is "
                      "never a " + what + ")");
+}
+
+std::optional<std::string> read_whole_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string read_input_file(const std::string& path, const std::string& what) {
+    require_regular_file(path, what);
+    std::optional<std::string> text = read_whole_file(path);
+    if (!text) throw InputError(path + ": cannot open the " + what);
+    return std::move(*text);
 }
 
 }  // namespace rheo

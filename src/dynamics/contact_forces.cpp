@@ -9,6 +9,7 @@
 
 #include "contact/pair_law_x4.h"
 #include "contact/registry.h"
+#include "core/vec3_columns.h"
 #include "state/team_rows.h"
 
 namespace rheo {
@@ -177,12 +178,8 @@ RHEO_SIMD_INLINE void store_pair_result(State& s, std::int64_t k, int i, const V
 
 // A touching wall slot's results.
 RHEO_SIMD_INLINE void store_wall_result(State& s, std::int64_t slot, const Vec3& force, const Vec3& torque_i) {
-    s.wall_fx[slot] = force.x;
-    s.wall_fy[slot] = force.y;
-    s.wall_fz[slot] = force.z;
-    s.wall_tx[slot] = torque_i.x;
-    s.wall_ty[slot] = torque_i.y;
-    s.wall_tz[slot] = torque_i.z;
+    set_vec3(s.wall_fx, s.wall_fy, s.wall_fz, slot, force);
+    set_vec3(s.wall_tx, s.wall_ty, s.wall_tz, slot, torque_i);
 }
 
 // Scalar evaluators: each in-reach candidate through Law::evaluate at once.
@@ -281,28 +278,6 @@ struct ParamsCache {
     }
 };
 
-// The four-lane evaluators (contact/pair_law_x4.h): the in-reach candidates are queued across
-// rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
-// not stored). Forced inline into the AVX2 entry points below (on plain SSE2 the four lanes are
-// slower than the scalar kernel).
-template <class Lanes>
-struct LaneQueue {
-    Lanes lanes;
-    typename Lanes::Candidate queue[kLanes]{};
-    int queued = 0;
-
-    RHEO_SIMD_INLINE void add(const typename Lanes::Candidate& c) {
-        queue[queued] = c;
-        if (++queued == kLanes) {
-            lanes.evaluate(queue, kLanes);
-            queued = 0;
-        }
-    }
-    RHEO_SIMD_INLINE void finish() {
-        if (queued > 0) lanes.evaluate(queue, queued);
-    }
-};
-
 // A lane's tangential and rolling history, in and out.
 RHEO_SIMD_INLINE void load_history(const double* h, int l, V4& hist_t, V4& hist_r) {
     set_lane(hist_t, l, h[0], h[1], h[2]);
@@ -316,48 +291,88 @@ RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, d
 
 RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], v.z[l]}; }
 
+// The four-lane evaluator (contact/pair_law_x4.h): the in-reach candidates are queued across
+// rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
+// not stored). Lanes says what a candidate is: load(c, l, in) fills lane l of the kernel's input,
+// history(c) and touch(c) are its history and touching flag, pair(c) its material pair,
+// evaluate(params, in, hist_t, hist_r, out) is the kernel and store(c, l, in, out) keeps the
+// results of a touching lane. Forced inline into the AVX2 entry points below (on plain SSE2 the
+// four lanes are slower than the scalar kernel).
+template <class Lanes>
+struct LaneQueue {
+    Lanes lanes;
+    ParamsCache params{};
+    typename Lanes::Candidate queue[kLanes]{};
+    int queued = 0;
+
+    RHEO_SIMD_INLINE void add(const typename Lanes::Candidate& c) {
+        queue[queued] = c;
+        if (++queued == kLanes) {
+            evaluate(kLanes);
+            queued = 0;
+        }
+    }
+    RHEO_SIMD_INLINE void finish() {
+        if (queued > 0) evaluate(queued);
+    }
+    RHEO_SIMD_INLINE void evaluate(int count) {
+        typename Lanes::Input in;
+        const PairParams* pp[kLanes];
+        V4 hist_t, hist_r;
+        for (int l = 0; l < kLanes; ++l) {
+            const auto& c = queue[l < count ? l : 0];
+            lanes.load(c, l, in);
+            load_history(lanes.history(c), l, hist_t, hist_r);
+            pp[l] = &lanes.pair(c);
+        }
+        PairOutputX4 out;
+        lanes.evaluate(params.lanes(pp), in, hist_t, hist_r, out);
+        for (int l = 0; l < count; ++l) {
+            const auto& c = queue[l];
+            store_history(hist_t, hist_r, l, lanes.history(c));
+            const bool touching = out.touching[l] != 0;
+            lanes.touch(c) = touching ? 1 : 0;
+            if (touching) lanes.store(c, l, in, out);
+        }
+    }
+};
+
 template <class Law>
 struct PairLanes {
     using X4 = PairLawX4<Law>;
     using Candidate = PairSource::Candidate;
+    using Input = PairInputX4;
     static_assert(X4::kHistorySlots == Law::kHistorySlots);
-    static constexpr int kStride = Law::kHistorySlots;
     const Model& m;
     State& s;
-    ParamsCache params;
 
-    RHEO_SIMD_INLINE void evaluate(const Candidate* q, int count) {
-        PairInputX4 in;
-        const PairParams* pp[kLanes];
-        V4 hist_t, hist_r;
-        for (int l = 0; l < kLanes; ++l) {
-            const Candidate& c = q[l < count ? l : 0];
-            const int i = c.i, j = c.j;
-            set_lane(in.d, l, c.dx, c.dy, c.dz);
-            in.r2[l] = c.r2;
-            in.r_i[l] = s.radius[i];
-            in.r_j[l] = s.radius[j];
-            in.m_i[l] = s.mass[i];
-            in.m_j[l] = s.mass[j];
-            set_lane(in.v_rel, l, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]);
-            set_lane(in.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-            set_lane(in.w_j, l, s.wx[j], s.wy[j], s.wz[j]);
-            load_history(s.nbr.hist.data() + c.k * kStride, l, hist_t, hist_r);
-            pp[l] = &m.pair(s.material[i], s.material[j]);
-        }
-        PairOutputX4 out;
-        X4::evaluate(params.lanes(pp), in, m.dt, hist_t, hist_r, out);
-        for (int l = 0; l < count; ++l) {
-            const std::int64_t k = q[l].k;
-            store_history(hist_t, hist_r, l, s.nbr.hist.data() + k * kStride);
-            const bool touching = out.touching[l] != 0;
-            s.nbr.touching[k] = touching ? 1 : 0;
-            if (!touching) continue;
-            const int i = q[l].i;
-            const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
-            s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
-            store_pair_result(s, k, i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
-        }
+    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& in) const {
+        const int i = c.i, j = c.j;
+        set_lane(in.d, l, c.dx, c.dy, c.dz);
+        in.r2[l] = c.r2;
+        in.r_i[l] = s.radius[i];
+        in.r_j[l] = s.radius[j];
+        in.m_i[l] = s.mass[i];
+        in.m_j[l] = s.mass[j];
+        set_lane(in.v_rel, l, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]);
+        set_lane(in.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
+        set_lane(in.w_j, l, s.wx[j], s.wy[j], s.wz[j]);
+    }
+    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
+        return s.nbr.hist.data() + c.k * Law::kHistorySlots;
+    }
+    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.nbr.touching[c.k]; }
+    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
+        return m.pair(s.material[c.i], s.material[c.j]);
+    }
+    RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& in, V4& hist_t, V4& hist_r,
+                                   PairOutputX4& out) const {
+        X4::evaluate(p, in, m.dt, hist_t, hist_r, out);
+    }
+    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& in, const PairOutputX4& out) const {
+        const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
+        s.row_max_overlap[c.i] = std::max(s.row_max_overlap[c.i], worst);
+        store_pair_result(s, c.k, c.i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
     }
 };
 
@@ -365,56 +380,50 @@ template <class Law>
 struct WallLanes {
     using X4 = PairLawX4<Law>;
     using Candidate = WallSource::Candidate;
-    static constexpr int kStride = Law::kHistorySlots;
+    using Input = LawInputX4;
     const Model& m;
     State& s;
-    ParamsCache params;
 
-    RHEO_SIMD_INLINE void evaluate(const Candidate* q, int count) {
-        LawInputX4 g;
-        const PairParams* pp[kLanes];
-        V4 hist_t, hist_r;
-        for (int l = 0; l < kLanes; ++l) {
-            const Candidate& c = q[l < count ? l : 0];
-            const int i = c.i;
-            set_lane(g.n, l, c.n.x, c.n.y, c.n.z);
-            g.overlap[l] = c.overlap;
-            g.r_i[l] = s.radius[i];
-            g.r_j[l] = 0.0;
-            g.r_eff[l] = s.radius[i];
-            g.m_eff[l] = s.mass[i];
-            set_lane(g.v_rel, l, s.vx[i] - c.v_wall.x, s.vy[i] - c.v_wall.y, s.vz[i] - c.v_wall.z);
-            set_lane(g.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-            set_lane(g.w_j, l, 0.0, 0.0, 0.0);
-            load_history(s.wall_hist.data() + c.slot * kStride, l, hist_t, hist_r);
-            pp[l] = &m.pair(s.material[i], m.walls[c.w].material);
-        }
-        PairOutputX4 out;
-        X4::evaluate_wall(params.lanes(pp), g, m.dt, hist_t, hist_r, out);
-        for (int l = 0; l < count; ++l) {
-            const std::int64_t slot = q[l].slot;
-            store_history(hist_t, hist_r, l, s.wall_hist.data() + slot * kStride);
-            const bool touching = out.touching[l] != 0;
-            s.wall_touch[slot] = touching ? 1 : 0;
-            if (!touching) continue;
-            const int i = q[l].i;
-            s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], out.overlap[l] / g.r_i[l]);
-            store_wall_result(s, slot, lane_of(out.force, l), lane_of(out.torque_i, l));
-        }
+    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& g) const {
+        const int i = c.i;
+        set_lane(g.n, l, c.n.x, c.n.y, c.n.z);
+        g.overlap[l] = c.overlap;
+        g.r_i[l] = s.radius[i];
+        g.r_j[l] = 0.0;
+        g.r_eff[l] = s.radius[i];
+        g.m_eff[l] = s.mass[i];
+        set_lane(g.v_rel, l, s.vx[i] - c.v_wall.x, s.vy[i] - c.v_wall.y, s.vz[i] - c.v_wall.z);
+        set_lane(g.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
+        set_lane(g.w_j, l, 0.0, 0.0, 0.0);
+    }
+    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
+        return s.wall_hist.data() + c.slot * Law::kHistorySlots;
+    }
+    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.wall_touch[c.slot]; }
+    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
+        return m.pair(s.material[c.i], m.walls[c.w].material);
+    }
+    RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& g, V4& hist_t, V4& hist_r,
+                                   PairOutputX4& out) const {
+        X4::evaluate_wall(p, g, m.dt, hist_t, hist_r, out);
+    }
+    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& g, const PairOutputX4& out) const {
+        s.boundary_max_overlap[c.i] = std::max(s.boundary_max_overlap[c.i], out.overlap[l] / g.r_i[l]);
+        store_wall_result(s, c.slot, lane_of(out.force, l), lane_of(out.torque_i, l));
     }
 };
 
 template <class Law>
 RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end) {
     PairSource src{m, s, Law::kHistorySlots};
-    LaneQueue<PairLanes<Law>> eval{{m, s, {}}};
+    LaneQueue<PairLanes<Law>> eval{{m, s}};
     walk_rows(src, eval, begin, end);
 }
 
 template <class Law>
 RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end) {
     WallSource src{m, s, Law::kHistorySlots};
-    LaneQueue<WallLanes<Law>> eval{{m, s, {}}};
+    LaneQueue<WallLanes<Law>> eval{{m, s}};
     walk_rows(src, eval, begin, end);
 }
 
@@ -556,12 +565,8 @@ void gather_forces(State& s, int begin, int end) {
             ty += s.wall_ty[slot];
             tz += s.wall_tz[slot];
         }
-        s.fx[i] = fx;
-        s.fy[i] = fy;
-        s.fz[i] = fz;
-        s.tx[i] = tx;
-        s.ty[i] = ty;
-        s.tz[i] = tz;
+        set_vec3(s.fx, s.fy, s.fz, i, {fx, fy, fz});
+        set_vec3(s.tx, s.ty, s.tz, i, {tx, ty, tz});
     }
 }
 

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "contact/registry.h"
+#include "core/vec3_columns.h"
 #include "mesh/liggghts_features.h"
 #include "mesh/sphere_mesh_contact.h"
 
@@ -215,20 +216,11 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
                 if (!Law::evaluate(m.pair(s.material[i], mb.material), g, m.dt, hist, res)) continue;
                 mc.body[slot] = static_cast<int>(b);
                 mc.triangle[slot] = rc.triangle;
-                mc.fx[slot] = res.force.x;
-                mc.fy[slot] = res.force.y;
-                mc.fz[slot] = res.force.z;
-                mc.tx[slot] = res.torque_i.x;
-                mc.ty[slot] = res.torque_i.y;
-                mc.tz[slot] = res.torque_i.z;
+                set_vec3(mc.fx, mc.fy, mc.fz, slot, res.force);
+                set_vec3(mc.tx, mc.ty, mc.tz, slot, res.torque_i);
                 // (a wall's torque_j is the rolling couple's reaction: its lever arm c_j is 0)
-                const Vec3 on_body = mb.rolling_reaction ? res.torque_j : Vec3{};
-                mc.bx[slot] = on_body.x;
-                mc.by[slot] = on_body.y;
-                mc.bz[slot] = on_body.z;
-                mc.px[slot] = point.x;
-                mc.py[slot] = point.y;
-                mc.pz[slot] = point.z;
+                set_vec3(mc.bx, mc.by, mc.bz, slot, mb.rolling_reaction ? res.torque_j : Vec3{});
+                set_vec3(mc.px, mc.py, mc.pz, slot, point);
                 worst = std::max(worst, rc.overlap / r);
                 ++nn;
             }

@@ -3,6 +3,7 @@
 #include "dynamics/rigid_body.h"
 
 #include "core/quat.h"
+#include "core/vec3_columns.h"
 
 namespace rheo {
 
@@ -69,17 +70,9 @@ void set_members(State& s, int b) {
         const int i = c.member[k];
         const Vec3 r = rotate(q, {c.ox[k], c.oy[k], c.oz[k]});
         const Vec3 v = V + cross(w, r);
-        if constexpr (move) {
-            s.x[i] = X.x + r.x;
-            s.y[i] = X.y + r.y;
-            s.z[i] = X.z + r.z;
-        }
-        s.vx[i] = v.x;
-        s.vy[i] = v.y;
-        s.vz[i] = v.z;
-        s.wx[i] = w.x;
-        s.wy[i] = w.y;
-        s.wz[i] = w.z;
+        if constexpr (move) set_vec3(s.x, s.y, s.z, i, X + r);
+        set_vec3(s.vx, s.vy, s.vz, i, v);
+        set_vec3(s.wx, s.wy, s.wz, i, w);
     }
 }
 
@@ -99,12 +92,8 @@ void reduce_clump_loads(const Model& m, State& s) {
             f += fi;
             t += cross(Vec3{s.x[i], s.y[i], s.z[i]} - X, fi) + Vec3{s.tx[i], s.ty[i], s.tz[i]};
         }
-        c.fx[b] = f.x;
-        c.fy[b] = f.y;
-        c.fz[b] = f.z;
-        c.tx[b] = t.x;
-        c.ty[b] = t.y;
-        c.tz[b] = t.z;
+        set_vec3(c.fx, c.fy, c.fz, b, f);
+        set_vec3(c.tx, c.ty, c.tz, b, t);
     }
 }
 

@@ -355,6 +355,16 @@ void append_number(std::string& out, double x) {
     out.append(buf, res.ptr);
 }
 
+// "x y z" and a newline (an ASCII STL normal or vertex).
+void append_xyz_line(std::string& out, const Vec3& v) {
+    append_number(out, v.x);
+    out.push_back(' ');
+    append_number(out, v.y);
+    out.push_back(' ');
+    append_number(out, v.z);
+    out.push_back('\n');
+}
+
 std::string sanitized_name(const std::string& name) {
     std::string s;
     for (const char c : name) {
@@ -416,21 +426,11 @@ void write_stl(const std::string& path, const TriangleMesh& mesh, bool binary, d
             out.push_back('\0');
         } else {
             out += "  facet normal ";
-            append_number(out, n.x);
-            out.push_back(' ');
-            append_number(out, n.y);
-            out.push_back(' ');
-            append_number(out, n.z);
-            out.push_back('\n');
+            append_xyz_line(out, n);
             out += "    outer loop\n";
             for (const Vec3& p : v) {
                 out += "      vertex ";
-                append_number(out, p.x);
-                out.push_back(' ');
-                append_number(out, p.y);
-                out.push_back(' ');
-                append_number(out, p.z);
-                out.push_back('\n');
+                append_xyz_line(out, p);
             }
             out += "    endloop\n  endfacet\n";
         }

@@ -53,6 +53,15 @@ void validate_cuts(const SizeDistribution& s, const std::string& key) {
             s.kind == SizeDistribution::Kind::normal ? "mean" : "median"));
 }
 
+// A distribution of `kind` truncated to [lower, upper] (its own parameters still to be set).
+SizeDistribution truncated(SizeDistribution::Kind kind, double lower, double upper) {
+    SizeDistribution s;
+    s.kind = kind;
+    s.lower = lower;
+    s.upper = upper;
+    return s;
+}
+
 }  // namespace
 
 SizeDistribution SizeDistribution::monosized(double d) {
@@ -64,23 +73,17 @@ SizeDistribution SizeDistribution::monosized(double d) {
 
 SizeDistribution SizeDistribution::normal_distribution(double mean, double sigma, double lower,
                                                        double upper) {
-    SizeDistribution s;
-    s.kind = Kind::normal;
+    SizeDistribution s = truncated(Kind::normal, lower, upper);
     s.mean = mean;
     s.sigma = sigma;
-    s.lower = lower;
-    s.upper = upper;
     return s;
 }
 
 SizeDistribution SizeDistribution::lognormal_distribution(double median, double geometric_sigma,
                                                           double lower, double upper) {
-    SizeDistribution s;
-    s.kind = Kind::lognormal;
+    SizeDistribution s = truncated(Kind::lognormal, lower, upper);
     s.median = median;
     s.geometric_sigma = geometric_sigma;
-    s.lower = lower;
-    s.upper = upper;
     return s;
 }
 

@@ -16,6 +16,7 @@
 
 #include "config/load_config.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "dynamics/contact_forces.h"
 #include "dynamics/mesh_forces.h"
 #include "ft4/helix_traverse.h"
@@ -35,11 +36,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot read the bench case", path));
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
+    std::optional<std::string> text = read_whole_file(path);
+    if (!text) throw InputError(fmt::format("{}: cannot read the bench case", path));
+    return std::move(*text);
 }
 
 // FNV-1a, 64 bit: names the cache directory after the case text.

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "collide/spatial_sort.h"
+#include "core/vec3_columns.h"
 #include "dynamics/mesh_forces.h"
 #include "dynamics/rigid_body.h"
 #include "mesh/sphere_mesh_contact.h"
@@ -50,12 +51,8 @@ void add_clumps(const Model& m, const ParticleSet& ps, State& s) {
         c.i1[b] = rho * sh.inertia_per_density.x;
         c.i2[b] = rho * sh.inertia_per_density.y;
         c.i3[b] = rho * sh.inertia_per_density.z;
-        c.x[b] = ci.position.x;
-        c.y[b] = ci.position.y;
-        c.z[b] = ci.position.z;
-        c.vx[b] = ci.velocity.x;
-        c.vy[b] = ci.velocity.y;
-        c.vz[b] = ci.velocity.z;
+        set_vec3(c.x, c.y, c.z, b, ci.position);
+        set_vec3(c.vx, c.vy, c.vz, b, ci.velocity);
         const Quat q = normalized(ci.orientation);
         c.qw[b] = q.w;
         c.qx[b] = q.x;
@@ -124,15 +121,9 @@ State make_state(const Model& m, const ParticleSet& ps) {
         s.mass[i] = mass;
         s.inv_mass[i] = 1.0 / mass;
         s.inv_inertia[i] = 1.0 / (0.4 * mass * r * r);
-        s.x[i] = ps.position[i].x;
-        s.y[i] = ps.position[i].y;
-        s.z[i] = ps.position[i].z;
-        s.vx[i] = ps.velocity[i].x;
-        s.vy[i] = ps.velocity[i].y;
-        s.vz[i] = ps.velocity[i].z;
-        s.wx[i] = ps.angular_velocity[i].x;
-        s.wy[i] = ps.angular_velocity[i].y;
-        s.wz[i] = ps.angular_velocity[i].z;
+        set_vec3(s.x, s.y, s.z, i, ps.position[i]);
+        set_vec3(s.vx, s.vy, s.vz, i, ps.velocity[i]);
+        set_vec3(s.wx, s.wy, s.wz, i, ps.angular_velocity[i]);
     }
     add_clumps(m, ps, s);
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "io/atomic_file.h"
 #include "study/study_dir.h"
 #include "study/study_plan.h"
@@ -23,12 +24,10 @@ using ojson = nlohmann::ordered_json;
 namespace {
 
 nlohmann::json read_json(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) return nullptr;
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    const std::optional<std::string> text = read_whole_file(p.string());
+    if (!text) return nullptr;
     try {
-        return nlohmann::json::parse(ss.str());
+        return nlohmann::json::parse(*text);
     } catch (const nlohmann::json::exception&) {
         return nullptr;
     }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "io/atomic_file.h"
 #include "io/run_directory.h"
 
@@ -17,16 +18,6 @@ namespace rheo::study {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
-namespace {
-
-std::string slurp_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-}  // namespace
 
 std::string case_dir(const std::string& study_dir, const Case& c) {
     return (fs::path(study_dir) / "cases" / c.id).string();
@@ -37,7 +28,7 @@ CaseStatus read_case_status(const std::string& study_dir, const Case& c) {
     const fs::path p = fs::path(case_dir(study_dir, c)) / "case_status.json";
     if (!fs::exists(p)) return s;
     try {
-        const auto j = nlohmann::json::parse(slurp_file(p));
+        const auto j = nlohmann::json::parse(read_whole_file(p.string()).value_or(""));
         s.status = j.value("status", "pending");
         s.exit_code = j.value("exit_code", -1);
         s.wall_time_s = j.value("wall_time_s", 0.0);
@@ -63,7 +54,7 @@ ojson plan_json(const Study& st) {
     j["study"] = st.name;
     j["study_file"] = fs::absolute(st.file).string();
     j["base_case"] = st.base_case;
-    j["base_case_text"] = slurp_file(st.base_case);
+    j["base_case_text"] = read_whole_file(st.base_case).value_or("");
     j["master_seed"] = st.master_seed;
     j["replicates"] = st.replicates;
     j["seeds"] = st.seeds;
@@ -154,7 +145,7 @@ void prepare_study_dir(const Study& st, const std::string& dir, bool allow_exist
     } else if (fs::exists(plan)) {
         ojson have;
         try {
-            have = ojson::parse(slurp_file(plan));
+            have = ojson::parse(read_whole_file(plan.string()).value_or(""));
         } catch (const nlohmann::json::exception& e) {
             throw InputError(fmt::format("{}: unreadable ({})", plan.string(), e.what()));
         }

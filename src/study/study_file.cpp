@@ -207,15 +207,6 @@ Matrix make_points(Study& st, const Section& d) {
     return unit;
 }
 
-std::string read_text(const std::string& path) {
-    require_regular_file(path, "study file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open the study file", path));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 }  // namespace
 
 bool bed_relevant_key(const std::string& key, bool fill_cohesion) {
@@ -234,7 +225,7 @@ Study load_study(const std::string& path) {
     st.file = path;
     toml::table table;
     try {
-        table = toml::parse(read_text(path), path);
+        table = toml::parse(read_input_file(path, "study file"), path);
     } catch (const toml::parse_error& e) {
         throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
     }
