@@ -531,42 +531,30 @@ void gather_forces(State& s, int begin, int end) {
         // carry results: skipping the others leaves every sum as it would be with their zeros
         // added), then the transposed entries, mesh contacts and walls.
         const double* own = s.pair_sum.data() + 6 * static_cast<std::size_t>(i);
-        double fx = own[0], fy = own[1], fz = own[2];
-        double tx = own[3], ty = own[4], tz = own[5];
+        Vec3 f{own[0], own[1], own[2]};
+        Vec3 t{own[3], own[4], own[5]};
         for (std::int64_t r = nl.rev_start[i]; r < nl.rev_start[i + 1]; ++r) {
             const std::int64_t k = nl.rev_entry[r];
             if (!nl.touching[k]) continue;
-            const double* f = nl.result_of(k) + NeighborList::kForce;
-            const double* t = nl.result_of(k) + NeighborList::kTorqueJ;
-            fx -= f[0];
-            fy -= f[1];
-            fz -= f[2];
-            tx += t[0];
-            ty += t[1];
-            tz += t[2];
+            const double* fk = nl.result_of(k) + NeighborList::kForce;
+            const double* tk = nl.result_of(k) + NeighborList::kTorqueJ;
+            f -= Vec3{fk[0], fk[1], fk[2]};
+            t += Vec3{tk[0], tk[1], tk[2]};
         }
         const MeshContacts& mc = s.mesh;
         for (int c = 0; c < mc.count[i]; ++c) {
             const std::size_t slot = static_cast<std::size_t>(i) * mc.slots + c;
-            fx += mc.fx[slot];
-            fy += mc.fy[slot];
-            fz += mc.fz[slot];
-            tx += mc.tx[slot];
-            ty += mc.ty[slot];
-            tz += mc.tz[slot];
+            f += get_vec3(mc.fx, mc.fy, mc.fz, slot);
+            t += get_vec3(mc.tx, mc.ty, mc.tz, slot);
         }
         for (int w = 0; w < nw && s.wall_near[i]; ++w) {
-            const std::int64_t slot = static_cast<std::int64_t>(i) * nw + w;
+            const auto slot = static_cast<std::size_t>(i) * static_cast<std::size_t>(nw) + static_cast<std::size_t>(w);
             if (!s.wall_touch[slot]) continue;
-            fx += s.wall_fx[slot];
-            fy += s.wall_fy[slot];
-            fz += s.wall_fz[slot];
-            tx += s.wall_tx[slot];
-            ty += s.wall_ty[slot];
-            tz += s.wall_tz[slot];
+            f += get_vec3(s.wall_fx, s.wall_fy, s.wall_fz, slot);
+            t += get_vec3(s.wall_tx, s.wall_ty, s.wall_tz, slot);
         }
-        set_vec3(s.fx, s.fy, s.fz, i, {fx, fy, fz});
-        set_vec3(s.tx, s.ty, s.tz, i, {tx, ty, tz});
+        set_vec3(s.fx, s.fy, s.fz, i, f);
+        set_vec3(s.tx, s.ty, s.tz, i, t);
     }
 }
 
