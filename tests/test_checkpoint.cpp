@@ -14,6 +14,7 @@
 #include "state/state_fields.h"
 #include "step/step.h"
 #include "support/files.h"
+#include "support/ft4_case.h"
 #include "support/state_bytes.h"
 
 using namespace rheo;
@@ -34,17 +35,7 @@ std::string case_text() {
                                "endsolid plate\n";
         return path;
     }();
-    return R"(
-[run]
-dt = 1e-5
-steps = 2000
-threads = 1
-[contact]
-cohesion = "sjkr"
-rolling = "epsd2"
-[vessel]
-preset = "ft4-25mm"
-[particles]
+    return rheo::test::ft4_case("dt = 1e-5\nsteps = 2000\n", R"([particles]
 initial_velocity = [0, 0, -0.3]
 [particles.random]
 region = "cylinder"
@@ -61,7 +52,7 @@ position = [0, 0, 0.004]
 kind = "move"
 velocity = [0, 0, -0.1]
 duration = 0.03
-)";
+)");
 }
 
 // Every field of the state as bytes, for bit-for-bit comparison (stage timings left out: they

@@ -37,104 +37,27 @@
 #include "model/model.h"
 #include "run/simulation.h"
 #include "step/step.h"
+#include "support/ball_plate.h"
 
 namespace rheo {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kG = 9.81;
-constexpr double kRadius = 5e-3;
-constexpr double kYoung = 1e7;
-constexpr double kPoisson = 0.25;
-constexpr double kDensity = 2500.0;
-constexpr double kDt = 2e-5;
-constexpr double kYStar = kYoung / (2.0 * (1.0 - kPoisson * kPoisson));
+using namespace rheo::test::ball_plate;
 
-double sphere_mass(double r) { return kDensity * (4.0 / 3.0) * kPi * r * r * r; }
-
-void report(const std::string& check, double expected, double measured, const std::string& tol) {
-    std::printf("ENGINE | %s | %.6g | %.6g | %s\n", check.c_str(), expected, measured, tol.c_str());
-}
-
-double rel(double measured, double expected) {
-    return std::fabs(measured - expected) / std::fabs(expected);
-}
-
-class Timer {
-public:
-    explicit Timer(std::string name) : name_(std::move(name)), t0_(std::chrono::steady_clock::now()) {}
-    ~Timer() {
-        const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-        std::printf("TIME | %s | %.2f s\n", name_.c_str(), s);
-    }
-
-private:
-    std::string name_;
-    std::chrono::steady_clock::time_point t0_;
-};
-
-std::string vec(const Vec3& v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "[" << v.x << ", " << v.y << ", " << v.z << "]";
-    return s.str();
-}
-
-struct Sphere {
-    Vec3 x, v, w;
-    double r = kRadius;
-};
-
-// The ball/plate case of test_rolling_engine.cpp, with cohesion parameters and the skin.
-struct Case {
-    Vec3 gravity{0.0, 0.0, 0.0};
-    std::string cohesion = "sjkr";
-    std::string tangential = "history";
-    bool tangential_reduce = false;
-    double friction = 0.5;
-    double restitution = 0.5;
-    double cohesion_energy_density = 1e5;
-    double surface_energy = 0.0;
-    double skin = 0.0;  // 0: the default (0.25 x the smallest radius)
-    bool plane = false;
-    std::vector<Sphere> spheres;
-
-    std::string toml() const {
-        std::ostringstream s;
-        s.precision(17);
-        s << "[run]\ndt = " << kDt << "\nsteps = 1\nthreads = 1\ngravity = " << vec(gravity)
-          << "\n[contact]\ncohesion = \"" << cohesion << "\"\ntangential = \"" << tangential
-          << "\"\ntangential_reduce = " << (tangential_reduce ? "true" : "false") << "\n";
-        for (const char* m : {"ball", "plate"})
-            s << "[materials." << m << "]\nyoungs_modulus = " << kYoung
-              << "\npoisson_ratio = " << kPoisson << "\ndensity = " << kDensity << "\n";
-        for (const char* p : {"ball-plate", "ball-ball"})
-            s << "[pairs." << p << "]\nrestitution = " << restitution << "\nfriction = " << friction
-              << "\ncohesion_energy_density = " << cohesion_energy_density
-              << "\nsurface_energy = " << surface_energy << "\n";
-        if (skin > 0.0) s << "[neighbor]\nskin = " << skin << "\n";
-        if (plane)
-            s << "[[walls]]\nkind = \"plane\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n"
-                 "material = \"plate\"\n";
-        for (const Sphere& sp : spheres)
-            s << "[[particles.spheres]]\nposition = " << vec(sp.x) << "\nvelocity = " << vec(sp.v)
-              << "\nangular_velocity = " << vec(sp.w) << "\nradius = " << sp.r
-              << "\nmaterial = \"ball\"\n";
-        return s.str();
+// The ball/plate case (tests/support/ball_plate.h) with the cohesion parameters: no gravity and
+// no plane unless a test asks.
+struct Case : test::ball_plate::Case {
+    Case() {
+        gravity = {0.0, 0.0, 0.0};
+        cohesion = "sjkr";
+        tangential = "history";
+        tangential_reduce = false;
+        friction = 0.5;
+        cohesion_energy_density = 1e5;
+        surface_energy = 0.0;
+        plane = false;
     }
 };
-
-// The engine on one thread: with one or two particles the OpenMP fork/join of every stage
-// costs more than the work (run.threads is applied by the CLI only).
-Simulation make_sim(const std::string& text) {
-#ifdef _OPENMP
-    omp_set_num_threads(1);
-#endif
-    return make_simulation_from_toml(text);
-}
-
-void step_once(Simulation& sim) { step(sim.model(), sim.state); }
 
 // Sets particle i up so that the next step moves it with exactly velocity v and no spin.
 void prescribe(State& s, int i, const Vec3& v) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/files.h"
+#include "support/ft4_case.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -22,16 +23,7 @@ const fs::path& root() {
 }
 
 // 30 cubes (1920 member spheres); a fast traverse (tip 0.5 m/s) keeps the test short.
-const char* kCase = R"(
-[run]
-dt = 1e-5
-threads = 1
-[contact]
-cohesion = "sjkr"
-rolling = "epsd2"
-[vessel]
-preset = "ft4-25mm"
-[particles.fill]
+const std::string kCase = rheo::test::ft4_case("dt = 1e-5\n", std::string(R"([particles.fill]
 count = 30
 shape = "cube"
 diameter = 3e-3
@@ -41,17 +33,13 @@ settle_min_time = 0.03
 preset = "custom"
 stop_height = 0.002
 start_clearance = 0.001
-[[program.step]]
-kind = "fill"
-[[program.step]]
-kind = "settle"
-[[program.step]]
+)") + rheo::test::kFillAndSettleSteps + R"([[program.step]]
 kind = "traverse"
 label = "test"
 test_number = 1
 direction = "down"
 tip_speed = 0.5
-)";
+)");
 
 int run(const std::string& name, const std::string& extra) {
     return rheo::test::run_case_cli(root(), name, kCase, "-q " + extra);

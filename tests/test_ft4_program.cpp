@@ -17,6 +17,7 @@
 #include "config/program_presets.h"
 #include "ft4/indices.h"
 #include "support/files.h"
+#include "support/ft4_case.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -36,29 +37,10 @@ const fs::path& root() {
     return d;
 }
 
-// The small-bed case; `program` is appended (a [program] table).
-std::string small_case(const std::string& program) {
-    return R"(
-[run]
-dt = 1.5e-5
-threads = 1
-[contact]
-cohesion = "sjkr"
-rolling = "epsd2"
-[vessel]
-preset = "ft4-25mm"
-[particles.fill]
-count = 300
-diameter = 0.002
-)" + program;
-}
+using rheo::test::one_traverse;
 
-// One downward traverse from the bed top + 1 mm to 3 mm at the given helix angle.
-std::string one_traverse(double angle) {
-    return "[program]\npreset = \"custom\"\nstop_height = 0.003\nstart_clearance = 0.001\n"
-           "[[program.step]]\nkind = \"traverse\"\nlabel = \"test\"\ntest_number = 1\n"
-           "direction = \"down\"\nhelix_angle_deg = " + std::to_string(angle) + "\n";
-}
+// The small-bed case (tests/support/ft4_case.h); `program` is appended (a [program] table).
+std::string small_case(const std::string& program) { return rheo::test::small_bed_case(program); }
 
 int run(const std::string& name, const std::string& text, const std::string& extra, std::string* log = nullptr) {
     const fs::path c = root() / (name + ".toml");

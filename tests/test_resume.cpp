@@ -19,6 +19,7 @@
 
 #include "io/checkpoint.h"
 #include "support/files.h"
+#include "support/ft4_case.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -107,31 +108,8 @@ TEST(Resume, SigtermThenResumeGivesIdenticalOutputs) {
 // summary.json, traverse CSV and series are identical to an uninterrupted run's.
 TEST(Resume, KillDuringFt4TraverseThenResumeGivesIdenticalOutputs) {
     const fs::path d = rheo::test::temp_dir("resume_kill");
-    std::ofstream(d / "case.toml") << R"(
-[run]
-dt = 1.5e-5
-threads = 1
-[contact]
-cohesion = "sjkr"
-rolling = "epsd2"
-[vessel]
-preset = "ft4-25mm"
-[particles.fill]
-count = 300
-diameter = 0.002
-[output]
-checkpoint_interval = 0.0015
-[program]
-preset = "custom"
-stop_height = 0.003
-start_clearance = 0.001
-[[program.step]]
-kind = "traverse"
-label = "test"
-test_number = 1
-direction = "down"
-helix_angle_deg = -5
-)";
+    std::ofstream(d / "case.toml")
+        << rheo::test::small_bed_case("[output]\ncheckpoint_interval = 0.0015\n" + rheo::test::one_traverse(-5));
     const std::string c = (d / "case.toml").string();
     const pid_t ref = spawn("run " + c + " -o " + (d / "ref").string() + " -q", d / "ref.log");
     const pid_t pid = spawn("run " + c + " -o " + (d / "run").string() + " -q", d / "run.log");

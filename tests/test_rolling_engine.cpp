@@ -30,83 +30,26 @@
 
 #include "run/simulation.h"
 #include "step/step.h"
+#include "support/ball_plate.h"
 
 namespace rheo {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kG = 9.81;
-constexpr double kRadius = 5e-3;
-constexpr double kYoung = 1e7;
-constexpr double kPoisson = 0.25;
-constexpr double kDensity = 2500.0;
-constexpr double kDt = 2e-5;
-
-// Y* of two identical materials: E / (2 (1 - nu^2)).
-constexpr double kYStar = kYoung / (2.0 * (1.0 - kPoisson * kPoisson));
-
-double sphere_mass(double r) { return kDensity * (4.0 / 3.0) * kPi * r * r * r; }
+using namespace rheo::test::ball_plate;
 
 // Hertz overlap that carries the load f on a sphere of effective radius r_eff.
 double hertz_overlap(double f, double r_eff) {
     return std::pow(f / ((4.0 / 3.0) * kYStar * std::sqrt(r_eff)), 2.0 / 3.0);
 }
 
-// One line per check, collected into docs/physics-cohesion-rolling.md.
-void report(const std::string& check, double expected, double measured, const std::string& tol) {
-    std::printf("ENGINE | %s | %.6g | %.6g | %s\n", check.c_str(), expected, measured, tol.c_str());
-}
-
-double rel(double measured, double expected) {
-    return std::fabs(measured - expected) / std::fabs(expected);
-}
-
-std::string vec(const Vec3& v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "[" << v.x << ", " << v.y << ", " << v.z << "]";
-    return s.str();
-}
-
-struct Sphere {
-    Vec3 x, v, w;
-    double r = kRadius;
-};
-
-// A case with the ball/plate materials, an optional plane z = 0, and the given spheres.
-struct Case {
-    Vec3 gravity{0.0, 0.0, -kG};
-    std::string rolling = "none";
-    std::string cohesion = "none";
-    double friction = 0.8;
-    double rolling_friction = 0.1;
-    double rolling_damping = 0.3;
-    double restitution = 0.5;
-    double cohesion_energy_density = 0.0;
-    bool plane = true;
-    std::vector<Sphere> spheres;
-
-    std::string toml() const {
-        std::ostringstream s;
-        s.precision(17);
-        s << "[run]\ndt = " << kDt << "\nsteps = 1\nthreads = 1\ngravity = " << vec(gravity)
-          << "\n[contact]\nrolling = \"" << rolling << "\"\ncohesion = \"" << cohesion << "\"\n";
-        for (const char* m : {"ball", "plate"})
-            s << "[materials." << m << "]\nyoungs_modulus = " << kYoung
-              << "\npoisson_ratio = " << kPoisson << "\ndensity = " << kDensity << "\n";
-        for (const char* p : {"ball-plate", "ball-ball"})
-            s << "[pairs." << p << "]\nrestitution = " << restitution << "\nfriction = " << friction
-              << "\nrolling_friction = " << rolling_friction
-              << "\nrolling_damping = " << rolling_damping
-              << "\ncohesion_energy_density = " << cohesion_energy_density << "\n";
-        if (plane)
-            s << "[[walls]]\nkind = \"plane\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n"
-                 "material = \"plate\"\n";
-        for (const Sphere& sp : spheres)
-            s << "[[particles.spheres]]\nposition = " << vec(sp.x) << "\nvelocity = " << vec(sp.v)
-              << "\nangular_velocity = " << vec(sp.w) << "\nradius = " << sp.r
-              << "\nmaterial = \"ball\"\n";
-        return s.str();
+// The ball/plate case (tests/support/ball_plate.h) with the rolling parameters, on the plane.
+struct Case : test::ball_plate::Case {
+    Case() {
+        rolling = "none";
+        cohesion = "none";
+        rolling_friction = 0.1;
+        rolling_damping = 0.3;
+        cohesion_energy_density = 0.0;
     }
 };
 
@@ -123,17 +66,6 @@ double rolling_spin(double v, double g_n) {
     return v / (kRadius - 0.5 * delta);
 }
 
-void step_once(Simulation& sim) { step(sim.model(), sim.state); }
-
-// The engine from a case text, stepped on one thread: with one or two particles the OpenMP
-// fork/join of every stage costs more than the work (run.threads is applied by the CLI only).
-Simulation make_sim(const std::string& text) {
-#ifdef _OPENMP
-    omp_set_num_threads(1);
-#endif
-    return make_simulation_from_toml(text);
-}
-
 // Least-squares slope of y(t).
 double slope(const std::vector<double>& t, const std::vector<double>& y) {
     const double n = static_cast<double>(t.size());
@@ -146,20 +78,6 @@ double slope(const std::vector<double>& t, const std::vector<double>& y) {
     }
     return (n * sty - st * sy) / (n * stt - st * st);
 }
-
-class Timer {
-public:
-    explicit Timer(std::string name) : name_(std::move(name)), t0_(std::chrono::steady_clock::now()) {}
-    ~Timer() {
-        const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-        std::printf("TIME | %s | %.2f s\n", name_.c_str(), s);
-    }
-
-private:
-    std::string name_;
-    std::chrono::steady_clock::time_point t0_;
-};
 
 // ---------------------------------------------------------------------------------------------
 // A sphere rolling without slip on a horizontal plane decelerates at (5/7) mu_r g and stops

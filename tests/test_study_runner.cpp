@@ -38,7 +38,7 @@ const fs::path& root() {
     return d;
 }
 
-const char* kBase = rheo::test::kTinyStudyBase;
+const std::string& kBase = rheo::test::kTinyStudyBase;
 
 // A study of the blade friction (2 levels) x 2 replicates: 4 cases, 2 beds (one per replicate).
 std::string study_text(const std::string& extra = "") {

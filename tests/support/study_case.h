@@ -12,19 +12,11 @@
 
 #include "core/error.h"
 #include "study/study_file.h"
+#include "support/ft4_case.h"
 
 namespace rheo::test {
 
-inline const char* kTinyStudyBase = R"(
-[run]
-rayleigh_fraction = 0.25
-threads = 1
-[contact]
-cohesion = "sjkr"
-rolling = "epsd2"
-[vessel]
-preset = "ft4-25mm"
-[particles.fill]
+inline const std::string kTinyStudyBase = ft4_case("rayleigh_fraction = 0.25\n", std::string(R"([particles.fill]
 count = 100
 diameter = 0.0025
 settle_min_time = 0.02
@@ -33,15 +25,11 @@ preset = "custom"
 stop_height = 0.001
 start_clearance = 0.001
 test_tip_speed = 0.3
-[[program.step]]
-kind = "fill"
-[[program.step]]
-kind = "settle"
-[[program.step]]
+)") + kFillAndSettleSteps + R"([[program.step]]
 kind = "test"
 test_number = 1
 return_up = false
-)";
+)");
 
 // Writes DIR/base.toml (kTinyStudyBase) and DIR/NAME.toml with `text`; returns the study file.
 inline std::filesystem::path write_tiny_study(const std::filesystem::path& dir, const std::string& name,
