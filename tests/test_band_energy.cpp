@@ -21,10 +21,7 @@ using rheo::test::slurp;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("band_energy");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("band_energy"); }
 
 const fs::path kScript = fs::path(__FILE__).parent_path().parent_path() / "scripts" / "band-energy.py";
 

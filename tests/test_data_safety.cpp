@@ -39,10 +39,7 @@ using rheo::test::slurp;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("safety");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("safety"); }
 
 int cli(const std::string& args, std::string* out = nullptr) {
     return rheo::test::shell(std::string(RHEODEM_EXE) + " " + args, root() / "last.log", out);

@@ -17,10 +17,7 @@ using json = nlohmann::json;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("ft4_clumps");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("ft4_clumps"); }
 
 // 30 cubes (1920 member spheres); a fast traverse (tip 0.5 m/s) keeps the test short.
 const std::string kCase = rheo::test::ft4_case("dt = 1e-5\n", std::string(R"([particles.fill]

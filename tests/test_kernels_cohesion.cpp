@@ -15,6 +15,7 @@
 #include "contact/cohesion_sjkr2.h"
 #include "contact/hertz.h"
 #include "contact/registry.h"
+#include "support/contact_geometry.h"
 
 namespace rheo {
 namespace {
@@ -23,41 +24,13 @@ constexpr double kPi = std::numbers::pi;
 
 // One material against itself (Y*, G* as in compile()).
 PairParams material(double young, double nu, double e = 1.0) {
-    PairParams p;
-    p.y_eff = 1.0 / (2.0 * (1.0 - nu * nu) / young);
-    p.g_eff = 1.0 / (2.0 * 2.0 * (2.0 - nu) * (1.0 + nu) / young);
-    p.restitution = e;
-    const double le = std::log(e);
-    p.beta = le / std::sqrt(le * le + kPi * kPi);
+    PairParams p = test::hertz_params(young, nu, e);
     p.friction = 0.5;
     return p;
 }
 
-ContactGeometry pair_geometry(double r_i, double r_j, double delta, double m_i = 1e-5,
-                              double m_j = 1e-5) {
-    ContactGeometry g;
-    g.n = {0.0, 0.0, 1.0};
-    g.overlap = delta;
-    g.r_i = r_i;
-    g.r_j = r_j;
-    g.r_eff = r_i * r_j / (r_i + r_j);
-    g.m_i = m_i;
-    g.m_j = m_j;
-    g.m_eff = m_i * m_j / (m_i + m_j);
-    return g;
-}
-
-ContactGeometry wall_geometry(double r_i, double delta, double m_i = 1e-5) {
-    ContactGeometry g;
-    g.n = {0.0, 0.0, 1.0};
-    g.overlap = delta;
-    g.r_i = r_i;
-    g.r_eff = r_i;
-    g.m_i = m_i;
-    g.m_eff = m_i;
-    g.wall = true;
-    return g;
-}
+using test::pair_geometry;
+using test::wall_geometry;
 
 // Static (v_n = 0) total normal force of a cohesion kernel at overlap delta.
 template <class Cohesion>

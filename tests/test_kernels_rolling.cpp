@@ -15,6 +15,7 @@
 #include "contact/rolling_epsd.h"
 #include "contact/rolling_epsd2.h"
 #include "contact/rolling_epsd3.h"
+#include "support/contact_geometry.h"
 
 namespace rheo {
 namespace {
@@ -23,12 +24,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kGravity = 9.81;
 
 PairParams material(double young, double nu, double e, double mu, double mu_r) {
-    PairParams p;
-    p.y_eff = 1.0 / (2.0 * (1.0 - nu * nu) / young);
-    p.g_eff = 1.0 / (2.0 * 2.0 * (2.0 - nu) * (1.0 + nu) / young);
-    p.restitution = e;
-    const double le = std::log(e);
-    p.beta = le / std::sqrt(le * le + kPi * kPi);
+    PairParams p = test::hertz_params(young, nu, e);
     p.friction = mu;
     p.rolling_friction = mu_r;
     p.rolling_damping = 0.3;
@@ -38,30 +34,15 @@ PairParams material(double young, double nu, double e, double mu, double mu_r) {
 
 // Pair along z (n from j to i = +z), radii 1 mm and 0.6 mm, overlap 2 um.
 ContactGeometry pair_geometry() {
-    ContactGeometry g;
-    g.n = {0.0, 0.0, 1.0};
-    g.overlap = 2e-6;
-    g.r_i = 1e-3;
-    g.r_j = 6e-4;
-    g.r_eff = g.r_i * g.r_j / (g.r_i + g.r_j);
-    g.m_i = 1.05e-5;
-    g.m_j = 2.3e-6;
-    g.m_eff = g.m_i * g.m_j / (g.m_i + g.m_j);
+    ContactGeometry g = test::pair_geometry(1e-3, 6e-4, 2e-6, 1.05e-5, 2.3e-6);
     g.w_i = {3.0, -1.0, 0.5};
     g.w_j = {-2.0, 1.5, 4.0};
     return g;
 }
 
 ContactGeometry wall_geometry() {
-    ContactGeometry g;
-    g.n = {0.0, 0.0, 1.0};
-    g.overlap = 2e-6;
-    g.r_i = 1e-3;
-    g.r_eff = 1e-3;
-    g.m_i = 1.05e-5;
-    g.m_eff = g.m_i;
+    ContactGeometry g = test::wall_geometry(1e-3, 2e-6, 1.05e-5);
     g.w_i = {0.0, 20.0, 3.0};
-    g.wall = true;
     return g;
 }
 
@@ -319,13 +300,7 @@ RollResult roll_on_plane(double v0) {
     double x = 0.0, z = rad - delta0, vx = v0, vz = 0.0, w = v0 / (rad - 0.5 * delta0);
     std::array<double, Law::kHistorySlots + 1> hist{};
     RollResult res;
-    ContactGeometry g;
-    g.n = {0.0, 0.0, 1.0};
-    g.r_i = rad;
-    g.r_eff = rad;
-    g.m_i = m;
-    g.m_eff = m;
-    g.wall = true;
+    ContactGeometry g = test::wall_geometry(rad, 0.0, m);
     for (int k = 1; k < 200000; ++k) {
         g.overlap = rad - z;
         g.v_rel = {vx, 0.0, vz};

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/files.h"
+#include "support/settling_case.h"
 #include "support/state_bytes.h"
 
 #include "dynamics/mesh_forces.h"
@@ -256,13 +257,7 @@ rolling = "epsd2"
 cohesion = "sjkr"
 [vessel]
 preset = "ft4-25mm"
-[particles.random]
-region = "cylinder"
-radius_region = 0.0125
-z_min = 0.0
-z_max = 0.02
-count = 500
-diameter = 0.002
+)" + rheo::test::random_bore_fill(500, "0.02") + R"(
 [[meshes]]
 name = "blade"
 preset = "ft4-23.5mm"
@@ -391,14 +386,7 @@ steps = 1
 [vessel]
 preset = "ft4-25mm"
 mesh = true
-[particles.random]
-region = "cylinder"
-radius_region = 0.0125
-z_min = 0.0
-z_max = 0.02
-count = 200
-diameter = 0.002
-)";
+)" + rheo::test::random_bore_fill(200, "0.02");
     Simulation sim = make_simulation_from_toml(text);
     ASSERT_EQ(sim.model().meshes.size(), 1u);
     EXPECT_TRUE(sim.model().walls.empty());

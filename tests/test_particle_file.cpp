@@ -14,6 +14,7 @@
 #include "model/particle_sources.h"
 #include "state/state.h"
 #include "support/files.h"
+#include "support/settling_case.h"
 #include "support/input_error.h"
 
 namespace fs = std::filesystem;
@@ -22,10 +23,7 @@ using rheo::test::expect_input_error;
 
 namespace {
 
-const fs::path& dir() {
-    static const fs::path d = rheo::test::temp_dir("particle_file");
-    return d;
-}
+const fs::path& dir() { return rheo::test::test_root("particle_file"); }
 
 fs::path write(const std::string& name, const std::string& text) {
     const fs::path p = dir() / name;
@@ -159,14 +157,7 @@ dt = 1e-5
 steps = 10
 [vessel]
 preset = "ft4-25mm"
-[particles.random]
-region = "cylinder"
-radius_region = 0.0125
-z_min = 0.0
-z_max = 0.03
-count = 250
-diameter = 0.002
-)", (dir() / "bed_case.toml").string());
+)" + rheo::test::random_bore_fill(250, "0.03"), (dir() / "bed_case.toml").string());
     const CompiledCase cc = compile(lc.config);
     const State s = make_state(cc.model, cc.particles);
     const fs::path bed = dir() / "bed.csv";

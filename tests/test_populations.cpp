@@ -16,10 +16,7 @@ using json = nlohmann::json;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("populations");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("populations"); }
 
 // A box of 3000 spheres; `size` is the [particles.random] size part; one step.
 std::string box_case(const std::string& size, const std::string& extra = "") {

@@ -21,10 +21,7 @@ using rheo::test::slurp;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("study_adopt");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("study_adopt"); }
 
 int sh(const std::string& cmd, std::string* log = nullptr) { return rheo::test::shell(cmd, root() / "last.log", log); }
 

@@ -24,10 +24,7 @@ using rheo::test::slurp;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("study_categorical");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("study_categorical"); }
 
 fs::path write_study(const std::string& name, const std::string& text) {
     return rheo::test::write_tiny_study(root(), name, text);

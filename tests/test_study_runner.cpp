@@ -33,10 +33,7 @@ using rheo::test::slurp;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("study");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("study"); }
 
 const std::string& kBase = rheo::test::kTinyStudyBase;
 

@@ -22,6 +22,13 @@ inline std::filesystem::path temp_dir(const std::string& name) {
     return d;
 }
 
+// This test program's directory: temp_dir(name), made at the first call (a program uses one
+// name; later calls return the same directory).
+inline const std::filesystem::path& test_root(const std::string& name) {
+    static const std::filesystem::path d = temp_dir(name);
+    return d;
+}
+
 // The whole content of a file ("" if it cannot be read).
 inline std::string slurp(const std::filesystem::path& p) {
     std::ifstream in(p);

@@ -102,13 +102,8 @@ struct ImpactRecord {
     Vec3 v1, w1, v2, w2;
 };
 
-// Two spheres on the x axis: sphere 1 (index 0) on the left, sphere 2 on the right, gap between
-// the surfaces `gap` (default: what they close in about three steps).
-struct PairImpact {
-    Material mat1, mat2;
-    double r1 = 0, r2 = 0;             // [m]
-    Vec3 v1, v2;                       // [m/s] initial centre velocities
-    Vec3 w1, w2;                       // [rad/s] initial spins
+// What both impacts below share: the pair's contact parameters, the step and the approach.
+struct ImpactSettings {
     double restitution = 1.0, friction = 0.0;
     bool limit_force = false;
     bool tangential_damping = true;    // [contact] tangential_damping (LIGGGHTS default on)
@@ -116,21 +111,24 @@ struct PairImpact {
     double gap = -1;                   // [m]; < 0: 3 steps of approach
     std::int64_t max_steps = 2000000;
 };
+
+// Two spheres on the x axis: sphere 1 (index 0) on the left, sphere 2 on the right, gap between
+// the surfaces `gap` (default: what they close in about three steps).
+struct PairImpact : ImpactSettings {
+    Material mat1, mat2;
+    double r1 = 0, r2 = 0;             // [m]
+    Vec3 v1, v2;                       // [m/s] initial centre velocities
+    Vec3 w1, w2;                       // [rad/s] initial spins
+};
 ImpactRecord run_pair_impact(const PairImpact& c);
 
 // Sphere (index 0) above the rigid plane z = 0 (normal +z), its lowest point `gap` above it.
-struct WallImpact {
+struct WallImpact : ImpactSettings {
     Material sphere;
     Material wall = rigid_wall_material();
     double radius = 0;                 // [m]
     Vec3 velocity;                     // [m/s] v.z < 0
     Vec3 spin;                         // [rad/s]
-    double restitution = 1.0, friction = 0.0;
-    bool limit_force = false;
-    bool tangential_damping = true;    // [contact] tangential_damping (LIGGGHTS default on)
-    double dt = 0;                     // [s]
-    double gap = -1;                   // [m]; < 0: 3 steps of approach
-    std::int64_t max_steps = 2000000;
 };
 ImpactRecord run_wall_impact(const WallImpact& c);
 
