@@ -306,7 +306,7 @@ material = "blade"
         // relative: nonzero and opposing the relative rotation (+y for dw = -omega y).
         if (md.sphere_couple) EXPECT_GT(l.torque.y, 0.0) << md.keys;
         else EXPECT_EQ(l.torque.y, 0.0) << md.keys;
-        sum_body_loads(m, s, false);
+        sum_body_loads(m, s);
         const Vec3 lever = cross(Vec3{s.mesh.px[0], s.mesh.py[0], s.mesh.pz[0]} - s.bodies[0].origin,
                                  -1.0 * Vec3{s.mesh.fx[0], s.mesh.fy[0], s.mesh.fz[0]});
         const Vec3 couple = s.bodies[0].torque - lever;
