@@ -49,6 +49,18 @@ TriangleMesh flat_floor(int n, double h, double z0) {
     return m;
 }
 
+// The two triangles of each cell of an (m + 1) x (m + 1) grid of vertices from `base` on, in
+// row order (vertex (i, j) is base + j (m + 1) + i).
+void add_grid_triangles(TriangleMesh& mesh, int base, int m) {
+    const auto id = [&](int i, int j) { return base + j * (m + 1) + i; };
+    for (int j = 0; j < m; ++j) {
+        for (int i = 0; i < m; ++i) {
+            mesh.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            mesh.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    }
+}
+
 // Unit cube [0,1]^3, every face cut into m x m squares of two triangles, outward, welded.
 TriangleMesh cube(int m) {
     TriangleMesh mesh;
@@ -68,13 +80,7 @@ TriangleMesh cube(int m) {
                     mesh.vertices.push_back({c[0], c[1], c[2]});
                 }
             }
-            const auto id = [&](int i, int j) { return base + j * (m + 1) + i; };
-            for (int j = 0; j < m; ++j) {
-                for (int i = 0; i < m; ++i) {
-                    mesh.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-                    mesh.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-                }
-            }
+            add_grid_triangles(mesh, base, m);
         }
     }
     weld_vertices(mesh, 0.0);
@@ -94,13 +100,7 @@ TriangleMesh concave_corner(int m) {
                 mesh.vertices.push_back(part == 0 ? Vec3{a, b, 0.0} : Vec3{0.0, a, b});
             }
         }
-        const auto id = [&](int i, int j) { return base + j * (m + 1) + i; };
-        for (int j = 0; j < m; ++j) {
-            for (int i = 0; i < m; ++i) {
-                mesh.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-                mesh.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-            }
-        }
+        add_grid_triangles(mesh, base, m);
     }
     weld_vertices(mesh, 0.0);
     return mesh;
