@@ -3,6 +3,7 @@
 #include "dynamics/rigid_body.h"
 
 #include "core/quat.h"
+#include "core/vec3_columns.h"
 #include "state/clump_pose.h"
 
 namespace rheo {
@@ -58,12 +59,8 @@ void reduce_clump_loads(const Model& m, State& s) {
             f += fi;
             t += cross(Vec3{s.x[i], s.y[i], s.z[i]} - X, fi) + Vec3{s.tx[i], s.ty[i], s.tz[i]};
         }
-        c.fx[b] = f.x;
-        c.fy[b] = f.y;
-        c.fz[b] = f.z;
-        c.tx[b] = t.x;
-        c.ty[b] = t.y;
-        c.tz[b] = t.z;
+        set_vec3(c.fx, c.fy, c.fz, b, f);
+        set_vec3(c.tx, c.ty, c.tz, b, t);
     }
 }
 
