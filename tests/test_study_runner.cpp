@@ -33,12 +33,9 @@ using rheo::test::slurp;
 
 namespace {
 
-const fs::path& root() {
-    static const fs::path d = rheo::test::temp_dir("study");
-    return d;
-}
+const fs::path& root() { return rheo::test::test_root("study"); }
 
-const char* kBase = rheo::test::kTinyStudyBase;
+const std::string& kBase = rheo::test::kTinyStudyBase;
 
 // A study of the blade friction (2 levels) x 2 replicates: 4 cases, 2 beds (one per replicate).
 std::string study_text(const std::string& extra = "") {

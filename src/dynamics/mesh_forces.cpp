@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "contact/registry.h"
+#include "core/vec3_columns.h"
 #include "mesh/liggghts_features.h"
 #include "mesh/sphere_mesh_contact.h"
 
@@ -215,20 +216,11 @@ void mesh_batch(const Model& m, State& s, int begin, int end) {
                 if (!Law::evaluate(m.pair(s.material[i], mb.material), g, m.dt, hist, res)) continue;
                 mc.body[slot] = static_cast<int>(b);
                 mc.triangle[slot] = rc.triangle;
-                mc.fx[slot] = res.force.x;
-                mc.fy[slot] = res.force.y;
-                mc.fz[slot] = res.force.z;
-                mc.tx[slot] = res.torque_i.x;
-                mc.ty[slot] = res.torque_i.y;
-                mc.tz[slot] = res.torque_i.z;
+                set_vec3(mc.fx, mc.fy, mc.fz, slot, res.force);
+                set_vec3(mc.tx, mc.ty, mc.tz, slot, res.torque_i);
                 // (a wall's torque_j is the rolling couple's reaction: its lever arm c_j is 0)
-                const Vec3 on_body = mb.rolling_reaction ? res.torque_j : Vec3{};
-                mc.bx[slot] = on_body.x;
-                mc.by[slot] = on_body.y;
-                mc.bz[slot] = on_body.z;
-                mc.px[slot] = point.x;
-                mc.py[slot] = point.y;
-                mc.pz[slot] = point.z;
+                set_vec3(mc.bx, mc.by, mc.bz, slot, mb.rolling_reaction ? res.torque_j : Vec3{});
+                set_vec3(mc.px, mc.py, mc.pz, slot, point);
                 worst = std::max(worst, rc.overlap / r);
                 ++nn;
             }
@@ -249,7 +241,7 @@ void compute_mesh_forces(const Model& m, State& s, int begin, int end) {
     fn(m, s, begin, end);
 }
 
-void sum_body_loads(const Model& m, State& s, bool accumulate) {
+void sum_body_loads(const Model& m, State& s) {
     for (auto& bs : s.bodies) {
         bs.force = {};
         bs.torque = {};
@@ -277,12 +269,19 @@ void sum_body_loads(const Model& m, State& s, bool accumulate) {
         bs.f_axial = v_ax > 0 ? -f_a : f_a;
         bs.t_resist = bs.omega < 0 ? t_a : -t_a;
         bs.power = -(dot(bs.force, bs.velocity) + t_a * bs.omega);
-        if (!accumulate) continue;
+    }
+}
+
+void integrate_body_energy(const Model& m, State& s) {
+    for (std::size_t b = 0; b < m.meshes.size(); ++b) {
+        MeshBodyState& bs = s.bodies[b];
+        const MeshBody& mb = m.meshes[b];
         bs.work += bs.power * m.dt;
         const Motion& drive = s.drives[b];
         const int k = drive.segment_at(s.time);
         if (k >= 0 && drive.segments[k].helix) {
             // dE/dh = T/(R tan|alpha|) + F, with dh = |v_ax| dt (ft4.md section 3.2).
+            const double v_ax = dot(bs.velocity, mb.axis);
             const double tan_a = std::tan(std::fabs(drive.segments[k].helix_angle_deg) * M_PI / 180.0);
             bs.ft4_energy += (bs.t_resist / (mb.tip_radius * tan_a) + bs.f_axial) * std::fabs(v_ax) * m.dt;
         }
