@@ -7,6 +7,8 @@
 // the needed size. Plus one-sided/two-sided behaviour, order independence and the blade.
 #include <gtest/gtest.h>
 
+#include "support/fold_mesh.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -445,15 +447,7 @@ TEST(MeshContactBlade, GridCandidatesGiveTheSameContactsAsAllTriangles) {
 }
 
 
-// Two flat strips meeting at x = 0 along y, the fold angle between their normals `fold_deg`
-// (normals up): a ridge z = -|x| tan(fold/2) (convex seen from +z) or a valley z = +|x| tan.
-TriangleMesh fold(double fold_deg, bool ridge, double L = 2e-3) {
-    const double s = (ridge ? -1.0 : 1.0) * std::tan(0.5 * fold_deg * M_PI / 180.0);
-    TriangleMesh m;
-    m.vertices = {{-L, -L, s * L}, {0, -L, 0}, {L, -L, s * L}, {-L, L, s * L}, {0, L, 0}, {L, L, s * L}};
-    m.triangles = {{0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}};
-    return m;
-}
+using rheo::test::fold;
 
 // [contact] mesh_coplanar_tolerance (docs/validation-liggghts.md rule 2): above a convex fold
 // the sphere centre can be in neither face's region, and the closest feature is the fold edge.

@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "support/files.h"
+#include "support/fold_mesh.h"
 
 #include "dynamics/mesh_forces.h"
 #include "mesh/liggghts_features.h"
@@ -30,16 +31,7 @@ namespace {
 
 constexpr double kR = 1e-3;
 
-// Two strips meeting along the y axis at the angle `fold_deg` between their normals: a ridge
-// (convex, normals up, z = -|x| tan) or a valley (concave, z = +|x| tan). Triangles 0, 1 on
-// x < 0 (face A), 2, 3 on x > 0 (face B); the fold edge (vertices 1, 4) is shared by 0 and 3.
-TriangleMesh fold(double fold_deg, bool ridge, double L = 2e-3) {
-    const double s = (ridge ? -1.0 : 1.0) * std::tan(0.5 * fold_deg * M_PI / 180.0);
-    TriangleMesh m;
-    m.vertices = {{-L, -L, s * L}, {0, -L, 0}, {L, -L, s * L}, {-L, L, s * L}, {0, L, 0}, {L, L, s * L}};
-    m.triangles = {{0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}};
-    return m;
-}
+using rheo::test::fold;
 
 // The case of a frozen sphere at `c` over the mesh `stl`, with extra [contact] lines and extra
 // lines of the mesh (its axis, its motion).
