@@ -39,6 +39,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
+find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Boost.Math, Boost.Random (stats/)
 
 # Version and git revision for manifest.json: written at configure time and again at every build
 # (cmake/git_version.cmake), so the binary names the commit it was built from.
@@ -83,7 +84,7 @@ rheo_layer(run PUBLIC config core io model state
                PRIVATE contact dynamics ft4 measure mesh particles step)
 target_link_libraries(rheo_run PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 rheo_layer(stats PRIVATE core)
-target_link_libraries(rheo_stats PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(rheo_stats PUBLIC Eigen3::Eigen PRIVATE fmt::fmt Boost::headers)
 rheo_layer(study PUBLIC io stats PRIVATE config core run)
 target_link_libraries(rheo_study PUBLIC nlohmann_json::nlohmann_json
                                  PRIVATE tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)

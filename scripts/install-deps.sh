@@ -3,7 +3,7 @@
 # only what is missing, so a second run costs a few dpkg queries.
 set -euo pipefail
 pkgs=(cmake ninja-build g++ make libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-      libeigen3-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy openmpi-bin
+      libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy openmpi-bin
       libopenmpi-dev clang libclang-rt-14-dev)
 missing=()
 for p in "${pkgs[@]}"; do

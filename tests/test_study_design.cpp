@@ -138,7 +138,7 @@ TEST(StudyDesign, SobolMatchesTheKnownFirstPoints) {
 TEST(StudyDesign, SobolFirstPowerOfTwoPointsStratifyEveryDimension) {
     // Each 1-D projection of the first 2^m points holds one point in each [j/2^m, (j+1)/2^m).
     const int n = 64;
-    const Matrix m = sobol_sequence(n, kSobolMaxDims, "t");
+    const Matrix m = sobol_sequence(n, kSobolMaxDims, "t");  // every dimension of Boost's table
     for (int d = 0; d < kSobolMaxDims; ++d) {
         std::set<int> strata;
         for (const auto& r : m) strata.insert(static_cast<int>(r[d] * n));
@@ -149,6 +149,22 @@ TEST(StudyDesign, SobolFirstPowerOfTwoPointsStratifyEveryDimension) {
     for (const auto& r : m) boxes.insert({static_cast<int>(r[0] * 8), static_cast<int>(r[1] * 8)});
     EXPECT_EQ(boxes.size(), 64u);
     EXPECT_THROW(sobol_sequence(4, kSobolMaxDims + 1, "t"), rheo::InputError);
+}
+
+TEST(StudyDesign, SobolIsTheDesignOfTheFormerOwnImplementation) {
+    // Boost.Random's engine replaced rheodem's own Bratley & Fox code (to 2026-12): the first
+    // 1,024 points in 10 dimensions, hashed over their 32-bit integers, are what that code gave,
+    // so every committed Sobol study keeps its points.
+    const Matrix m = sobol_sequence(1024, 10, "t");
+    std::uint64_t h = 0;
+    for (const auto& r : m)
+        for (double v : r) h = h * 1000003u + static_cast<std::uint64_t>(v * 0x1.0p32);
+    EXPECT_EQ(h, 615948604313436160ull);
+    // Beyond the 10 dimensions of the former table: still stratified (checked above at 64 points).
+    const Matrix wide = sobol_sequence(64, 40, "t");
+    std::set<int> strata;
+    for (const auto& r : wide) strata.insert(static_cast<int>(r[39] * 64));
+    EXPECT_EQ(strata.size(), 64u);
 }
 
 TEST(StudyDesign, HaltonIsTheRadicalInverse) {

@@ -56,10 +56,11 @@ FractionalDesign fractional_factorial(int k, const std::vector<std::string>& gen
 // [j/n, (j+1)/n), one point per stratum, placed uniformly within it (centred if `centred`).
 Matrix latin_hypercube(int n, int k, std::uint64_t seed, bool centred = false);
 
-// Sobol sequence (Gray-code order, starting at the origin), up to kSobolMaxDims dimensions with
-// Joe & Kuo's direction numbers; Halton sequence (radical inverses in the first k primes,
-// indices 1..n). Throw InputError naming `where` beyond the supported dimension.
-inline constexpr int kSobolMaxDims = 10;
+// Sobol sequence (Gray-code order, starting at the origin; Boost.Random's engine with Joe & Kuo's
+// direction numbers), up to kSobolMaxDims dimensions (Boost's table); Halton sequence (radical
+// inverses in the first k primes, indices 1..n; beyond 20 primes its projections correlate).
+// Throw InputError naming `where` beyond the supported dimension.
+inline constexpr int kSobolMaxDims = 3667;
 inline constexpr int kHaltonMaxDims = 20;
 Matrix sobol_sequence(int n, int k, const std::string& where);
 Matrix halton_sequence(int n, int k, const std::string& where);

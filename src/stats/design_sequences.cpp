@@ -1,8 +1,11 @@
 // design_sequences.cpp: low-discrepancy sequences for space-filling designs.
-//   Sobol: Bratley & Fox (1988) Gray-code construction with the primitive polynomials and
-//   initial direction numbers of Joe & Kuo (2008, "new-joe-kuo-6.21201", dimensions 2-10).
-//   Halton: radical inverse of the point index in the d-th prime.
+//   Sobol: Boost.Random's sobol_engine (Gray-code construction, Joe & Kuo 2008 direction numbers,
+//   "new-joe-kuo-6.21201"), after the origin, which the engine skips.
+//   Halton: radical inverse of the point index in the d-th prime, written here: neither Boost nor
+//   any other dependency of ours has it (GSL's gsl_qrng_halton is GPL), and it is four lines.
 #include <cstdint>
+
+#include <boost/random/sobol.hpp>
 
 #include <fmt/format.h>
 
@@ -12,37 +15,6 @@
 namespace rheo::stats {
 
 namespace {
-
-struct SobolPoly {
-    int s;       // degree
-    unsigned a;  // interior coefficients
-    unsigned m[5];
-};
-
-// Dimensions 2..10 (dimension 1 is the van der Corput sequence, v_k = 2^-k).
-constexpr SobolPoly kPolys[kSobolMaxDims - 1] = {
-    {1, 0, {1}},          {2, 1, {1, 3}},          {3, 1, {1, 3, 1}},
-    {3, 2, {1, 1, 1}},    {4, 1, {1, 1, 3, 3}},    {4, 4, {1, 3, 5, 13}},
-    {5, 2, {1, 1, 5, 5, 17}}, {5, 4, {1, 1, 5, 5, 5}}, {5, 7, {1, 1, 7, 11, 19}},
-};
-
-constexpr int kBits = 32;
-
-// Direction numbers v_1..v_32 of dimension d (0-based), scaled by 2^32.
-void direction_numbers(int d, std::uint32_t v[kBits + 1]) {
-    if (d == 0) {
-        for (int k = 1; k <= kBits; ++k) v[k] = 1u << (kBits - k);
-        return;
-    }
-    const SobolPoly& p = kPolys[d - 1];
-    for (int k = 1; k <= p.s; ++k) v[k] = p.m[k - 1] << (kBits - k);
-    for (int k = p.s + 1; k <= kBits; ++k) {
-        std::uint32_t x = v[k - p.s] ^ (v[k - p.s] >> p.s);
-        for (int j = 1; j < p.s; ++j)
-            if ((p.a >> (p.s - 1 - j)) & 1u) x ^= v[k - j];
-        v[k] = x;
-    }
-}
 
 constexpr int kPrimes[kHaltonMaxDims] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29,
                                          31, 37, 41, 43, 47, 53, 59, 61, 67, 71};
@@ -58,19 +30,11 @@ void check(int n, int k, int max_k, const char* name, const std::string& where) 
 
 Matrix sobol_sequence(int n, int k, const std::string& where) {
     check(n, k, kSobolMaxDims, "Sobol", where);
-    Matrix m(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(k)));
-    for (int d = 0; d < k; ++d) {
-        std::uint32_t v[kBits + 1];
-        direction_numbers(d, v);
-        std::uint32_t x = 0;
-        for (int i = 0; i < n; ++i) {
-            m[i][d] = static_cast<double>(x) * 0x1.0p-32;
-            // Next point: flip the direction number of the lowest zero bit of i.
-            int c = 1;
-            for (unsigned t = static_cast<unsigned>(i); t & 1u; t >>= 1) ++c;
-            if (c <= kBits) x ^= v[c];
-        }
-    }
+    Matrix m(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(k), 0.0));
+    // 32-bit points, as 2^-32 multiples: the first point is the origin, the engine's are the rest.
+    boost::random::sobol_engine<std::uint32_t, 32> engine(static_cast<std::size_t>(k));
+    for (int i = 1; i < n; ++i)
+        for (int d = 0; d < k; ++d) m[i][d] = static_cast<double>(engine()) * 0x1.0p-32;
     return m;
 }
 
