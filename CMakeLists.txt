@@ -71,7 +71,7 @@ target_link_libraries(rheo_state PUBLIC OpenMP::OpenMP_CXX)
 rheo_layer(collide PUBLIC model state)
 target_link_libraries(rheo_collide PRIVATE fmt::fmt)
 rheo_layer(dynamics PUBLIC model state PRIVATE contact core mesh)
-target_link_libraries(rheo_dynamics PRIVATE fmt::fmt)
+target_link_libraries(rheo_dynamics PUBLIC fmt::fmt)  # dynamics/mesh_batch.h
 rheo_layer(step PUBLIC model state PRIVATE collide dynamics)
 target_link_libraries(rheo_step PRIVATE fmt::fmt)
 rheo_layer(measure PUBLIC core model state)

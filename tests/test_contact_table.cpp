@@ -1,6 +1,8 @@
 // The contact model table (src/contact/models.h): every reader of per-pair keys follows it, a
-// key no selected model reads is a warning, and a model added here, in the test tree only,
-// becomes selectable by a case with its key read, range-checked, echoed and passed to its kernel.
+// key no selected model reads is a warning, and a model added in the test tree only
+// (tests/support/toy_rolling.h) becomes selectable by a case with its key read, range-checked,
+// echoed and passed to its kernel, and compile() accepts its registered combination (the runs:
+// tests/test_contact_toy_run.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,41 +20,17 @@
 #include "study/study_file.h"
 #include "support/files.h"
 #include "support/input_error.h"
+#include "support/toy_rolling.h"
 
 namespace {
 
 using namespace rheo;
 using rheo::test::expect_input_error;
 
-// ---- the toy: a viscous rolling torque M_r = c (w_i - w_j) with one per-pair key, c [N m s].
-// This block, its registration and the tests below are all it takes (docs/architecture.md,
-// "Adding a contact model"); nothing under src/ names it.
-
-struct ToyRolling {
-    static constexpr int kHistorySlots = 0;
-    static constexpr int kSlot = 0;  // PairKeys::extra[0]: the key has no named field
-    static Vec3 torque(const PairParams& p, const ContactGeometry& g, const NormalState&, double,
-                       double*) noexcept {
-        return p.extra[kSlot] * (g.w_i - g.w_j);
-    }
-};
-
-constexpr RollingModel kToy = static_cast<RollingModel>(5);  // the first value after epsd3
-
-constexpr PairKey kToyKey{.name = "toy_rolling_viscosity", .unit = "N m s", .what = "toy rolling viscosity in N m s",
-                          .def = 0.0, .range = Bounds::non_negative(), .slot = ToyRolling::kSlot,
-                          .liggghts = {}};
-
-// The built-in rolling table plus the toy: the compile-time table its kernel is found in.
-constexpr std::tuple kRollingWithToy =
-    std::tuple_cat(kRollingModels, std::tuple{SubModel<kToy, ToyRolling>{"toy", {"toy_rolling_viscosity"}}});
-
-// The runtime view (names, keys) that the case reader and compile() read.
-const bool kToyRegistered = [] {
-    register_pair_key(kToyKey);
-    register_sub_models<kRollingWithToy>(Family::rolling);
-    return true;
-}();
+// ---- the toy (tests/support/toy_rolling.h): a viscous rolling torque M_r = c (w_i - w_j) with
+// one per-pair key; that header, its registration and the tests below and in
+// test_contact_toy_run.cpp are all it takes; nothing under src/ names it.
+using namespace rheo::test::toy;
 
 // ---- cases
 
@@ -90,6 +68,15 @@ TEST(ContactTable, RegistrationRefusesATakenNameSlotOrValue) {
     EXPECT_THROW(register_sub_model(Family::rolling, 5, "toy2", {}), std::logic_error);
     EXPECT_THROW(register_sub_model(Family::rolling, 6, "epsd", {}), std::logic_error);
     EXPECT_THROW(register_sub_model(Family::rolling, 6, "toy3", {"no_such_key"}), std::logic_error);
+    // A law: not twice, not a built-in combination, not one naming a model the table lacks.
+    EXPECT_THROW((register_contact_law<ToyLaw>({NormalModel::hertz, TangentialModel::none, CohesionModel::none, kToy})),
+                 std::logic_error);
+    EXPECT_THROW((register_contact_law<LawOf<TangentialModel::none, CohesionModel::none, RollingModel::cdt>>(
+                     {NormalModel::hertz, TangentialModel::none, CohesionModel::none, RollingModel::cdt})),
+                 std::logic_error);
+    EXPECT_THROW((register_contact_law<ToyLaw>({NormalModel::hertz, TangentialModel::none, CohesionModel::none,
+                                                static_cast<RollingModel>(7)})),
+                 std::logic_error);
 }
 
 TEST(ContactTable, PairDefaultsAreTheTables) {
@@ -290,10 +277,20 @@ TEST(ContactTableToy, ItsValueReachesItsKernel) {
     EXPECT_DOUBLE_EQ(out.torque_i.y, 2.5e-7 * 2.0);
     EXPECT_DOUBLE_EQ(out.torque_j.x, 2.5e-7 * 4.0);
 
-    // The force stage of this build instantiates the src/ tables only: compile() refuses the
-    // toy with a clear message rather than run without its kernel.
-    EXPECT_FALSE(has_kernels(c.contact.models));
-    expect_input_error([&] { compile(c); }, {"case.toml", "rolling = \"toy\"", "no kernel is registered"});
+    // The registered combination has kernels: compile() accepts it with the law's facts (the
+    // toy's runs: test_contact_toy_run.cpp). Another combination with the toy has none: refused
+    // with a clear message rather than run without its kernel.
+    EXPECT_FALSE(has_builtin_kernels(c.contact.models));
+    ASSERT_TRUE(has_kernels(c.contact.models));
+    const CompiledCase cc = compile(c);
+    EXPECT_EQ(cc.model.models.rolling, kToy);
+    EXPECT_EQ(cc.model.history_stride, 0);
+    EXPECT_TRUE(cc.model.history_mirror.empty());
+    EXPECT_EQ(cc.model.interaction_range, 0.0);
+    const LoadedConfig sjkr = load("cohesion = \"sjkr\"\nrolling = \"toy\"\n");
+    EXPECT_FALSE(has_kernels(sjkr.config.contact.models));
+    expect_input_error([&] { compile(sjkr.config); },
+                       {"case.toml", "cohesion = \"sjkr\"", "rolling = \"toy\"", "no kernel is registered"});
 }
 
 }  // namespace

@@ -33,6 +33,11 @@ struct ContactLaw {
         fill_signs<Rolling>(sign + kRollingOffset);
     }
 
+    // How far beyond touching (delta < 0) the law can act for a pair [m]: its cohesion model's.
+    static double interaction_range(const PairParams& p, double r_eff) noexcept {
+        return Cohesion::interaction_range(p, r_eff);
+    }
+
     // Returns false (and zeroes the history) when the pair does not interact this step.
     static bool evaluate(const PairParams& p, const ContactGeometry& g, double dt, double* hist,
                          ContactResult& out) noexcept {

@@ -3,7 +3,9 @@
 // Every combination of (tangential, cohesion, rolling) in the table is instantiated by the force
 // stage (dynamics/contact_forces.cpp, dynamics/mesh_forces.cpp) into a table of batch functions,
 // one indirect call per batch of contacts, none per contact. Nothing here lists models: a model
-// is added by its line in contact/models.h.
+// is added by its line in contact/models.h. A combination with a model outside the table (a
+// model in the test tree) is registered at run time (dynamics/register_contact_law.h), and the
+// functions below that compile() asks find it after the built-in ones.
 #pragma once
 
 #include <type_traits>
@@ -12,6 +14,7 @@
 
 #include "contact/contact_law.h"
 #include "contact/models.h"
+#include "contact/registered_laws.h"
 
 namespace rheo {
 
@@ -56,9 +59,14 @@ inline constexpr auto kTangentialKernels = table_detail::ids<kTangentialModels>(
 inline constexpr auto kCohesionKernels = table_detail::ids<kCohesionModels>();
 inline constexpr auto kRollingKernels = table_detail::ids<kRollingModels>();
 
+// The contact law of enum values (T, C, R) in the family tables given (a test passes extended
+// ones), and in the built-in tables.
+template <auto& Tangential, auto& Cohesion, auto& Rolling, TangentialModel T, CohesionModel C, RollingModel R>
+using LawIn = ContactLaw<typename registry_detail::KernelOf<Tangential, T>::type,
+                         typename registry_detail::KernelOf<Cohesion, C>::type,
+                         typename registry_detail::KernelOf<Rolling, R>::type>;
 template <TangentialModel T, CohesionModel C, RollingModel R>
-using LawOf = ContactLaw<typename TangentialKernel<T>::type, typename CohesionKernel<C>::type,
-                         typename RollingKernel<R>::type>;
+using LawOf = LawIn<kTangentialModels, kCohesionModels, kRollingModels, T, C, R>;
 
 // Calls f(TypeTag<Law>{}) with the contact law of the combination from the family tables given
 // (a test passes extended ones); false if one of its models has no kernel there.
@@ -84,35 +92,49 @@ bool dispatch_law(const ContactModels& m, F&& f) {
 }
 
 // True if the built-in tables have kernels for every model of the combination.
-inline bool has_kernels(const ContactModels& m) {
+inline bool has_builtin_kernels(const ContactModels& m) {
     return dispatch_law(m, [](auto) {});
+}
+
+// The facts compile() needs of the combination's law, from the built-in tables or, for a
+// combination registered at run time (contact/registered_laws.h), from its registration.
+
+// True if the combination has kernels: built in, or registered.
+inline bool has_kernels(const ContactModels& m) {
+    return has_builtin_kernels(m) || registered_law(m) != nullptr;
 }
 
 // History doubles per contact of the combination (0 if it has no kernels).
 inline int history_slots(const ContactModels& m) {
     int slots = 0;
-    dispatch_law(m, [&](auto law) { slots = decltype(law)::type::kHistorySlots; });
-    return slots;
+    if (dispatch_law(m, [&](auto law) { slots = decltype(law)::type::kHistorySlots; })) return slots;
+    const RegisteredLaw* r = registered_law(m);
+    return r ? r->history_slots : 0;
 }
 
 // Sign per history slot when a pair's order is swapped (ContactLaw::mirror_signs).
 inline std::vector<double> history_mirror_signs(const ContactModels& m) {
     std::vector<double> signs;
-    dispatch_law(m, [&](auto law) {
+    const bool builtin = dispatch_law(m, [&](auto law) {
         using Law = typename decltype(law)::type;
         signs.assign(Law::kHistorySlots, 1.0);
         Law::mirror_signs(signs.data());
     });
+    if (!builtin)
+        if (const RegisteredLaw* r = registered_law(m)) signs = r->mirror_signs;
     return signs;
 }
 
-// How far beyond touching (delta < 0) the cohesion model can act for a pair [m].
-inline double interaction_range(CohesionModel model, const PairParams& p, double r_eff) {
+// How far beyond touching (delta < 0) the cohesion model of the combination can act for a
+// pair [m]: the built-in cohesion kernel's range, else the registered law's (0 if neither).
+inline double interaction_range(const ContactModels& m, const PairParams& p, double r_eff) {
     double range = 0.0;
-    registry_detail::dispatch_kernel<kCohesionModels>(model, [&](auto c) {
-        range = decltype(c)::type::interaction_range(p, r_eff);
-    });
-    return range;
+    if (registry_detail::dispatch_kernel<kCohesionModels>(m.cohesion, [&](auto c) {
+            range = decltype(c)::type::interaction_range(p, r_eff);
+        }))
+        return range;
+    const RegisteredLaw* r = registered_law(m);
+    return r ? r->interaction_range(p, r_eff) : 0.0;
 }
 
 }  // namespace rheo

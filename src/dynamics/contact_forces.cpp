@@ -1,5 +1,7 @@
-// contact_forces.cpp: see contact_forces.h. The batch loops are templates over the contact law;
-// a table built from contact/registry.h picks the instantiation for the case's models.
+// contact_forces.cpp: see contact_forces.h. The batch loops are templates over the contact law
+// (dynamics/contact_batches.h); contact/registry.h picks the instantiation for the case's models
+// among the built-in combinations, and a combination registered at run time brings its own
+// (dynamics/law_kernels.h).
 #include "dynamics/contact_forces.h"
 
 #include <omp.h>
@@ -10,462 +12,45 @@
 #include "contact/pair_law_x4.h"
 #include "contact/registry.h"
 #include "core/vec3_columns.h"
-#include "state/team_rows.h"
+#include "dynamics/contact_batches.h"
+#include "dynamics/law_kernels.h"
 
 namespace rheo {
 
 namespace {
-
-// Rows [begin, end) of the half list.
-// Starts particle i's row sum (State::pair_sum): its weight, as the gather would start it (a
-// clump member's weight goes to its clump, rigid_body.cpp), and no torque.
-inline double* start_row_sum(const Model& m, State& s, int i) {
-    const double mi = s.body[i] < 0 ? s.mass[i] : 0.0;
-    double* sum = s.pair_sum.data() + 6 * static_cast<std::size_t>(i);
-    sum[0] = mi * m.gravity.x;
-    sum[1] = mi * m.gravity.y;
-    sum[2] = mi * m.gravity.z;
-    sum[3] = sum[4] = sum[5] = 0.0;
-    return sum;
-}
-
-// Adds a touching entry of i's row to i's row sum (in entry order: the gather's order).
-inline void add_to_row_sum(double* sum, const Vec3& force, const Vec3& torque_i) {
-    sum[0] += force.x;
-    sum[1] += force.y;
-    sum[2] += force.z;
-    sum[3] += torque_i.x;
-    sum[4] += torque_i.y;
-    sum[5] += torque_i.z;
-}
-
-// Reach test of particle (x, r) against analytic wall `wall`: false when out of reach (the
-// common case), else the normal, the overlap and the wall velocity at the contact.
-inline bool wall_reach(const Model& m, const Wall& wall, const Vec3& x, double ri, Vec3& n,
-                       double& overlap, Vec3& v_wall) {
-    if (wall.kind == WallKind::plane) {
-        const double d = dot(x - wall.point, wall.normal);
-        n = wall.normal;
-        overlap = ri - d;
-        v_wall = wall.velocity;
-        return overlap > -m.interaction_range;
-    }
-    if (!(x.z >= wall.z_min && x.z <= wall.z_max)) return false;
-    const double ex = x.x - wall.center_x, ey = x.y - wall.center_y;
-    const double q = ex * ex + ey * ey;
-    // Far inside the cylinder (rho below the reach `inner` by a millionth of it, and inner not
-    // tiny, so the margin dwarfs any rounding of the test below): out of reach without the
-    // square root; near the reach the test below decides exactly.
-    const double inner = wall.radius - ri - m.interaction_range;
-    if (inner > 1e-6 * wall.radius && q < 0.999998 * (inner * inner)) return false;
-    const double rho = std::sqrt(q);
-    if (!(rho > 0.0)) return false;
-    overlap = ri + rho - wall.radius;
-    if (!(overlap > -m.interaction_range)) return false;
-    n = Vec3{-ex / rho, -ey / rho, 0.0};  // towards the axis
-    v_wall = Vec3{};
-    return true;
-}
-
-// ---- The walk that the four batches (pair and wall, scalar and four lanes) share.
-//
-// A Source is what the rows meet: the entries of their half-list rows (PairSource) or the
-// analytic walls (WallSource). For each row start_row says whether anything can be in reach
-// (and starts the row's sums), the candidates c are [first(i), last(i)), reach tests one and
-// fills its Candidate, clear(i, c) zeroes the history of one out of reach (the common case) and marks
-// it not touching (its results are not read: the gather skips it). The in-reach candidates go,
-// in row and candidate order, to an evaluator: a scalar one evaluates each at once, a four-lane
-// one (LaneQueue) queues them across rows and evaluates them four at a time; each entry or slot
-// gets the same results either way.
-template <class Source, class Eval>
-RHEO_SIMD_INLINE void walk_rows(Source& src, Eval& eval, int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-        if (!src.start_row(i)) continue;
-        const auto last = src.last(i);
-        for (auto c = src.first(i); c < last; ++c) {
-            typename Source::Candidate cand;
-            if (src.reach(i, c, cand)) {
-                eval.add(cand);
-            } else {
-                src.clear(i, c);
-            }
-        }
-    }
-    eval.finish();
-}
-
-// The pair entries of rows of the half list. A row starts its sum (start_row_sum) and its
-// deepest overlap at zero.
-struct PairSource {
-    struct Candidate {
-        std::int64_t k;
-        int i, j;
-        double dx, dy, dz, r2;
-    };
-    const Model& m;
-    State& s;
-    const int stride;
-    double xi = 0, yi = 0, zi = 0, ri = 0;
-
-    RHEO_SIMD_INLINE bool start_row(int i) {
-        xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
-        s.row_max_overlap[i] = 0.0;
-        start_row_sum(m, s, i);
-        return true;
-    }
-    RHEO_SIMD_INLINE std::int64_t first(int i) const { return s.nbr.start[i]; }
-    RHEO_SIMD_INLINE std::int64_t last(int i) const { return s.nbr.start[i + 1]; }
-    RHEO_SIMD_INLINE bool reach(int i, std::int64_t k, Candidate& c) const {
-        const int j = s.nbr.j[k];
-        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        const double reach = ri + s.radius[j] + m.interaction_range;
-        if (!(r2 < reach * reach && r2 > 0.0)) return false;
-        c = Candidate{k, i, j, dx, dy, dz, r2};
-        return true;
-    }
-    RHEO_SIMD_INLINE void clear(int, std::int64_t k) const {
-        double* hist = s.nbr.hist.data() + k * stride;
-        for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-        s.nbr.touching[k] = 0;
-    }
-};
-
-// The analytic walls of the rows near one (State::wall_near; the others have every slot clear
-// and every wall out of reach). A candidate is a (particle, wall) slot.
-struct WallSource {
-    struct Candidate {
-        std::int64_t slot;
-        int i, w;
-        Vec3 n, v_wall;
-        double overlap;
-    };
-    const Model& m;
-    State& s;
-    const int stride;
-    Vec3 x{};
-    double ri = 0;
-
-    RHEO_SIMD_INLINE bool start_row(int i) {
-        if (!s.wall_near[i]) return false;
-        x = Vec3{s.x[i], s.y[i], s.z[i]};
-        ri = s.radius[i];
-        return true;
-    }
-    RHEO_SIMD_INLINE int first(int) const { return 0; }
-    RHEO_SIMD_INLINE int last(int) const { return s.n_walls; }
-    RHEO_SIMD_INLINE bool reach(int i, int w, Candidate& c) const {
-        c.slot = static_cast<std::int64_t>(i) * s.n_walls + w;
-        c.i = i;
-        c.w = w;
-        c.overlap = 0.0;
-        return wall_reach(m, m.walls[w], x, ri, c.n, c.overlap, c.v_wall);
-    }
-    RHEO_SIMD_INLINE void clear(int i, int w) const {
-        const std::int64_t slot = static_cast<std::int64_t>(i) * s.n_walls + w;
-        double* hist = s.wall_hist.data() + slot * stride;
-        for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-        s.wall_touch[slot] = 0;
-    }
-};
-
-// A touching pair entry's results: the entry's record and row i's sum (in entry order).
-RHEO_SIMD_INLINE void store_pair_result(State& s, std::int64_t k, int i, const Vec3& force, const Vec3& torque_i,
-                                        const Vec3& torque_j) {
-    s.nbr.set_result(k, force, torque_i, torque_j);
-    add_to_row_sum(s.pair_sum.data() + 6 * static_cast<std::size_t>(i), force, torque_i);
-}
-
-// A touching wall slot's results.
-RHEO_SIMD_INLINE void store_wall_result(State& s, std::int64_t slot, const Vec3& force, const Vec3& torque_i) {
-    set_vec3(s.wall_fx, s.wall_fy, s.wall_fz, slot, force);
-    set_vec3(s.wall_tx, s.wall_ty, s.wall_tz, slot, torque_i);
-}
-
-// Scalar evaluators: each in-reach candidate through Law::evaluate at once.
-template <class Law>
-struct ScalarPairEval {
-    const Model& m;
-    State& s;
-    void add(const PairSource::Candidate& c) {
-        const int i = c.i, j = c.j;
-        const double r = std::sqrt(c.r2);
-        ContactGeometry g;
-        g.n = Vec3{c.dx, c.dy, c.dz} / r;
-        g.r_i = s.radius[i];
-        g.r_j = s.radius[j];
-        const double rsum = g.r_i + g.r_j;
-        g.overlap = rsum - r;
-        g.r_eff = g.r_i * g.r_j / rsum;
-        g.m_i = s.mass[i];
-        g.m_j = s.mass[j];
-        g.m_eff = g.m_i * g.m_j / (g.m_i + g.m_j);
-        g.v_rel = {s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]};
-        g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
-        g.w_j = {s.wx[j], s.wy[j], s.wz[j]};
-        g.wall = false;
-        double* hist = s.nbr.hist.data() + c.k * Law::kHistorySlots;
-        ContactResult res;
-        const bool touching = Law::evaluate(m.pair(s.material[i], s.material[j]), g, m.dt, hist, res);
-        if (g.overlap > 0.0)
-            s.row_max_overlap[i] = std::max(s.row_max_overlap[i], g.overlap / std::min(g.r_i, g.r_j));
-        s.nbr.touching[c.k] = touching ? 1 : 0;
-        if (touching) store_pair_result(s, c.k, i, res.force, res.torque_i, res.torque_j);
-    }
-    void finish() {}
-};
-
-template <class Law>
-struct ScalarWallEval {
-    const Model& m;
-    State& s;
-    void add(const WallSource::Candidate& c) {
-        const int i = c.i;
-        ContactGeometry g;
-        g.n = c.n;
-        g.overlap = c.overlap;
-        g.r_i = s.radius[i];
-        g.r_j = 0.0;
-        g.r_eff = g.r_i;
-        g.m_i = s.mass[i];
-        g.m_j = 0.0;
-        g.m_eff = g.m_i;
-        g.v_rel = Vec3{s.vx[i], s.vy[i], s.vz[i]} - c.v_wall;
-        g.w_i = {s.wx[i], s.wy[i], s.wz[i]};
-        g.w_j = {};
-        g.wall = true;
-        double* hist = s.wall_hist.data() + c.slot * Law::kHistorySlots;
-        ContactResult res;
-        const bool touching = Law::evaluate(m.pair(s.material[i], m.walls[c.w].material), g, m.dt, hist, res);
-        if (g.overlap > 0.0) s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], g.overlap / g.r_i);
-        s.wall_touch[c.slot] = touching ? 1 : 0;
-        if (touching) store_wall_result(s, c.slot, res.force, res.torque_i);
-    }
-    void finish() {}
-};
-
-template <class Law>
-void pair_batch(const Model& m, State& s, int begin, int end) {
-    PairSource src{m, s, Law::kHistorySlots};
-    ScalarPairEval<Law> eval{m, s};
-    walk_rows(src, eval, begin, end);
-}
-
-template <class Law>
-void wall_batch(const Model& m, State& s, int begin, int end) {
-    WallSource src{m, s, Law::kHistorySlots};
-    ScalarWallEval<Law> eval{m, s};
-    walk_rows(src, eval, begin, end);
-}
-
-// The material-pair parameters of four lanes. All four lanes share one material pair in the
-// common case: its lane form is then kept between calls.
-struct ParamsCache {
-    const PairParams* cached = nullptr;
-    PairParamsX4 cached_lanes;
-    PairParamsX4 mixed;
-
-    RHEO_SIMD_INLINE const PairParamsX4& lanes(const PairParams* const pp[kLanes]) {
-        if (pp[0] == pp[1] && pp[0] == pp[2] && pp[0] == pp[3]) {
-            if (pp[0] != cached) {
-                cached_lanes = PairParamsX4::from(pp);
-                cached = pp[0];
-            }
-            return cached_lanes;
-        }
-        mixed = PairParamsX4::from(pp);
-        return mixed;
-    }
-};
-
-// A lane's tangential and rolling history, in and out.
-RHEO_SIMD_INLINE void load_history(const double* h, int l, V4& hist_t, V4& hist_r) {
-    set_lane(hist_t, l, h[0], h[1], h[2]);
-    set_lane(hist_r, l, h[3], h[4], h[5]);
-}
-
-RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, double* h) {
-    get_lane(hist_t, l, h);
-    get_lane(hist_r, l, h + 3);
-}
-
-RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], v.z[l]}; }
-
-// The four-lane evaluator (contact/pair_law_x4.h): the in-reach candidates are queued across
-// rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
-// not stored). Lanes says what a candidate is: load(c, l, in) fills lane l of the kernel's input,
-// history(c) and touch(c) are its history and touching flag, pair(c) its material pair,
-// evaluate(params, in, hist_t, hist_r, out) is the kernel and store(c, l, in, out) keeps the
-// results of a touching lane. Forced inline into the AVX2 entry points below (on plain SSE2 the
-// four lanes are slower than the scalar kernel).
-template <class Lanes>
-struct LaneQueue {
-    Lanes lanes;
-    ParamsCache params{};
-    typename Lanes::Candidate queue[kLanes]{};
-    int queued = 0;
-
-    RHEO_SIMD_INLINE void add(const typename Lanes::Candidate& c) {
-        queue[queued] = c;
-        if (++queued == kLanes) {
-            evaluate(kLanes);
-            queued = 0;
-        }
-    }
-    RHEO_SIMD_INLINE void finish() {
-        if (queued > 0) evaluate(queued);
-    }
-    RHEO_SIMD_INLINE void evaluate(int count) {
-        typename Lanes::Input in;
-        const PairParams* pp[kLanes];
-        V4 hist_t, hist_r;
-        for (int l = 0; l < kLanes; ++l) {
-            const auto& c = queue[l < count ? l : 0];
-            lanes.load(c, l, in);
-            load_history(lanes.history(c), l, hist_t, hist_r);
-            pp[l] = &lanes.pair(c);
-        }
-        PairOutputX4 out;
-        lanes.evaluate(params.lanes(pp), in, hist_t, hist_r, out);
-        for (int l = 0; l < count; ++l) {
-            const auto& c = queue[l];
-            store_history(hist_t, hist_r, l, lanes.history(c));
-            const bool touching = out.touching[l] != 0;
-            lanes.touch(c) = touching ? 1 : 0;
-            if (touching) lanes.store(c, l, in, out);
-        }
-    }
-};
-
-template <class Law>
-struct PairLanes {
-    using X4 = PairLawX4<Law>;
-    using Candidate = PairSource::Candidate;
-    using Input = PairInputX4;
-    static_assert(X4::kHistorySlots == Law::kHistorySlots);
-    const Model& m;
-    State& s;
-
-    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& in) const {
-        const int i = c.i, j = c.j;
-        set_lane(in.d, l, c.dx, c.dy, c.dz);
-        in.r2[l] = c.r2;
-        in.r_i[l] = s.radius[i];
-        in.r_j[l] = s.radius[j];
-        in.m_i[l] = s.mass[i];
-        in.m_j[l] = s.mass[j];
-        set_lane(in.v_rel, l, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]);
-        set_lane(in.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-        set_lane(in.w_j, l, s.wx[j], s.wy[j], s.wz[j]);
-    }
-    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
-        return s.nbr.hist.data() + c.k * Law::kHistorySlots;
-    }
-    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.nbr.touching[c.k]; }
-    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
-        return m.pair(s.material[c.i], s.material[c.j]);
-    }
-    RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& in, V4& hist_t, V4& hist_r,
-                                   PairOutputX4& out) const {
-        X4::evaluate(p, in, m.dt, hist_t, hist_r, out);
-    }
-    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& in, const PairOutputX4& out) const {
-        const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
-        s.row_max_overlap[c.i] = std::max(s.row_max_overlap[c.i], worst);
-        store_pair_result(s, c.k, c.i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
-    }
-};
-
-template <class Law>
-struct WallLanes {
-    using X4 = PairLawX4<Law>;
-    using Candidate = WallSource::Candidate;
-    using Input = LawInputX4;
-    const Model& m;
-    State& s;
-
-    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& g) const {
-        const int i = c.i;
-        set_lane(g.n, l, c.n.x, c.n.y, c.n.z);
-        g.overlap[l] = c.overlap;
-        g.r_i[l] = s.radius[i];
-        g.r_j[l] = 0.0;
-        g.r_eff[l] = s.radius[i];
-        g.m_eff[l] = s.mass[i];
-        set_lane(g.v_rel, l, s.vx[i] - c.v_wall.x, s.vy[i] - c.v_wall.y, s.vz[i] - c.v_wall.z);
-        set_lane(g.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-        set_lane(g.w_j, l, 0.0, 0.0, 0.0);
-    }
-    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
-        return s.wall_hist.data() + c.slot * Law::kHistorySlots;
-    }
-    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.wall_touch[c.slot]; }
-    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
-        return m.pair(s.material[c.i], m.walls[c.w].material);
-    }
-    RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& g, V4& hist_t, V4& hist_r,
-                                   PairOutputX4& out) const {
-        X4::evaluate_wall(p, g, m.dt, hist_t, hist_r, out);
-    }
-    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& g, const PairOutputX4& out) const {
-        s.boundary_max_overlap[c.i] = std::max(s.boundary_max_overlap[c.i], out.overlap[l] / g.r_i[l]);
-        store_wall_result(s, c.slot, lane_of(out.force, l), lane_of(out.torque_i, l));
-    }
-};
-
-template <class Law>
-RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end) {
-    PairSource src{m, s, Law::kHistorySlots};
-    LaneQueue<PairLanes<Law>> eval{{m, s}};
-    walk_rows(src, eval, begin, end);
-}
-
-template <class Law>
-RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end) {
-    WallSource src{m, s, Law::kHistorySlots};
-    LaneQueue<WallLanes<Law>> eval{{m, s}};
-    walk_rows(src, eval, begin, end);
-}
-
-// The AVX2 entry points: the four-lane batches compiled for AVX2, chosen at run time.
-template <class Law>
-__attribute__((target("avx2"))) void pair_batch_avx2(const Model& m, State& s, int begin, int end) {
-    pair_batch_x4<Law>(m, s, begin, end);
-}
-
-template <class Law>
-__attribute__((target("avx2"))) void wall_batch_avx2(const Model& m, State& s, int begin, int end) {
-    wall_batch_x4<Law>(m, s, begin, end);
-}
 
 bool cpu_has_avx2() {
     static const bool has = __builtin_cpu_supports("avx2");
     return has;
 }
 
-using RowFn = void (*)(const Model&, State&, int, int);
-
 struct KernelPair {
-    RowFn pair = nullptr;
-    RowFn wall = nullptr;
+    BatchFn pair = nullptr;
+    BatchFn wall = nullptr;
 };
 
+// The built-in combination's batches, else the registered ones (compile() accepts no other).
 KernelPair select(const Model& m) {
     KernelPair k;
-    dispatch_law(m.models, [&](auto tag) {
+    const bool builtin = dispatch_law(m.models, [&](auto tag) {
         using Law = typename decltype(tag)::type;
-        k.pair = &pair_batch<Law>;
-        k.wall = &wall_batch<Law>;
+        k.pair = &batches::pair_batch<Law>;
+        k.wall = &batches::wall_batch<Law>;
         if constexpr (PairLawX4<Law>::kAvailable) {
             if (m.simd && cpu_has_avx2()) {
-                k.pair = &pair_batch_avx2<Law>;
-                k.wall = &wall_batch_avx2<Law>;
+                k.pair = &batches::pair_batch_avx2<Law>;
+                k.wall = &batches::wall_batch_avx2<Law>;
             }
         }
     });
+    if (!builtin) {
+        const LawKernels& r = *registered_kernels(m.models);
+        const bool x4 = r.pair_avx2 && m.simd && cpu_has_avx2();
+        k.pair = x4 ? r.pair_avx2 : r.pair;
+        k.wall = x4 ? r.wall_avx2 : r.wall;
+    }
     return k;
 }
-
 
 }  // namespace
 
@@ -475,14 +60,15 @@ void compute_pair_forces(const Model& m, State& s, int begin, int end) {
 }
 
 const char* pair_kernel_name(const Model& m) {
-    const RowFn fn = select(m).pair;
+    const BatchFn fn = select(m).pair;
     const char* name = "scalar";
-    dispatch_law(m.models, [&](auto tag) {
+    const bool builtin = dispatch_law(m.models, [&](auto tag) {
         using Law = typename decltype(tag)::type;
         if constexpr (PairLawX4<Law>::kAvailable) {
-            if (fn == &pair_batch_avx2<Law>) name = "avx2 x4";
+            if (fn == &batches::pair_batch_avx2<Law>) name = "avx2 x4";
         }
     });
+    if (!builtin && fn == registered_kernels(m.models)->pair_avx2) name = "avx2 x4";
     return name;
 }
 

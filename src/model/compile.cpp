@@ -353,7 +353,7 @@ static CompiledCase compile_case(const Config& config) {
     m.interaction_range = 0;
     for (const auto& p : m.pair_params)
         m.interaction_range =
-            std::max(m.interaction_range, interaction_range(m.models.cohesion, p, r_max));
+            std::max(m.interaction_range, interaction_range(m.models, p, r_max));
     m.capacity_per_particle = config.neighbor.capacity_per_particle;
     m.sort_interval = config.neighbor.sort_interval;
     m.checks = config.checks;

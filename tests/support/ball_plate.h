@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -86,6 +87,7 @@ struct Case {
     std::optional<double> rolling_damping;
     std::optional<double> cohesion_energy_density;
     std::optional<double> surface_energy;
+    std::map<std::string, std::map<std::string, double>> pair_keys;  // more keys of "ball-plate", "ball-ball"
     double skin = 0.0;  // 0: the default (0.25 x the smallest radius)
     bool plane = true;
     std::vector<Sphere> spheres;
@@ -107,6 +109,8 @@ struct Case {
             if (rolling_damping) s << "rolling_damping = " << *rolling_damping << "\n";
             if (cohesion_energy_density) s << "cohesion_energy_density = " << *cohesion_energy_density << "\n";
             if (surface_energy) s << "surface_energy = " << *surface_energy << "\n";
+            if (const auto it = pair_keys.find(p); it != pair_keys.end())
+                for (const auto& [key, value] : it->second) s << key << " = " << value << "\n";
         }
         if (skin > 0.0) s << "[neighbor]\nskin = " << skin << "\n";
         if (plane)
