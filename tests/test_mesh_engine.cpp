@@ -330,7 +330,7 @@ preset = "ft4-23.5mm"
     EXPECT_FALSE(fs::exists(d / "out"));
 }
 
-// The per-particle cache of mesh candidate triangles (mesh_forces.cpp, candidates_near) is a
+// The per-particle cache of mesh candidate triangles (mesh_batch.h, candidates_near) is a
 // cache: a bed falling onto the turning 23.5 mm blade gives the same bits with it as with every
 // query made directly (cache_slots = 0 makes every list overflow), contacts on the blade included.
 TEST(MeshEngine, CandidateCacheGivesTheBitsOfDirectQueries) {

@@ -64,7 +64,7 @@ Lane random_lane(std::mt19937_64& rng) {
     return l;
 }
 
-// The scalar reference: the geometry exactly as contact_forces.cpp pair_batch builds it.
+// The scalar reference: the geometry exactly as contact_batches.h pair_batch builds it.
 bool scalar(const Lane& l, double dt, double* hist, ContactResult& res) {
     const double r2 = l.d.x * l.d.x + l.d.y * l.d.y + l.d.z * l.d.z;
     const double r = std::sqrt(r2);
@@ -189,7 +189,7 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
     EXPECT_GT(rolled_to_limit, 1000);
 }
 
-// The wall form (analytic planes and cylinders): lanes built as contact_forces.cpp wall_batch
+// The wall form (analytic planes and cylinders): lanes built as contact_batches.h wall_batch
 // builds ContactGeometry (r_j = 0, R* = R_i, m* = m_i, w_j = 0), against the scalar law.
 TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
     std::mt19937_64 rng(17122026);

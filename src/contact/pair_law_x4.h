@@ -1,7 +1,7 @@
 // pair_law_x4.h: four contacts at once for the paper's contact law (particle pairs and walls).
 //
 // PairLawX4<Law>::kAvailable says whether a four-lane form of ContactLaw `Law` exists; the pair
-// stage (dynamics/contact_forces.cpp) uses it when it does and the scalar Law::evaluate
+// stage (dynamics/contact_batches.h) uses it when it does and the scalar Law::evaluate
 // otherwise. The one specialisation is ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>
 // (Hertz + Mindlin history + SJKR + EPSD2: the paper's and the bench's law), for particle pairs
 // (evaluate) and analytic walls (evaluate_wall; mesh contacts stay scalar).
@@ -78,7 +78,7 @@ struct PairLawX4<ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>> {
     static constexpr bool kAvailable = true;
     static constexpr int kHistorySlots = 6;  // [tangential xi (3) | rolling M (3)]
 
-    // Particle pairs: the geometry of contact_forces.cpp pair_batch, then the law.
+    // Particle pairs: the geometry of contact_batches.h pair_batch, then the law.
     RHEO_SIMD_INLINE static void evaluate(const PairParamsX4& p, const PairInputX4& in, double dt,
                                           V4& hist_t, V4& hist_r, PairOutputX4& out) noexcept {
         LawInputX4 g;

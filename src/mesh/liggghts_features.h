@@ -21,7 +21,7 @@
 // (LIGGGHTS meshes are two-sided). Every touching triangle is a contact: neighbours are not
 // consulted and nothing is merged. What LIGGGHTS then drops depends on the contacts of the
 // previous step (a new face contact next to a coplanar one already handled in this step), so
-// that part lives with the contact history in dynamics/mesh_forces.cpp.
+// that part lives with the contact history in dynamics/mesh_batch.h.
 //
 // The tolerance is [contact] mesh_coplanar_tolerance; LIGGGHTS's default is 1e-5
 // (`fix mesh/surface ... curvature`).

@@ -236,8 +236,9 @@ static CompiledCase compile_case(const Config& config) {
     m.models = config.contact.models;
     if (!has_kernels(m.models))
         throw InputError(fmt::format(
-            "{}: [contact] cohesion = \"{}\", rolling = \"{}\": no kernel is registered for this "
-            "combination in this build", config.source, contact_table().name_of(m.models, Family::cohesion),
+            "{}: [contact] tangential = \"{}\", cohesion = \"{}\", rolling = \"{}\": no kernel is "
+            "registered for this combination in this build", config.source,
+            contact_table().name_of(m.models, Family::tangential), contact_table().name_of(m.models, Family::cohesion),
             contact_table().name_of(m.models, Family::rolling)));
     m.history_stride = history_slots(m.models);
     m.history_mirror = history_mirror_signs(m.models);

@@ -118,7 +118,7 @@ struct MeshContacts {
     std::vector<MeshThreadScratch> scratch;  // one per thread
     // Candidate triangles per (particle, body), cached in the body frame (docs/performance.md):
     // the triangles whose box is within r + cache_margin of centre c_ref, valid while the
-    // body-frame centre stays within cache_margin of c_ref (Euclidean; mesh_forces.cpp). A cache, not state: any entry may be
+    // body-frame centre stays within cache_margin of c_ref (Euclidean; mesh_batch.h). A cache, not state: any entry may be
     // dropped (count -1) at any time without changing a result.
     int cache_slots = 0;                 // triangles per list
     double cache_margin = 0;             // [m]
