@@ -2,7 +2,8 @@
 // M_r = c (w_i - w_j), c = toy_rolling_viscosity) runs whole simulations: selected by a case
 // (rolling = "toy", tangential = "none"), compiled, and stepped by the force stages through the
 // batches registered for it (dynamics/register_contact_law.h), for particle pairs, analytic walls
-// and mesh walls. Nothing under src/ names the toy.
+// and mesh walls, stepped directly and through `run` (run_case: the run loop and its files).
+// Nothing under src/ names the toy.
 //
 // Set-up (tests/support/ball_plate.h): spheres of R = 5 mm, m = 1.309e-3 kg, I = (2/5) m R^2 =
 // 1.309e-8 kg m^2, on the plane z = 0 under gravity, each at its Hertz equilibrium overlap so that
@@ -20,10 +21,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "mesh/stl.h"
 #include "mesh/triangle_mesh.h"
+#include "run/run_case.h"
 #include "support/ball_plate.h"
 #include "support/files.h"
 #include "support/toy_rolling.h"
@@ -144,6 +149,56 @@ TEST(ContactTableToyRun, SpinOnAMeshDecaysAsTheClosedForm) {
     const Spins spun = run(one(k * inertia()));
     expect_decay(spun.w0, kW0, k, "spin on a mesh floor");
     EXPECT_EQ(run(one(0.0)).w0.back(), kW0);
+}
+
+// The last row of a series.csv: time_s and rotational_energy_J.
+std::pair<double, double> last_rotational_energy(const std::filesystem::path& series) {
+    std::ifstream in(series);
+    std::string header, line, last;
+    std::getline(in, header);
+    while (std::getline(in, line))
+        if (!line.empty()) last = line;
+    auto column = [&](const std::string& row, const std::string& name) {
+        std::stringstream h(header), r(row);
+        std::string key, value;
+        while (std::getline(h, key, ',') && std::getline(r, value, ','))
+            if (key == name) return std::stod(value);
+        ADD_FAILURE() << "no column " << name << " in " << header;
+        return 0.0;
+    };
+    return {column(last, "time_s"), column(last, "rotational_energy_J")};
+}
+
+// The spin on a plane through `run` (run_case, as the CLI's `rheodem run`, in this process where
+// the toy is registered): the run completes and series.csv's rotational energy
+// (1/2) I w^2 decays as exp(-2 c t / I) (2 x the spin's tolerance), or stays with c = 0.
+TEST(ContactTableToyRun, ARunOfTheToyCaseWritesTheDecay) {
+    const auto d = rheo::test::temp_dir("toy_run_case");
+    const double k = 50.0;
+    auto run_dir = [&](const std::string& name, double c_wall) {
+        Case c = toy_case(0.0, c_wall);
+        const double z = kRadius - hertz_overlap(sphere_mass(kRadius) * kG, kRadius);
+        c.spheres.push_back(Sphere{{0.0, 0.0, z}, {}, {0.0, 0.0, kW0}, kRadius});
+        std::filesystem::create_directories(d);
+        std::ofstream(d / (name + ".toml")) << c.toml();
+        RunOptions o;
+        o.case_path = (d / (name + ".toml")).string();
+        o.out_dir = (d / name).string();
+        o.overrides = {"run.steps=" + std::to_string(kSteps), "output.series_interval=0.004"};
+        o.threads = 1;
+        o.quiet = true;
+        o.overwrite = true;
+        EXPECT_EQ(run_case(o), 0) << name;
+        EXPECT_TRUE(std::filesystem::exists(d / name / "summary.json")) << name;
+        return last_rotational_energy(d / name / "series.csv");
+    };
+    const double e0 = 0.5 * inertia() * kW0 * kW0;
+    const auto [t, e] = run_dir("toy", k * inertia());
+    EXPECT_NEAR(t, kSteps * kDt, 1e-9);
+    report("toy rolling: rotational energy after a run of 0.04 s [J]", e0 * std::exp(-2.0 * k * t), e, "0.4 %");
+    EXPECT_LT(rel(e, e0 * std::exp(-2.0 * k * t)), 4e-3);
+    const auto [t0, e_none] = run_dir("none", 0.0);
+    EXPECT_LT(rel(e_none, e0), 1e-8);  // (series.csv prints 10 significant digits)
 }
 
 }  // namespace
