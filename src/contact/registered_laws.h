@@ -26,7 +26,9 @@ struct RegisteredLaw {
 };
 
 // Adds a law (throws std::logic_error if the combination has kernels already, built in or
-// registered, or names a sub-model the runtime view (contact_table()) does not have).
+// registered, or names a sub-model the runtime view (contact_table()) does not have). Called by
+// register_law_kernels (dynamics/law_kernels.h) with the law's batches: a law added here alone
+// would compile but have no batches to step.
 void register_law(RegisteredLaw law);
 
 // The registered law of the combination, or null.
