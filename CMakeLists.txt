@@ -179,14 +179,23 @@ if(RHEO_BUILD_TESTS)
   target_include_directories(rheo_test_support INTERFACE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(rheo_test_support INTERFACE GTest::gtest)
   file(GLOB RHEO_TEST_SUPPORT_CODE CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
+  # In Release the test programs' own code is compiled at -O1 (the layers they
+  # test keep theirs): at -O3 it is half of a clean build's compile time (ninja log) and runs
+  # for seconds.
+  # Without fast-math and with -ffp-contract=off the optimisation level changes no result.
+  set(RHEO_TEST_OPT -O1 CACHE STRING "Optimisation flags for the test programs' own code")
   add_library(rheo_test_support_code STATIC ${RHEO_TEST_SUPPORT_CODE})
+  target_compile_options(rheo_test_support_code PRIVATE $<$<CONFIG:Release>:${RHEO_TEST_OPT}>)
   target_link_libraries(rheo_test_support_code PUBLIC rheo_test_support)
   rheo_link_included_layers(rheo_test_support_code ${RHEO_TEST_SUPPORT_CODE})
   file(GLOB RHEO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
+  set(RHEO_LONG_TESTS test_ft4_program test_resume test_ft4_clumps test_mesh_engine test_paper_studies
+                      test_study_runner test_study_categorical test_study_adopt test_band_energy)
   foreach(test_src ${RHEO_TESTS})
     get_filename_component(test_name ${test_src} NAME_WE)
     add_executable(${test_name} ${test_src})
     target_link_libraries(${test_name} PRIVATE rheo_test_support GTest::gtest_main)
+    target_compile_options(${test_name} PRIVATE $<$<CONFIG:Release>:${RHEO_TEST_OPT}>)
     rheo_link_included_layers(${test_name} ${test_src})
     # (rheodem, a dependency, generates rheo_version.h first)
     target_include_directories(${test_name} PRIVATE ${CMAKE_BINARY_DIR}/generated)
@@ -194,8 +203,14 @@ if(RHEO_BUILD_TESTS)
                                                     RHEO_MPIEXEC="${RHEO_MPIEXEC}"
                                                     RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_dependencies(${test_name} rheodem)
+    # A clean build has no ctest cost data: the executables of whole runs (tens of seconds each)
+    # get a cost, so that `ctest -j` starts them first instead of leaving them for the end.
+    set(test_cost 1)
+    if(test_name IN_LIST RHEO_LONG_TESTS)
+      set(test_cost 100)
+    endif()
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
-                         PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+                         PROPERTIES TIMEOUT 900 COST ${test_cost} ENVIRONMENT "OMP_WAIT_POLICY=passive")
   endforeach()
 
   # The layer check itself: a fixture project of three layers, built once clean and once with
