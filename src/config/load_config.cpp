@@ -4,8 +4,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -657,12 +655,7 @@ LoadedConfig load_config_string(const std::string& toml_text, const std::string&
 
 LoadedConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides,
                               bool from_bed) {
-    require_regular_file(path, "case file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open the case file", path));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return load_config_string(ss.str(), path, overrides, from_bed);
+    return load_config_string(read_input_file(path, "case file"), path, overrides, from_bed);
 }
 
 }  // namespace rheo

@@ -26,6 +26,7 @@
 #include "measure/probes.h"
 #include "run/ft4_case.h"
 #include "run/liggghts_export.h"
+#include "run/run_loop.h"
 #include "state/state_memory.h"
 #include "step/initial_forces.h"
 #include "step/step.h"
@@ -35,12 +36,6 @@ namespace rheo {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const std::string& path) {
-    std::optional<std::string> text = read_whole_file(path);
-    if (!text) throw InputError(fmt::format("{}: cannot read the bench case", path));
-    return std::move(*text);
-}
 
 // FNV-1a, 64 bit: names the cache directory after the case text.
 std::string text_hash(const std::string& text) {
@@ -52,18 +47,55 @@ std::string text_hash(const std::string& text) {
     return fmt::format("{:016x}", h);
 }
 
-// Puts the blade at tip height z (absolute), angle theta, on a downward helix from t = 0 for
+// The blade's drive: tip height z (absolute), angle theta, on a downward helix from t = 0 for
 // `steps` steps, with the axial speed multiplied by `axial_factor`.
-void set_descent(Model& m, int b, double z, double theta, const TestHelix& h, double axial_factor,
-                 std::int64_t steps) {
-    MeshBody& body = m.meshes[b];
-    MotionSegment seg =
-        helix_segment(0.0, steps, true, h.tip_speed, h.angle_deg, body.tip_radius, m.dt, axial_factor).segment;
+Motion descent(const Model& m, int b, double z, double theta, const TestHelix& h, double axial_factor,
+               std::int64_t steps) {
+    MotionSegment seg = helix_segment(0.0, steps, true, h.tip_speed, h.angle_deg, m.meshes[b].tip_radius,
+                                      m.dt, axial_factor).segment;
     seg.label = "bench";
-    body.motion.origin0 = {0, 0, z};
-    body.motion.theta0 = theta;
-    body.motion.segments = {seg};
+    Motion mo;
+    mo.origin0 = {0, 0, z};
+    mo.theta0 = theta;
+    mo.segments = {seg};
+    return mo;
 }
+
+// The case's drives with the blade's replaced by `blade`.
+std::vector<Motion> drives_with(const Model& m, int b, Motion blade) {
+    std::vector<Motion> d = case_drives(m);
+    d[static_cast<std::size_t>(b)] = std::move(blade);
+    return d;
+}
+
+// The bench's steps: the run loop (run/run_loop.h) as a timed run (no series.csv, no
+// checkpoints: no per-particle work beside the step); a numerical failure writes its snapshot
+// into the cache directory. The run kind has no records of its own.
+class BenchLoop final : public RunKind {
+public:
+    BenchLoop(const Model& m, const fs::path& dir) : m_(m), loop_(m, setup(dir), *this) {}
+    // `count` steps of `s`.
+    RunLoop::End run(State& s, std::int64_t count) {
+        Segment seg;
+        seg.model = &m_;
+        seg.count = count;
+        return loop_.run(s, seg);
+    }
+    void save(ByteWriter&, std::int64_t) const override {}
+    void describe(nlohmann::ordered_json&, std::int64_t) const override {}
+
+private:
+    static RunLoopSetup setup(const fs::path& dir) {
+        RunLoopSetup su;
+        su.dir = dir.string();
+        su.kind = "bench";
+        su.quiet = true;
+        su.timed = true;
+        return su;
+    }
+    const Model& m_;
+    RunLoop loop_;
+};
 
 // FNV-1a over the bits of positions, velocities and spins: equal bits, equal runs.
 std::string state_checksum(const State& s) {
@@ -106,7 +138,7 @@ void settle_bed(const Config& full, const fs::path& dir, bool quiet) {
 }  // namespace
 
 int run_bench(const BenchOptions& o, std::ostream& out) {
-    const std::string text = read_text(o.case_path);
+    const std::string text = read_input_file(o.case_path, "bench case");
     const LoadedConfig lc = load_config_file(o.case_path, {});
     const Config& cfg = lc.config;
     // The window's overrides are checked now, before minutes of preparation.
@@ -129,21 +161,22 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     // 2. The blade driven into the bed (cached).
     const fs::path start = dir / "start_bed.csv", pose = dir / "start_pose.json";
     if (!fs::exists(start) || !fs::exists(pose)) {
-        CompiledCase cc = compile_with_bed(o.case_path, settled.string()).compiled;
-        Model& m = cc.model;
+        const CaseOnBed cb = compile_with_bed(o.case_path, settled.string());
+        const CompiledCase& cc = cb.compiled;
+        const Model& m = cc.model;
         const int b = blade_index(m, o.case_path);
         State probe = make_state(m, cc.particles);
         const double top = bed_top(probe, floor_z, vessel_r);
         constexpr double kFast = 10.0, kGap = 5e-4;
         const double v_fast = kFast * helix.tip_speed * std::tan(std::fabs(helix.angle_deg * M_PI / 180.0));
         const auto n = static_cast<std::int64_t>(std::llround((o.approach_depth + kGap) / v_fast / m.dt));
-        set_descent(m, b, top + kGap, 0.0, helix, kFast, n);
-        State s = make_state(m, cc.particles);
+        State s = make_state(m, cc.particles, drives_with(m, b, descent(m, b, top + kGap, 0.0, helix, kFast, n)));
         compute_initial_forces(m, s);
         if (!o.quiet) std::cerr << fmt::format("bench: driving the blade {:.1f} mm into the bed ({} steps)\n",
                                                o.approach_depth * 1e3, n);
-        for (std::int64_t k = 0; k < n && !s.diag.failed; ++k) step(m, s);
+        const RunLoop::End end = BenchLoop(m, dir).run(s, n);
         if (say_failure(s, out)) return kExitNumerical;
+        if (end == RunLoop::End::interrupted) return kExitInterrupted;
         write_bed_file(start.string(), m, s);
         const nlohmann::json pj = {{"tip_z_m", s.bodies[b].origin.z}, {"theta_rad", s.bodies[b].theta},
                                    {"bed_top_m", top}};
@@ -154,21 +187,24 @@ int run_bench(const BenchOptions& o, std::ostream& out) {
     nlohmann::json pj;
     std::ifstream(pose) >> pj;
     const double z0 = pj["tip_z_m"].get<double>(), th0 = pj["theta_rad"].get<double>();
-    CompiledCase cc = compile_with_bed(o.case_path, start.string(), o.window_overrides).compiled;
-    Model& m = cc.model;
+    const CaseOnBed cb = compile_with_bed(o.case_path, start.string(), o.window_overrides);
+    const CompiledCase& cc = cb.compiled;
+    const Model& m = cc.model;
     const int b = blade_index(m, o.case_path);
-    set_descent(m, b, z0, th0, helix, 1.0, o.steps);
+    const Motion drive = descent(m, b, z0, th0, helix, 1.0, o.steps);
     if (!o.liggghts_dir.empty())
-        write_liggghts_inputs(o.liggghts_dir, cfg, m, cc.particles, b, o.steps);
-    State s = make_state(m, cc.particles);
+        write_liggghts_inputs(o.liggghts_dir, cfg, m, cc.particles, b, drive, o.steps);
+    State s = make_state(m, cc.particles, drives_with(m, b, drive));
     compute_initial_forces(m, s);
     s.profile = Profile{};
     const std::int64_t builds0 = s.nbr.builds;
     const std::size_t mem0 = state_bytes(s);
+    BenchLoop loop(m, dir);
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::int64_t k = 0; k < o.steps && !s.diag.failed; ++k) step(m, s);
+    const RunLoop::End end = loop.run(s, o.steps);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (say_failure(s, out)) return kExitNumerical;
+    if (end == RunLoop::End::interrupted) return kExitInterrupted;
     const std::size_t mem1 = state_bytes(s);
 
     const Profile& p = s.profile;

@@ -33,7 +33,9 @@ struct BenchOptions {
     std::vector<std::string> window_overrides;
 };
 
-// Returns the exit code (0, 2 bad input, 3 numerical failure). Results go to `out`.
+// Steps through the run loop (run/run_loop.h, RunLoopSetup::timed); the blade's motion is its
+// drive in the State (State::drives), the compiled Model is not changed.
+// Returns the exit code (0, 2 bad input, 3 numerical failure, 130 interrupted). Results go to `out`.
 int run_bench(const BenchOptions& options, std::ostream& out);
 
 }  // namespace rheo

@@ -31,18 +31,21 @@ int blade_index(const Model& m, const std::string& source) {
     throw InputError(fmt::format("{}: the case has no blade ([blade] preset)", source));
 }
 
-CaseOnBed compile_with_bed(const std::string& case_path, const std::string& bed,
-                           const std::vector<std::string>& overrides) {
-    CaseOnBed c;
-    c.config = load_config_file(case_path, overrides, true).config;
-    ParticlesConfig& pc = c.config.particles;
+void use_bed(Config& c, const std::string& bed) {
+    ParticlesConfig& pc = c.particles;
     pc.spheres.clear();
     pc.clumps.clear();
     pc.lattice.enabled = false;
     pc.random.enabled = false;
     pc.files = {ParticleFileConfig{std::filesystem::absolute(bed).string(), 1.0}};
-    c.compiled = compile(c.config);
-    return c;
+}
+
+CaseOnBed compile_with_bed(const std::string& case_path, const std::string& bed,
+                           const std::vector<std::string>& overrides) {
+    Config c = load_config_file(case_path, overrides, true).config;
+    use_bed(c, bed);
+    CompiledCase compiled = compile(c);
+    return {std::move(c), std::move(compiled)};
 }
 
 double bed_top(const State& s, double floor_z, double vessel_r) {

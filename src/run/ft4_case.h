@@ -24,11 +24,16 @@ TestHelix first_test_helix(const Config& c);
 // Index of the mesh body named "blade"; InputError naming `source` when there is none.
 int blade_index(const Model& m, const std::string& source);
 
+// Replaces every particle source of the case by the saved bed file `bed` (its fill settings
+// still size the vessel, so the geometry is the one the bed was prepared in): `--from-bed`.
+void use_bed(Config& c, const std::string& bed);
+
 // The case read with its overrides and its particles replaced by the bed file, as
-// `rheodem run --from-bed` does, and compiled.
+// `rheodem run --from-bed` does, and compiled (immutable: a driver moves the blade by its drive
+// in the State, State::drives).
 struct CaseOnBed {
     Config config;
-    CompiledCase compiled;
+    const CompiledCase compiled;
 };
 CaseOnBed compile_with_bed(const std::string& case_path, const std::string& bed,
                            const std::vector<std::string>& overrides = {});

@@ -42,17 +42,17 @@ std::string pair_table(const Config& c, const Model& m, const PairKey& key) {
 }  // namespace
 
 void write_liggghts_inputs(const std::string& dir, const Config& c, const Model& m,
-                           const ParticleSet& ps, int blade, std::int64_t steps,
-                           const std::string& extra_params) {
+                           const ParticleSet& ps, int blade, const Motion& drive,
+                           std::int64_t steps, const std::string& extra_params) {
     namespace fs = std::filesystem;
     fs::create_directories(dir);
     const fs::path d(dir);
     const MeshBody& body = m.meshes[static_cast<std::size_t>(blade)];
-    const MotionSegment& seg = body.motion.segments.at(0);
+    const MotionSegment& seg = drive.segments.at(0);
 
     // Blade at its start pose (world frame).
     TriangleMesh mesh = body.mesh;
-    for (auto& v : mesh.vertices) v = body.motion.origin0 + rotate_about(body.axis, body.motion.theta0, v);
+    for (auto& v : mesh.vertices) v = drive.origin0 + rotate_about(body.axis, drive.theta0, v);
     write_stl((d / "blade.stl").string(), mesh, false, 1.0, "rheodem_bench_blade");
     double blade_top = -INFINITY;
     for (const auto& v : mesh.vertices) blade_top = std::max(blade_top, v.z);
@@ -122,15 +122,15 @@ nlohmann::ordered_json export_liggghts_test(const std::string& case_path,
                                             const std::vector<std::string>& overrides,
                                             const std::string& bed, const std::string& dir,
                                             int output_every) {
-    CaseOnBed cb = compile_with_bed(case_path, bed, overrides);
+    const CaseOnBed cb = compile_with_bed(case_path, bed, overrides);
     const Config& c = cb.config;
-    Model& m = cb.compiled.model;
+    const Model& m = cb.compiled.model;
     if (c.vessel_diameter <= 0)
         throw InputError(fmt::format("{}: export-liggghts needs a [vessel] preset", case_path));
     if (c.program.preset == "none")
         throw InputError(fmt::format("{}: export-liggghts needs an FT4 [program] with a test step", case_path));
     const int b = blade_index(m, case_path);
-    MeshBody& body = m.meshes[static_cast<std::size_t>(b)];
+    const MeshBody& body = m.meshes[static_cast<std::size_t>(b)];
     const TestHelix th = first_test_helix(c);
     const double floor_z = c.vessel_floor_z;
     const State probe = make_state(m, cb.compiled.particles);
@@ -143,12 +143,13 @@ nlohmann::ordered_json export_liggghts_test(const std::string& case_path,
                                      1e3 * h0, 1e3 * top, 1e3 * h1));
     const HelixTraverse ht =
         helix_traverse(0.0, h0, h1, th.tip_speed, th.angle_deg, body.tip_radius, m.dt);
-    body.motion.origin0 = {0, 0, floor_z + h0};
-    body.motion.theta0 = 0.0;
-    body.motion.segments = {ht.segment};
+    Motion drive;  // the blade's in the test: from the start height, angle 0, down the helix
+    drive.origin0 = {0, 0, floor_z + h0};
+    drive.theta0 = 0.0;
+    drive.segments = {ht.segment};
     const double tan_alpha = std::tan(std::fabs(th.angle_deg * M_PI / 180.0));
     const std::string extra = fmt::format("variable out_every equal {}\n", output_every);
-    write_liggghts_inputs(dir, c, m, cb.compiled.particles, b, ht.steps, extra);
+    write_liggghts_inputs(dir, c, m, cb.compiled.particles, b, drive, ht.steps, extra);
     nlohmann::ordered_json j;
     j["case_file"] = std::filesystem::absolute(case_path).string();
     j["overrides"] = overrides;

@@ -18,10 +18,12 @@
 
 namespace rheo {
 
-// `extra_params`: more `variable` lines appended to params.in.
+// `drive`: the blade's (mesh body `blade`'s) drive in the window, its start pose and its first
+// segment (the helix); the Model's own motion of the blade is not read. `extra_params`: more
+// `variable` lines appended to params.in.
 void write_liggghts_inputs(const std::string& dir, const Config& config, const Model& m,
-                           const ParticleSet& particles, int blade, std::int64_t steps,
-                           const std::string& extra_params = "");
+                           const ParticleSet& particles, int blade, const Motion& drive,
+                           std::int64_t steps, const std::string& extra_params = "");
 
 // `rheodem export-liggghts`: the first downward test traverse of the FT4 program case
 // `case_path` (with `overrides`) started from the saved bed `bed`, as a run of the deck

@@ -200,8 +200,7 @@ private:
     }
     // The drives of a new state: the case's, the blade parked above the bed.
     std::vector<Motion> parked_drives() const {
-        std::vector<Motion> d;
-        for (const MeshBody& b : full_.meshes) d.push_back(b.motion);
+        std::vector<Motion> d = case_drives(full_);
         if (blade_ >= 0) d[blade_] = held(park_z_, 0.0);
         return d;
     }

@@ -27,6 +27,7 @@
 #include "particles/psd_stats.h"
 #include "model/model.h"
 #include "rheo_version.h"
+#include "run/ft4_case.h"
 #include "run/memory_check.h"
 #include "run/preflight.h"
 #include "run/program_run.h"
@@ -64,14 +65,7 @@ LoadedConfig load_case_config(const std::string& path, const std::vector<std::st
                               int threads_override, const std::string& from_bed) {
     LoadedConfig c = load_config_file(path, overrides, !from_bed.empty());
     if (!from_bed.empty()) {
-        // The saved bed replaces every particle source of the case (its fill settings still size
-        // the vessel, so the geometry is the one the bed was prepared in).
-        ParticlesConfig& pc = c.config.particles;
-        pc.spheres.clear();
-        pc.clumps.clear();
-        pc.lattice.enabled = false;
-        pc.random.enabled = false;
-        pc.files = {ParticleFileConfig{fs::absolute(from_bed).string(), 1.0}};
+        use_bed(c.config, from_bed);  // the saved bed replaces every particle source of the case
         c.resolved["from_bed"] = fs::absolute(from_bed).string();
     }
     if (threads_override >= 0) {
@@ -121,7 +115,7 @@ void load_frames(ByteReader& r, FrameList& f) {
     }
 }
 
-int run_program_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
+int run_program_case(const RunOptions& opt, const Loaded& l, const fs::path& dir, json& manifest,
                      std::uint64_t hash, const Checkpoint* resume) {
     ProgramRunOptions po;
     po.out_dir = dir.string();
@@ -263,7 +257,7 @@ ResumeInput read_resume(const RunOptions& opt) {
     return r;
 }
 
-int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
+int run_plain_case(const RunOptions& opt, const Loaded& l, const fs::path& dir, json& manifest,
                    std::uint64_t hash, const Checkpoint* resume);
 
 // Whether the run whose manifest is `m` was started from opt's case file, --set list and bed.
@@ -366,7 +360,7 @@ int io_failure(const fs::path& dir, json& manifest, const IoError& e) {
 }  // namespace
 
 int run_case(const RunOptions& opt_in) {
-    Loaded l;
+    Loaded loaded;
     RunOptions opt = opt_in;
     std::optional<ResumeInput> resume;
     std::uint64_t hash = 0;
@@ -386,8 +380,8 @@ int run_case(const RunOptions& opt_in) {
             resume = read_resume(opt_in);
             opt = resume->options;
         }
-        l = load_and_compile(opt.case_path, opt.overrides, opt.threads, opt.from_bed, opt.max_memory, resuming);
-        hash = case_hash(l.config.resolved);
+        loaded = load_and_compile(opt.case_path, opt.overrides, opt.threads, opt.from_bed, opt.max_memory, resuming);
+        hash = case_hash(loaded.config.resolved);
         if (resume && resume->checkpoint.case_hash != hash)
             throw InputError(fmt::format(
                 "{}: cannot resume: the case ({} with its overrides) differs from the one the checkpoint "
@@ -398,6 +392,7 @@ int run_case(const RunOptions& opt_in) {
         std::cerr << "error: " << e.what() << "\n";
         return kExitBadInput;
     }
+    const Loaded& l = loaded;  // from here on the case and its Model are as compiled
     const Model& m = l.compiled.model;
     for (const auto& w : l.compiled.warnings) std::cerr << "warning: " << w << "\n";
     const int threads = m.threads > 0 ? m.threads : omp_get_max_threads();
@@ -527,7 +522,7 @@ private:
     std::vector<FrameList> meshes_;
 };
 
-int run_plain_case(const RunOptions& opt, Loaded& l, const fs::path& dir, json& manifest,
+int run_plain_case(const RunOptions& opt, const Loaded& l, const fs::path& dir, json& manifest,
                    std::uint64_t hash, const Checkpoint* resume) {
     const Model& m = l.compiled.model;
     const std::string ck_path = (dir / "checkpoint.ckpt").string();

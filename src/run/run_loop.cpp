@@ -33,13 +33,14 @@ std::optional<ByteReader> records_of(const Checkpoint* c, const RunLoopSetup& se
 
 RunLoop::RunLoop(const Model& m, RunLoopSetup setup, RunKind& kind, const Checkpoint* resume)
     : m_(m), setup_(std::move(setup)), kind_(kind), records_(records_of(resume, setup_)),
-      series_((fs::path(setup_.dir) / "series.csv").string(), m,
-              records_ ? SeriesWriter::saved_offset(*records_) : -1),
       clock_(m.dt, m.output), tty_(isatty(2) && !setup_.quiet), t0_(std::chrono::steady_clock::now()) {
     setup_.row_every = std::max<std::int64_t>(1, setup_.row_every);
+    if (!setup_.timed)
+        series_.emplace((fs::path(setup_.dir) / "series.csv").string(), m,
+                        records_ ? SeriesWriter::saved_offset(*records_) : -1);
     if (!records_) return;
     ByteReader& r = *records_;
-    series_.load(r);
+    series_->load(r);
     std::vector<std::int64_t> counts;
     r("loop.counts", counts);
     if (counts.size() != 3 || counts[0] < 0 || counts[1] < 0 || counts[2] < 0)
@@ -58,15 +59,18 @@ RunLoop::End RunLoop::run(State& s, const Segment& seg) {
             return End::failed;
         }
         const bool last = k + 1 == seg.count;
-        series_.accumulate(s);
-        if (++since_row_ >= setup_.row_every || (last && seg.row_after_last)) {
-            series_.row(s);
-            since_row_ = 0;
+        if (series_) {
+            series_->accumulate(s);
+            if (++since_row_ >= setup_.row_every || (last && seg.row_after_last)) {
+                series_->row(s);
+                since_row_ = 0;
+            }
         }
         if (seg.after_step && !seg.after_step(k + 1)) return End::ended;
         if (seg.fraction && !setup_.quiet && (steps_ & 63) == 0) progress(s, seg, k + 1);
         const bool stop = g_stop_requested.load(std::memory_order_relaxed);
-        if (stop || ((!last || seg.checkpoint_after_last) && clock_.due(steps_))) save(s, k + 1);
+        if (!setup_.timed && (stop || ((!last || seg.checkpoint_after_last) && clock_.due(steps_))))
+            save(s, k + 1);
         if (stop) return End::interrupted;
     }
     return End::done;
@@ -74,7 +78,7 @@ RunLoop::End RunLoop::run(State& s, const Segment& seg) {
 
 void RunLoop::save(const State& s, std::int64_t done) {
     ByteWriter w;
-    series_.save(w);  // first: a resumed loop opens series.csv at the offset it holds
+    series_->save(w);  // first: a resumed loop opens series.csv at the offset it holds
     w("loop.counts", std::vector<std::int64_t>{steps_, since_row_, particle_steps_});
     kind_.save(w, done);
     const fs::path dir(setup_.dir);

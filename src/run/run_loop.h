@@ -17,9 +17,11 @@
 //   - progress lines on stderr (a redrawn bar on a terminal) and notes that clear it;
 //   - the wall time and the stage profile of summary.json (profile_json).
 // Per step the loop makes a few indirect calls (the segment's after_step, the run kind's
-// hooks), none per particle or contact. Order within one iteration (which the outputs of a
-// resumed run depend on): step; counters; failure; series; after_step (may end the segment,
-// then no checkpoint is taken after this step); progress; stop request and checkpoint.
+// hooks), none per particle or contact; series.csv's sums (measure/probes.h wall_loads) are its
+// one per-particle pass, which a timed run turns off (RunLoopSetup::timed). Order within one
+// iteration (which the outputs of a resumed run depend on): step; counters; failure; series;
+// after_step (may end the segment, then no checkpoint is taken after this step); progress;
+// stop request and checkpoint.
 #pragma once
 
 #include <chrono>
@@ -77,6 +79,10 @@ struct RunLoopSetup {
     std::string kind_text;        // "is a plain run": a resume from another kind names it
     bool quiet = false;           // no progress lines
     std::int64_t row_every = 1;   // series.csv: a row every this many steps of the run
+    // A timed run (`rheodem bench`): no series.csv and no checkpoints, so that the loop adds no
+    // per-particle work to the step (a stop request still ends the segment, End::interrupted,
+    // without a checkpoint; a failure still writes its snapshot); series() may not be called.
+    bool timed = false;
 };
 
 class RunLoop {
@@ -101,7 +107,7 @@ public:
     // A line on stderr (a warning, a phase) that first clears a progress bar on a terminal.
     void note(const std::string& line) const;
 
-    SeriesWriter& series() { return series_; }
+    SeriesWriter& series() { return *series_; }
     std::int64_t steps() const { return steps_; }                  // of the run, all segments
     std::int64_t particle_steps() const { return particle_steps_; }
     double wall_seconds() const;                                   // since construction
@@ -114,7 +120,7 @@ private:
     RunLoopSetup setup_;
     RunKind& kind_;
     std::optional<ByteReader> records_;
-    SeriesWriter series_;
+    std::optional<SeriesWriter> series_;
     CheckpointClock clock_;
     std::int64_t steps_ = 0, since_row_ = 0, particle_steps_ = 0;
     bool tty_ = false;

@@ -16,8 +16,7 @@ bool Simulation::advance(std::int64_t steps) {
 }
 
 Simulation make_simulation(const Config& config) {
-    Simulation sim;
-    sim.compiled = compile(config);
+    Simulation sim{compile(config), State{}};
     sim.state = make_state(sim.compiled.model, sim.compiled.particles);
     compute_initial_forces(sim.compiled.model, sim.state);
     return sim;

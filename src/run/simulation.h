@@ -12,7 +12,7 @@
 namespace rheo {
 
 struct Simulation {
-    CompiledCase compiled;
+    const CompiledCase compiled;  // as compiled: what moves a mesh body is its drive in `state`
     State state;
 
     const Model& model() const { return compiled.model; }

@@ -97,11 +97,13 @@ bool spatial_sort_enabled(const Model& m, int n) {
            m.history_stride <= SortScratch::kMaxHistory;
 }
 
-State make_state(const Model& m, const ParticleSet& ps) {
+std::vector<Motion> case_drives(const Model& m) {
     std::vector<Motion> drives;
     for (const MeshBody& b : m.meshes) drives.push_back(b.motion);
-    return make_state(m, ps, std::move(drives));
+    return drives;
 }
+
+State make_state(const Model& m, const ParticleSet& ps) { return make_state(m, ps, case_drives(m)); }
 
 State make_state(const Model& m, const ParticleSet& ps, std::vector<Motion> drives) {
     State s;

@@ -256,10 +256,14 @@ struct State {
 
 // Allocates every array for the model and the initial particles. Forces are zero and the mesh
 // bodies unposed: a State to be stepped gets its first forces from compute_initial_forces()
-// (step/initial_forces.h). The mesh bodies' drives are the case's (MeshBody::motion), or
-// `drives` (one per mesh body).
+// (step/initial_forces.h). The mesh bodies' drives are the case's (case_drives), or `drives`
+// (one per mesh body).
 State make_state(const Model& m, const ParticleSet& particles);
 State make_state(const Model& m, const ParticleSet& particles, std::vector<Motion> drives);
+
+// The drives the case prescribes, one per mesh body (MeshBody::motion): what a run driver
+// starts from when it moves a body its own way (the FT4 program's blade, the bench's descent).
+std::vector<Motion> case_drives(const Model& m);
 
 // True if the model re-sorts a system of n particles at all (collide/spatial_sort.h); only then
 // does make_state allocate SortScratch.
