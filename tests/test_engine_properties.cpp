@@ -75,6 +75,15 @@ PackingSpec dense_packing(std::uint64_t seed) {
     return p;
 }
 
+// The packing `p` (centred on the origin, 7 spheres a side) in a box of six walls half a
+// spacing outside the outer centres.
+Scene boxed(const PackingSpec& p) {
+    Scene scene = scenarios::random_packing(p);
+    const double half = 3.5 * p.spacing;
+    scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+    return scene;
+}
+
 // ---------------------------------------------------------------- Newton's third law, momentum
 
 TEST(EngineProperties, NewtonThirdLawAndMomentumConservation) {
@@ -230,9 +239,7 @@ TEST(EngineProperties, NeighbourListFindsBruteForceContactSet) {
     {
         PackingSpec p = dense_packing(21);
         p.v_rms = 1.0;
-        Scene scene = scenarios::random_packing(p);
-        const double half = 3.5 * p.spacing;
-        scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+        Scene scene = boxed(p);
         Simulation sim = scenarios::make_scene(scene, mat);
         const std::size_t largest = check_contact_sets(sim, 3000, 50, "dense");
         EXPECT_GT(sim.state.nbr.builds, 3);
@@ -245,9 +252,7 @@ TEST(EngineProperties, NeighbourListFindsBruteForceContactSet) {
         p.r_mean = 0.8e-3;
         p.r_spread = 0.4;
         p.v_rms = 3.0;
-        Scene scene = scenarios::random_packing(p);
-        const double half = 3.5 * p.spacing;
-        scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+        Scene scene = boxed(p);
         Simulation sim = scenarios::make_scene(scene, mat);
         const std::size_t largest = check_contact_sets(sim, 3000, 50, "poly");
         EXPECT_GT(sim.state.nbr.builds, 10);
@@ -291,9 +296,7 @@ TEST(EngineProperties, RebuildScheduleDoesNotChangeTrajectory) {
     // contact opens, so they do not depend on when a pair leaves the list.
     PackingSpec p = dense_packing(31);
     p.v_rms = 1.0;
-    Scene scene = scenarios::random_packing(p);
-    const double half = 3.5 * p.spacing;
-    scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+    Scene scene = boxed(p);
     const Trajectory big = run_with_skin(scene, 4e-3, 200, 2000);
     const Trajectory small = run_with_skin(scene, 1e-5, 24, 2000);
     double worst = 0;
@@ -327,9 +330,7 @@ TEST(EngineProperties, RotatingTheSceneRotatesForcesAndTorques) {
     // likewise for torques; the touching sets are identical.
     PackingSpec p = dense_packing(41);
     p.v_rms = 0.5;
-    Scene scene = scenarios::random_packing(p);
-    const double half = 3.5 * p.spacing;
-    scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+    Scene scene = boxed(p);
     scene.gravity = {0, 0, -9.81};
     const scenarios::Rotation q = scenarios::rotation_about({0.3, -0.5, 0.8}, 1.1);
     SceneMaterial mat;

@@ -113,6 +113,31 @@ Branches branches(const Lane& l, double dt) {
     return {ns.k_t * norm(xi) > f_max, norm(m) > m_max};
 }
 
+// Lane l of the X4 output (`out`, histories `ht` and `hr`) against the scalar law's `touching`,
+// history `hist` and result `res`: the same bits, of the first `results` values of force,
+// torque_i, torque_j (6 for a wall lane: no torque on j).
+::testing::AssertionResult same_lane(const PairOutputX4& out, const V4& ht, const V4& hr, int l, bool touching,
+                                     const double* hist, const ContactResult& res, int results) {
+    if ((out.touching[l] != 0) != touching) return ::testing::AssertionFailure() << "touching differs";
+    double got_hist[6];
+    get_lane(ht, l, got_hist);
+    get_lane(hr, l, got_hist + 3);
+    for (int k = 0; k < 6; ++k)
+        if (!same_bits(got_hist[k], hist[k]))
+            return ::testing::AssertionFailure() << "history " << k << ": " << got_hist[k] << " vs " << hist[k];
+    if (!touching) return ::testing::AssertionSuccess();
+    const double want[9] = {res.force.x,    res.force.y,    res.force.z,
+                            res.torque_i.x, res.torque_i.y, res.torque_i.z,
+                            res.torque_j.x, res.torque_j.y, res.torque_j.z};
+    const double got[9] = {out.force.x[l],    out.force.y[l],    out.force.z[l],
+                           out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l],
+                           out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]};
+    for (int k = 0; k < results; ++k)
+        if (!same_bits(got[k], want[k]))
+            return ::testing::AssertionFailure() << "result " << k << ": " << got[k] << " vs " << want[k];
+    return ::testing::AssertionSuccess();
+}
+
 }  // namespace
 
 TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
@@ -153,29 +178,12 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
             std::memcpy(hist, lanes[l].hist, sizeof hist);
             ContactResult res;
             const bool t = scalar(lanes[l], dt, hist, res);
-            ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
-            double got_hist[6];
-            get_lane(ht, l, got_hist);
-            get_lane(hr, l, got_hist + 3);
-            for (int k = 0; k < 6; ++k)
-                ASSERT_TRUE(same_bits(got_hist[k], hist[k]))
-                    << "trial " << trial << " lane " << l << " history " << k << ": " << got_hist[k]
-                    << " vs " << hist[k];
+            ASSERT_TRUE(same_lane(out, ht, hr, l, t, hist, res, 9)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;
             }
             ++touching;
-            const double want[9] = {res.force.x,    res.force.y,    res.force.z,
-                                    res.torque_i.x, res.torque_i.y, res.torque_i.z,
-                                    res.torque_j.x, res.torque_j.y, res.torque_j.z};
-            const double got[9] = {out.force.x[l],    out.force.y[l],    out.force.z[l],
-                                   out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l],
-                                   out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]};
-            for (int k = 0; k < 9; ++k)
-                ASSERT_TRUE(same_bits(got[k], want[k]))
-                    << "trial " << trial << " lane " << l << " result " << k << ": " << got[k]
-                    << " vs " << want[k];
             // Which branches this lane took, from the trial values of contact_law.h (counted
             // so that the test shows it reached them).
             const Branches br = branches(lanes[l], dt);
@@ -235,25 +243,12 @@ TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
             std::memcpy(hist, lanes[l].hist, sizeof hist);
             ContactResult res;
             const bool t = Law::evaluate(lanes[l].p, geo[l], dt, hist, res);
-            ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
-            double got_hist[6];
-            get_lane(ht, l, got_hist);
-            get_lane(hr, l, got_hist + 3);
-            for (int k = 0; k < 6; ++k)
-                ASSERT_TRUE(same_bits(got_hist[k], hist[k])) << "trial " << trial << " lane " << l;
+            ASSERT_TRUE(same_lane(out, ht, hr, l, t, hist, res, 6)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;
             }
             ++touching;
-            const double want[6] = {res.force.x, res.force.y, res.force.z,
-                                    res.torque_i.x, res.torque_i.y, res.torque_i.z};
-            const double got[6] = {out.force.x[l], out.force.y[l], out.force.z[l],
-                                   out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l]};
-            for (int k = 0; k < 6; ++k)
-                ASSERT_TRUE(same_bits(got[k], want[k]))
-                    << "trial " << trial << " lane " << l << " result " << k << ": " << got[k]
-                    << " vs " << want[k];
         }
     }
     EXPECT_GT(touching, 20000);

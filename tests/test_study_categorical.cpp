@@ -197,12 +197,7 @@ TEST(StudyCategorical, StudyRunResultsAnalyzeAndReport) {
     EXPECT_NE(lm.find("flow_energy_mJ,rolling,epsd2,,,2,"), std::string::npos) << lm;
     EXPECT_NE(lm.find("flow_energy_mJ,rolling,none,mu_blade,0.5,1,"), std::string::npos) << lm;
     // The numeric factor is still analysed: its effect is the difference of its level means.
-    const json a = json::parse(slurp(dir / "analysis" / "analysis.json"));
-    ASSERT_EQ(a["effects"][0]["term"], "mu_blade");
-    double lo = 0, hi = 0;
-    for (const auto& row : r["rows"])
-        (row["factors"]["mu_blade"].get<double>() < 0.3 ? lo : hi) += row["responses"]["flow_energy_mJ"].get<double>() / 2;
-    EXPECT_NEAR(a["effects"][0]["effect"].get<double>(), hi - lo, 1e-9 * std::abs(hi));
+    rheo::test::expect_mu_blade_effect(dir);
     if (sh("/usr/bin/python3 -c 'import matplotlib, numpy'") != 0) GTEST_SKIP() << "no matplotlib";
     ASSERT_EQ(sh(exe() + " report " + dir.string(), &log), 0) << log;
     for (const char* f : {"study_curves", "response_vs_factors", "main_effects", "interactions"})

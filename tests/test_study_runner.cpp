@@ -396,15 +396,8 @@ TEST(StudyRun, AnalyzeAndReport) {
     for (const char* f : {"point_stats.csv", "level_means.csv", "effects.csv", "surface.csv", "pca_variance.csv",
                           "pca_loadings.csv", "pca_scores.csv", "analysis.md", "analysis.json"})
         EXPECT_TRUE(fs::exists(dir / "analysis" / f)) << f;
-    const json a = json::parse(slurp(dir / "analysis" / "analysis.json"));
-    ASSERT_TRUE(a.contains("effects"));
-    EXPECT_EQ(a["effects"][0]["term"], "mu_blade");
     // The effect is the difference of the two level means (two levels, equal replicates).
-    const json r = json::parse(slurp(dir / "results.json"));
-    double lo = 0, hi = 0;
-    for (const auto& row : r["rows"])
-        (row["factors"]["mu_blade"].get<double>() < 0.3 ? lo : hi) += row["responses"]["flow_energy_mJ"].get<double>() / 2;
-    EXPECT_NEAR(a["effects"][0]["effect"].get<double>(), hi - lo, 1e-9 * std::abs(hi));
+    rheo::test::expect_mu_blade_effect(dir);
     if (sh("/usr/bin/python3 -c 'import matplotlib, numpy'") != 0) GTEST_SKIP() << "no matplotlib";
     ASSERT_EQ(sh(exe() + " report " + dir.string(), &log), 0) << log;
     for (const char* f : {"study_curves", "response_vs_factors", "main_effects", "pareto_effects", "pca_biplot"}) {

@@ -5,13 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "study/study_file.h"
+#include "support/files.h"
 #include "support/ft4_case.h"
 
 namespace rheo::test {
@@ -53,6 +57,20 @@ inline void expect_study_error(const std::filesystem::path& dir, const std::stri
         EXPECT_NE(m.find(p.string()), std::string::npos) << m;
         for (const auto& w : what) EXPECT_NE(m.find(w), std::string::npos) << name << ": '" << w << "' in " << m;
     }
+}
+
+// After `rheodem analyze DIR` of a study with the factor mu_blade at two levels (below and above
+// 0.3, two rows each): the first effect of DIR/analysis/analysis.json is mu_blade's, and it is
+// the difference of the two levels' mean flow_energy_mJ in DIR/results.json.
+inline void expect_mu_blade_effect(const std::filesystem::path& dir) {
+    const nlohmann::json a = nlohmann::json::parse(slurp(dir / "analysis" / "analysis.json"));
+    const nlohmann::json r = nlohmann::json::parse(slurp(dir / "results.json"));
+    ASSERT_TRUE(a.contains("effects"));
+    ASSERT_EQ(a["effects"][0]["term"], "mu_blade");
+    double lo = 0, hi = 0;
+    for (const auto& row : r["rows"])
+        (row["factors"]["mu_blade"].get<double>() < 0.3 ? lo : hi) += row["responses"]["flow_energy_mJ"].get<double>() / 2;
+    EXPECT_NEAR(a["effects"][0]["effect"].get<double>(), hi - lo, 1e-9 * std::abs(hi));
 }
 
 }  // namespace rheo::test
