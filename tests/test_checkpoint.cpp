@@ -18,6 +18,7 @@
 #include "step/step.h"
 #include "support/files.h"
 #include "support/ft4_case.h"
+#include "support/settling_case.h"
 #include "support/state_bytes.h"
 
 using namespace rheo;
@@ -40,14 +41,7 @@ std::string case_text() {
     }();
     return rheo::test::ft4_case("dt = 1e-5\nsteps = 2000\n", R"([particles]
 initial_velocity = [0, 0, -0.3]
-[particles.random]
-region = "cylinder"
-radius_region = 0.0095
-z_min = 0.006
-z_max = 0.016
-count = 80
-diameter = 0.002
-[[meshes]]
+)" + rheo::test::random_cylinder_fill(80, "0.0095", "0.006", "0.016") + R"([[meshes]]
 name = "plate"
 stl = ")" + plate + R"("
 position = [0, 0, 0.004]

@@ -146,18 +146,8 @@ TEST(EngineProperties, EnergyConservedInElasticFrictionlessGas) {
     // contact time of two mean spheres at 2 m/s. Total energy (kinetic + Hertz elastic
     // (8/15) Y* sqrt(R*) delta^(5/2)) sampled every 100 steps stays within 0.1 % of its initial
     // value over 1e5 steps.
-    PackingSpec p;
-    p.nx = 4;
-    p.ny = 4;
-    p.nz = 2;
-    p.spacing = 3e-3;
-    p.origin = {1.5e-3, 1.5e-3, 4.5e-3};
-    p.r_mean = 1e-3;
-    p.r_spread = 0.1;
-    p.jitter = 3e-4;
-    p.v_rms = 0.5;
-    p.w_rms = 50.0;
-    p.seed = 5;
+    const PackingSpec p{.nx = 4, .ny = 4, .nz = 2, .origin = {1.5e-3, 1.5e-3, 4.5e-3}, .spacing = 3e-3,
+                        .r_mean = 1e-3, .r_spread = 0.1, .jitter = 3e-4, .v_rms = 0.5, .w_rms = 50.0, .seed = 5};
     Scene scene = scenarios::random_packing(p);
     scene.walls = scenarios::box_walls({0, 0, 0}, {12e-3, 12e-3, 12e-3});
     SceneMaterial mat;
@@ -397,15 +387,8 @@ TEST(EngineProperties, BitIdenticalForOneAndTwoThreads) {
     // which the passes run on one thread, and more than the 64-row chunks), 2 % gaps, random velocities 0.1 m/s, gravity, e = 0.5, mu = 0.3, in a box of six
     // walls, dt = 1e-5 s, 3000 steps. Every state array (positions, velocities, spins, forces,
     // torques, per-entry and wall forces and histories, flags, list layout) must be exactly equal.
-    PackingSpec p;
-    p.nx = p.ny = 12;
-    p.nz = 8;
-    p.spacing = 2.04e-3;
-    p.origin = {1.1e-3, 1.1e-3, 1.1e-3};
-    p.r_mean = 1e-3;
-    p.r_spread = 0.0;
-    p.v_rms = 0.1;
-    p.seed = 51;
+    const PackingSpec p{.nx = 12, .ny = 12, .nz = 8, .origin = {1.1e-3, 1.1e-3, 1.1e-3}, .spacing = 2.04e-3,
+                        .r_mean = 1e-3, .r_spread = 0.0, .v_rms = 0.1, .seed = 51};
     Scene scene = scenarios::random_packing(p);
     scene.walls = scenarios::box_walls({0, 0, 0}, {24.7e-3, 24.7e-3, 40e-3});
     scene.gravity = {0, 0, -9.81};

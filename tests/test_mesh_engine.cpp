@@ -352,14 +352,7 @@ kind = "move"
 velocity = [0, 0, -0.25]
 angular_velocity = 8.5
 duration = 1.0
-[particles.random]
-region = "cylinder"
-radius_region = 0.0115
-z_min = 0.001
-z_max = 0.030
-count = 700
-diameter = 0.002
-)";
+)" + rheo::test::random_cylinder_fill(700, "0.0115", "0.001", "0.030");
     Simulation cached = make_simulation_from_toml(text);
     Simulation direct = make_simulation_from_toml(text);
     direct.state.mesh.cache_slots = 0;

@@ -113,11 +113,23 @@ Branches branches(const Lane& l, double dt) {
     return {ns.k_t * norm(xi) > f_max, norm(m) > m_max};
 }
 
-// Lane l of the X4 output (`out`, histories `ht` and `hr`) against the scalar law's `touching`,
-// history `hist` and result `res`: the same bits, of the first `results` values of force,
+// Lane l's start history into the X4 history registers.
+void set_history(V4& ht, V4& hr, int l, const double* hist) {
+    set_lane(ht, l, hist[0], hist[1], hist[2]);
+    set_lane(hr, l, hist[3], hist[4], hist[5]);
+}
+
+// Lane l of the X4 output (`out`, histories `ht` and `hr`) against the scalar law,
+// `scalar(hist, res)` -> touching, run on a copy of the lane's start history `hist0`: the same
+// touching (returned in `touching`), history and bits of the first `results` values of force,
 // torque_i, torque_j (6 for a wall lane: no torque on j).
-::testing::AssertionResult same_lane(const PairOutputX4& out, const V4& ht, const V4& hr, int l, bool touching,
-                                     const double* hist, const ContactResult& res, int results) {
+template <class Scalar>
+::testing::AssertionResult same_lane(const PairOutputX4& out, const V4& ht, const V4& hr, int l, const double* hist0,
+                                     int results, Scalar scalar, bool& touching) {
+    double hist[6];
+    std::memcpy(hist, hist0, sizeof hist);
+    ContactResult res;
+    touching = scalar(hist, res);
     if ((out.touching[l] != 0) != touching) return ::testing::AssertionFailure() << "touching differs";
     double got_hist[6];
     get_lane(ht, l, got_hist);
@@ -168,17 +180,14 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
             set_lane(in.v_rel, l, a.v_rel.x, a.v_rel.y, a.v_rel.z);
             set_lane(in.w_i, l, a.w_i.x, a.w_i.y, a.w_i.z);
             set_lane(in.w_j, l, a.w_j.x, a.w_j.y, a.w_j.z);
-            set_lane(ht, l, a.hist[0], a.hist[1], a.hist[2]);
-            set_lane(hr, l, a.hist[3], a.hist[4], a.hist[5]);
+            set_history(ht, hr, l, a.hist);
         }
         PairOutputX4 out;
         X4::evaluate(PairParamsX4::from(pp), in, dt, ht, hr, out);
         for (int l = 0; l < kLanes; ++l) {
-            double hist[6];
-            std::memcpy(hist, lanes[l].hist, sizeof hist);
-            ContactResult res;
-            const bool t = scalar(lanes[l], dt, hist, res);
-            ASSERT_TRUE(same_lane(out, ht, hr, l, t, hist, res, 9)) << "trial " << trial << " lane " << l;
+            bool t = false;
+            const auto law = [&](double* hist, ContactResult& res) { return scalar(lanes[l], dt, hist, res); };
+            ASSERT_TRUE(same_lane(out, ht, hr, l, lanes[l].hist, 9, law, t)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;
@@ -233,17 +242,14 @@ TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
             set_lane(g.v_rel, l, c.v_rel.x, c.v_rel.y, c.v_rel.z);
             set_lane(g.w_i, l, c.w_i.x, c.w_i.y, c.w_i.z);
             set_lane(g.w_j, l, 0.0, 0.0, 0.0);
-            set_lane(ht, l, a.hist[0], a.hist[1], a.hist[2]);
-            set_lane(hr, l, a.hist[3], a.hist[4], a.hist[5]);
+            set_history(ht, hr, l, a.hist);
         }
         PairOutputX4 out;
         X4::evaluate_wall(PairParamsX4::from(pp), g, dt, ht, hr, out);
         for (int l = 0; l < kLanes; ++l) {
-            double hist[6];
-            std::memcpy(hist, lanes[l].hist, sizeof hist);
-            ContactResult res;
-            const bool t = Law::evaluate(lanes[l].p, geo[l], dt, hist, res);
-            ASSERT_TRUE(same_lane(out, ht, hr, l, t, hist, res, 6)) << "trial " << trial << " lane " << l;
+            bool t = false;
+            const auto law = [&](double* hist, ContactResult& res) { return Law::evaluate(lanes[l].p, geo[l], dt, hist, res); };
+            ASSERT_TRUE(same_lane(out, ht, hr, l, lanes[l].hist, 6, law, t)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;

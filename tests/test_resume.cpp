@@ -20,6 +20,7 @@
 #include "io/checkpoint.h"
 #include "support/files.h"
 #include "support/ft4_case.h"
+#include "support/settling_case.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -56,21 +57,14 @@ json summary_without_timings(const fs::path& dir) {
     return s;
 }
 
-const char* kPlainCase = R"(
+const std::string kPlainCase = R"(
 [run]
 dt = 1e-5
 duration = 0.6
 threads = 1
 [vessel]
 preset = "ft4-25mm"
-[particles.random]
-region = "cylinder"
-radius_region = 0.0115
-z_min = 0.0
-z_max = 0.02
-count = 80
-diameter = 0.002
-[output]
+)" + rheo::test::random_cylinder_fill(80, "0.0115", "0.0", "0.02") + R"([output]
 series_interval = 0.002
 checkpoint_interval = 0.01
 )";

@@ -3,12 +3,15 @@
 // steps and series rows across segments, ends a segment where after_step says, stops on the
 // stop request with a checkpoint that a second loop resumes from (the loop's counters and the
 // kind's records), and on a failed step writes the snapshot unless the kind takes the failure.
+// A timed loop (`rheodem bench`) steps the same bits and writes neither series.csv nor a
+// checkpoint.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/stop_flag.h"
@@ -23,11 +26,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Simulation make() {
+Simulation make(const std::vector<std::string>& overrides = {}) {
     return make_simulation_from_toml(
         "[run]\ndt = 1e-5\nsteps = 100\nthreads = 1\n[output]\ncheckpoint_interval = 0\n"
         "[[particles.spheres]]\nposition = [0, 0, 0.01]\nradius = 0.001\n"
-        "[[particles.spheres]]\nposition = [0.003, 0, 0.01]\nradius = 0.001\n");
+        "[[particles.spheres]]\nposition = [0.003, 0, 0.01]\nradius = 0.001\n", overrides);
 }
 
 // A run kind with one value of its own in the checkpoint.
@@ -48,6 +51,17 @@ public:
 };
 
 RunLoopSetup setup(const fs::path& dir) { return {dir.string(), 77, "toy", "is a toy run", true, 10}; }
+
+// Runs `seg` on `loop` with a stop request after its `at`-th step (then withdrawn).
+RunLoop::End run_stopped_at(RunLoop& loop, State& s, Segment seg, std::int64_t at) {
+    seg.after_step = [at](std::int64_t done) {
+        if (done == at) g_stop_requested.store(true);
+        return true;
+    };
+    const RunLoop::End end = loop.run(s, seg);
+    g_stop_requested.store(false);
+    return end;
+}
 
 int lines(const fs::path& p) {
     const std::string t = rheo::test::slurp(p);
@@ -91,13 +105,7 @@ TEST(RunLoop, StopRequestWritesACheckpointASecondLoopResumesFrom) {
     seg.count = 50;
     {
         RunLoop loop(sim.model(), setup(dir), toy);
-        seg.after_step = [&](std::int64_t done) {
-            if (done == 13) g_stop_requested.store(true);
-            return true;
-        };
-        const RunLoop::End end = loop.run(sim.state, seg);
-        g_stop_requested.store(false);
-        EXPECT_EQ(end, RunLoop::End::interrupted);
+        EXPECT_EQ(run_stopped_at(loop, sim.state, seg, 13), RunLoop::End::interrupted);
         EXPECT_EQ(loop.steps(), 13);
     }
     const Checkpoint c = read_checkpoint((dir / "checkpoint.ckpt").string());
@@ -148,4 +156,39 @@ TEST(RunLoop, FailedStepWritesTheSnapshotUnlessTheKindTakesIt) {
         fs::remove_all(dir);
         fs::create_directories(dir);
     }
+}
+
+// RunLoopSetup::timed: the same steps (bit for bit) as a recording loop, but no series.csv and
+// no checkpoint, neither on the schedule (every 5 steps here) nor on a stop request.
+TEST(RunLoop, TimedLoopStepsTheSameBitsAndWritesNothing) {
+    const scenarios::OmpThreads one(1);
+    const fs::path timed_dir = rheo::test::temp_dir("run_loop_timed");
+    const fs::path ref_dir = rheo::test::temp_dir("run_loop_timed_ref");
+    const std::vector<std::string> every_5 = {"output.checkpoint_interval=5e-5"};
+    Simulation timed = make(every_5), ref = make(every_5);
+    Toy a, b;
+    RunLoopSetup ts = setup(timed_dir);
+    ts.timed = true;
+    RunLoop timed_loop(timed.model(), ts, a);
+    RunLoop ref_loop(ref.model(), setup(ref_dir), b);
+    Segment seg;
+    seg.model = &timed.model();
+    seg.count = 30;
+    EXPECT_EQ(timed_loop.run(timed.state, seg), RunLoop::End::done);
+    seg.model = &ref.model();
+    EXPECT_EQ(ref_loop.run(ref.state, seg), RunLoop::End::done);
+    EXPECT_EQ(timed_loop.steps(), 30);
+    EXPECT_TRUE(fs::exists(ref_dir / "checkpoint.ckpt"));  // the schedule is due in this case
+    EXPECT_FALSE(fs::exists(timed_dir / "checkpoint.ckpt"));
+    EXPECT_FALSE(fs::exists(timed_dir / "series.csv"));
+    EXPECT_FALSE(fs::exists(timed_dir / "series.csv.tmp"));
+    for (int i = 0; i < timed.state.n; ++i) {
+        EXPECT_EQ(timed.state.x[i], ref.state.x[i]);
+        EXPECT_EQ(timed.state.vx[i], ref.state.vx[i]);
+    }
+    // A stop request ends the timed segment, still without a checkpoint.
+    seg.model = &timed.model();
+    EXPECT_EQ(run_stopped_at(timed_loop, timed.state, seg, 3), RunLoop::End::interrupted);
+    EXPECT_EQ(timed_loop.steps(), 33);
+    EXPECT_FALSE(fs::exists(timed_dir / "checkpoint.ckpt"));
 }

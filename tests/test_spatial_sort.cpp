@@ -20,6 +20,7 @@
 #include "state/particle_arrays.h"
 #include "state/state_fields.h"
 #include "support/scenarios.h"
+#include "support/settling_case.h"
 #include "support/state_bytes.h"
 
 namespace rheo {
@@ -32,17 +33,8 @@ using scenarios::SceneMaterial;
 // A dense, moving, walled bed of 12 x 12 x 8 = 1152 spheres (above kParallelMinParticles, so
 // the sort runs), radii 1 mm +- 5 %, 2 % gaps, random velocities and spins.
 Scene dense_bed() {
-    PackingSpec p;
-    p.nx = p.ny = 12;
-    p.nz = 8;
-    p.spacing = 2.0e-3;
-    p.origin = {1.1e-3, 1.1e-3, 1.1e-3};
-    p.r_mean = 1e-3;
-    p.r_spread = 0.05;
-    p.jitter = 2e-5;
-    p.v_rms = 0.2;
-    p.w_rms = 50.0;
-    p.seed = 7;
+    const PackingSpec p{.nx = 12, .ny = 12, .nz = 8, .origin = {1.1e-3, 1.1e-3, 1.1e-3}, .spacing = 2.0e-3,
+                        .r_mean = 1e-3, .r_spread = 0.05, .jitter = 2e-5, .v_rms = 0.2, .w_rms = 50.0, .seed = 7};
     Scene s = scenarios::random_packing(p);
     s.walls = scenarios::box_walls({0, 0, 0}, {24.2e-3, 24.2e-3, 40e-3});
     s.gravity = {0, 0, -9.81};
@@ -325,15 +317,7 @@ threads = 1
 preset = "ft4-25mm"
 [particles]
 initial_velocity = [0, 0, -0.5]
-[particles.random]
-region = "cylinder"
-radius_region = 0.0095
-z_min = 0.002
-z_max = 0.016
-count = 24
-shape = "cube"
-diameter = 0.003
-[neighbor]
+)" + rheo::test::random_cylinder_fill(24, "0.0095", "0.002", "0.016", "0.003", "shape = \"cube\"\n") + R"([neighbor]
 sort_interval = )" + std::to_string(interval) + "\n";
     return make_simulation_from_toml(text);
 }

@@ -101,19 +101,9 @@ public:
             return false;
         }
         const int e = edge_id(t, k);
-        for (const int t2 : topo_.triangles_of_edge(e)) {
-            if (t2 == t) {
-                continue;
-            }
-            const Probe p2 = probe(t2);
-            if (!p2.touching) {
-                continue;
-            }
-            if (!is_edge(p2.feature) || edge_id(t2, edge_index(p2.feature)) != e || t2 < t) {
-                return false;
-            }
-        }
-        return true;
+        return others_agree(t, topo_.triangles_of_edge(e), [&](int t2, const Probe& p2) {
+            return is_edge(p2.feature) && edge_id(t2, edge_index(p2.feature)) == e;
+        });
     }
 
     // Vertex rule, the same way: not flat, and every incident triangle that sees the sphere
@@ -123,28 +113,31 @@ public:
         if (topo_.is_flat(v)) {
             return false;
         }
-        for (const int t2 : topo_.triangles_of_vertex(v)) {
+        return others_agree(t, topo_.triangles_of_vertex(v), [&](int t2, const Probe& p2) {
+            return is_vertex(p2.feature) && mesh_.triangles[static_cast<std::size_t>(t2)]
+                                                           [static_cast<std::size_t>(vertex_index(p2.feature))] == v;
+        });
+    }
+
+    double radius() const noexcept { return r_; }
+
+private:
+    // The edge and vertex rules' test: every triangle of `around` but t that sees the sphere
+    // reports the same feature (`same`) and has a higher id than t.
+    template <class Triangles, class Same>
+    bool others_agree(int t, const Triangles& around, Same same) const {
+        for (const int t2 : around) {
             if (t2 == t) {
                 continue;
             }
             const Probe p2 = probe(t2);
-            if (!p2.touching) {
-                continue;
-            }
-            const int v2 = is_vertex(p2.feature)
-                               ? mesh_.triangles[static_cast<std::size_t>(t2)]
-                                                [static_cast<std::size_t>(vertex_index(p2.feature))]
-                               : -1;
-            if (v2 != v || t2 < t) {
+            if (p2.touching && (!same(t2, p2) || t2 < t)) {
                 return false;
             }
         }
         return true;
     }
 
-    double radius() const noexcept { return r_; }
-
-private:
     const Vec3& vertex(int i) const { return mesh_.vertices[static_cast<std::size_t>(i)]; }
     int edge_id(int t, int k) const {
         return topo_.edge_ids[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];

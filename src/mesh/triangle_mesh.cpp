@@ -36,11 +36,20 @@ Vec3 triangle_normal(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
     return normalized(triangle_area_vector(a, b, c));
 }
 
-Vec3 triangle_normal(const TriangleMesh& mesh, int triangle) noexcept {
+namespace {
+
+// f(a, b, c) of the corners of one triangle of the mesh.
+template <class F>
+auto of_corners(const TriangleMesh& mesh, int triangle, F f) noexcept {
     const auto& t = mesh.triangles[static_cast<std::size_t>(triangle)];
-    return triangle_normal(mesh.vertices[static_cast<std::size_t>(t[0])],
-                           mesh.vertices[static_cast<std::size_t>(t[1])],
-                           mesh.vertices[static_cast<std::size_t>(t[2])]);
+    return f(mesh.vertices[static_cast<std::size_t>(t[0])], mesh.vertices[static_cast<std::size_t>(t[1])],
+             mesh.vertices[static_cast<std::size_t>(t[2])]);
+}
+
+}  // namespace
+
+Vec3 triangle_normal(const TriangleMesh& mesh, int triangle) noexcept {
+    return of_corners(mesh, triangle, [](const Vec3& a, const Vec3& b, const Vec3& c) { return triangle_normal(a, b, c); });
 }
 
 double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
@@ -48,10 +57,7 @@ double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
 }
 
 double triangle_area(const TriangleMesh& mesh, int triangle) noexcept {
-    const auto& t = mesh.triangles[static_cast<std::size_t>(triangle)];
-    return triangle_area(mesh.vertices[static_cast<std::size_t>(t[0])],
-                         mesh.vertices[static_cast<std::size_t>(t[1])],
-                         mesh.vertices[static_cast<std::size_t>(t[2])]);
+    return of_corners(mesh, triangle, [](const Vec3& a, const Vec3& b, const Vec3& c) { return triangle_area(a, b, c); });
 }
 
 bool triangle_degenerate(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
