@@ -147,7 +147,8 @@ TEST(EngineProperties, EnergyConservedInElasticFrictionlessGas) {
     // (8/15) Y* sqrt(R*) delta^(5/2)) sampled every 100 steps stays within 0.1 % of its initial
     // value over 1e5 steps.
     const PackingSpec p{.nx = 4, .ny = 4, .nz = 2, .origin = {1.5e-3, 1.5e-3, 4.5e-3}, .spacing = 3e-3,
-                        .r_mean = 1e-3, .r_spread = 0.1, .jitter = 3e-4, .v_rms = 0.5, .w_rms = 50.0, .seed = 5};
+                        .r_mean = 1e-3, .r_spread = 0.1, .jitter = 3e-4, .v_rms = 0.5, .drift = {},
+                        .w_rms = 50.0, .seed = 5};
     Scene scene = scenarios::random_packing(p);
     scene.walls = scenarios::box_walls({0, 0, 0}, {12e-3, 12e-3, 12e-3});
     SceneMaterial mat;
@@ -388,7 +389,7 @@ TEST(EngineProperties, BitIdenticalForOneAndTwoThreads) {
     // walls, dt = 1e-5 s, 3000 steps. Every state array (positions, velocities, spins, forces,
     // torques, per-entry and wall forces and histories, flags, list layout) must be exactly equal.
     const PackingSpec p{.nx = 12, .ny = 12, .nz = 8, .origin = {1.1e-3, 1.1e-3, 1.1e-3}, .spacing = 2.04e-3,
-                        .r_mean = 1e-3, .r_spread = 0.0, .v_rms = 0.1, .seed = 51};
+                        .r_mean = 1e-3, .r_spread = 0.0, .v_rms = 0.1, .drift = {}, .seed = 51};
     Scene scene = scenarios::random_packing(p);
     scene.walls = scenarios::box_walls({0, 0, 0}, {24.7e-3, 24.7e-3, 40e-3});
     scene.gravity = {0, 0, -9.81};

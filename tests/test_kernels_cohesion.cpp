@@ -109,6 +109,17 @@ struct SjkrCase {
     PairParams p = material(1e7, 0.25);
     ContactGeometry g = pair_geometry(1e-3, 1e-3, 0.0);
     SjkrCase() { p.cohesion_energy_density = 1e5; }
+    // The geometry at `overlap`, and the static Hertz normal state of a geometry.
+    ContactGeometry at(double overlap) const {
+        ContactGeometry x = g;
+        x.overlap = overlap;
+        return x;
+    }
+    NormalState hertz(const ContactGeometry& x) const {
+        NormalState hz;
+        HertzNormal::evaluate(p, x, 0.0, hz);
+        return hz;
+    }
 };
 
 TEST(Sjkr, ZeroLoadEquilibriumOverlap) {
@@ -168,8 +179,7 @@ TEST(Sjkr, LimitForceClampsBeforeCohesion) {
     c.p = material(1e7, 0.25, 0.1);
     c.p.cohesion_energy_density = 1e5;
     c.p.limit_force = true;
-    ContactGeometry g = c.g;
-    g.overlap = 1e-6;
+    const ContactGeometry g = c.at(1e-6);
     NormalState ns;
     CohesionSjkr::normal(c.p, g, 10.0, nullptr, ns);
     EXPECT_EQ(ns.f_normal, 0.0);
@@ -182,10 +192,8 @@ TEST(Sjkr, ThroughContactLawWithTangentialReduce) {
     // contact slide, so |F_t| = mu |f_limit| shows which normal force the cap sees (rel 1e-12).
     using Law = LawOf<TangentialModel::history, CohesionModel::sjkr, RollingModel::none>;
     SjkrCase c;
-    ContactGeometry g = c.g;
-    g.overlap = 2e-5;
-    NormalState hz;
-    HertzNormal::evaluate(c.p, g, 0.0, hz);
+    const ContactGeometry g = c.at(2e-5);
+    const NormalState hz = c.hertz(g);
     const double f_coh = -1e5 * CohesionSjkr::contact_area(g);
     for (bool reduce : {false, true}) {
         c.p.tangential_reduce = reduce;
@@ -225,10 +233,8 @@ TEST(Sjkr2, ThroughContactLaw) {
     // Force on i = F_hertz - k 4 pi R* delta (rel 1e-12).
     using Law = LawOf<TangentialModel::history, CohesionModel::sjkr2, RollingModel::none>;
     SjkrCase c;
-    ContactGeometry g = c.g;
-    g.overlap = 1e-6;
-    NormalState hz;
-    HertzNormal::evaluate(c.p, g, 0.0, hz);
+    const ContactGeometry g = c.at(1e-6);
+    const NormalState hz = c.hertz(g);
     std::array<double, Law::kHistorySlots> hist{};
     ContactResult out;
     ASSERT_TRUE(Law::evaluate(c.p, g, 1e-6, hist.data(), out));

@@ -34,7 +34,8 @@ using scenarios::SceneMaterial;
 // the sort runs), radii 1 mm +- 5 %, 2 % gaps, random velocities and spins.
 Scene dense_bed() {
     const PackingSpec p{.nx = 12, .ny = 12, .nz = 8, .origin = {1.1e-3, 1.1e-3, 1.1e-3}, .spacing = 2.0e-3,
-                        .r_mean = 1e-3, .r_spread = 0.05, .jitter = 2e-5, .v_rms = 0.2, .w_rms = 50.0, .seed = 7};
+                        .r_mean = 1e-3, .r_spread = 0.05, .jitter = 2e-5, .v_rms = 0.2, .drift = {},
+                        .w_rms = 50.0, .seed = 7};
     Scene s = scenarios::random_packing(p);
     s.walls = scenarios::box_walls({0, 0, 0}, {24.2e-3, 24.2e-3, 40e-3});
     s.gravity = {0, 0, -9.81};

@@ -1,5 +1,6 @@
 // ft4_case.h: what the bench and the LIGGGHTS export read off an FT4 case: its blade, its first
-// test step's helix, the case compiled on a saved bed, and the bed's top.
+// test step's helix, the case compiled on a saved bed (use_bed, also `rheodem run --from-bed`'s),
+// and the bed's top.
 #pragma once
 
 #include <string>

@@ -187,7 +187,7 @@ int run_program_case(const RunOptions& opt, const Loaded& l, const fs::path& dir
 int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,
                   const std::string& from_bed, bool print_resolved, std::uint64_t max_memory) {
     try {
-        Loaded l = load_and_compile(case_path, overrides, -1, from_bed, max_memory);
+        const Loaded l = load_and_compile(case_path, overrides, -1, from_bed, max_memory);
         const Model& m = l.compiled.model;
         for (const auto& w : l.compiled.warnings) std::cerr << "warning: " << w << "\n";
         if (print_resolved) {
