@@ -91,6 +91,20 @@ void expect_hertz(const std::string& test, const ImpactRecord& r,
     expect_rel(test, "t_c [s]", h.contact_time, r.contact_time, tol);
 }
 
+// A material and the peaks benchmarks.md 1.1 quotes for its impact: force [N], overlap [m] and
+// contact time [s].
+struct QuotedPeaks {
+    Material mat;
+    double quoted_f, quoted_delta, quoted_tc;
+};
+
+// The peaks of `r` against the quoted ones, 1 % (the quotes are Hertz rounded to 3-4 digits).
+void expect_quoted(const std::string& test, const QuotedPeaks& k, const ImpactRecord& r) {
+    expect_rel(test, "F_max vs quoted [N]", k.quoted_f, r.peak_force, 0.01);
+    expect_rel(test, "delta_max vs quoted [m]", k.quoted_delta, r.max_overlap, 0.01);
+    expect_rel(test, "t_c vs quoted [s]", k.quoted_tc, r.contact_time, 0.01);
+}
+
 // ---------------------------------------------------------------- Test 1
 
 // Two identical spheres, R = 10 mm, 10 m/s each towards the other (V = 20 m/s), e = 1.
@@ -110,21 +124,15 @@ TEST(ChungOoi, Test1_ElasticNormalImpactOfTwoSpheres) {
     // Tolerance: 1 % against Hertz theory computed here (benchmarks.md 1.5), and 1 % against
     // the numbers quoted in benchmarks.md 1.1 (which are Hertz rounded to 3-4 digits).
     // Kratos dt = 6.4e-8 s, about t_c / 630.
-    struct Case {
-        Material mat;
-        double quoted_f, quoted_delta, quoted_tc;
-    };
-    for (const Case& k : {Case{kGlass, 10.70e3, 274.1e-6, 40.3e-6},
-                          Case{kLimestone, 7.11e3, 368e-6, 54.2e-6}}) {
+    for (const QuotedPeaks& k : {QuotedPeaks{kGlass, 10.70e3, 274.1e-6, 40.3e-6},
+                                 QuotedPeaks{kLimestone, 7.11e3, 368e-6, 54.2e-6}}) {
         const std::string name = "T1 " + k.mat.name;
         const ImpactRecord r = test1_impact(k.mat, 6.4e-8);
         const double m = scenarios::sphere_mass(k.mat, 0.010);
         const auto h = scenarios::hertz_prediction(scenarios::effective_modulus(k.mat, k.mat),
                                                    0.005, 0.5 * m, 20.0);
         expect_hertz(name, r, h, 0.01);
-        expect_rel(name, "F_max vs quoted [N]", k.quoted_f, r.peak_force, 0.01);
-        expect_rel(name, "delta_max vs quoted [m]", k.quoted_delta, r.max_overlap, 0.01);
-        expect_rel(name, "t_c vs quoted [s]", k.quoted_tc, r.contact_time, 0.01);
+        expect_quoted(name, k, r);
         // Elastic: the spheres swap velocities (e = 1 exactly without damping), 0.1 %.
         expect_rel(name, "v1_x after [m/s]", -10.0, r.v1.x, 1e-3);
     }
@@ -135,15 +143,11 @@ TEST(ChungOoi, Test1_ElasticNormalImpactOfTwoSpheres) {
 TEST(ChungOoi, Test2_ElasticImpactOnRigidPlane) {
     // Tolerance: 1 % against Hertz (sphere on a rigid plane: R* = R, m* = m, E* = E/(1-nu^2)),
     // 1 % against the quoted values. Kratos dt = 3e-6 s (t_c / 240).
-    struct Case {
-        Material mat;
-        double quoted_f, quoted_delta, quoted_tc;
-    };
     // The YADE variant of the Al alloy (nu = 0.30) is checked too.
     const Material al_yade{"al_alloy_nu030", 70e9, 0.30, 2700};
-    for (const Case& k : {Case{kAlAlloy, 11.47e3, 49.3e-6, 726e-6},
-                          Case{al_yade, 11.37e3, 49.7e-6, 732e-6},
-                          Case{kMgAlloy, 7.23e3, 52.1e-6, 767e-6}}) {
+    for (const QuotedPeaks& k : {QuotedPeaks{kAlAlloy, 11.47e3, 49.3e-6, 726e-6},
+                                 QuotedPeaks{al_yade, 11.37e3, 49.7e-6, 732e-6},
+                                 QuotedPeaks{kMgAlloy, 7.23e3, 52.1e-6, 767e-6}}) {
         const std::string name = "T2 " + k.mat.name;
         WallImpact c;
         c.sphere = k.mat;
@@ -157,9 +161,7 @@ TEST(ChungOoi, Test2_ElasticImpactOnRigidPlane) {
             scenarios::effective_modulus(k.mat, c.wall), 0.10, scenarios::sphere_mass(k.mat, 0.10),
             0.2);
         expect_hertz(name, r, h, 0.01);
-        expect_rel(name, "F_max vs quoted [N]", k.quoted_f, r.peak_force, 0.01);
-        expect_rel(name, "delta_max vs quoted [m]", k.quoted_delta, r.max_overlap, 0.01);
-        expect_rel(name, "t_c vs quoted [s]", k.quoted_tc, r.contact_time, 0.01);
+        expect_quoted(name, k, r);
     }
 }
 
@@ -179,12 +181,8 @@ WallImpact test3_case(const Material& mat, double e, bool limit_force) {
 
 TEST(ChungOoi, Test3_ElasticPeaksOnRigidPlane) {
     // Tolerance: 1 % against Hertz and against the quoted values (benchmarks.md 1.1, Test 3).
-    struct Case {
-        Material mat;
-        double quoted_f, quoted_delta, quoted_tc;
-    };
-    for (const Case& k : {Case{kAlumina, 615.0, 8.09e-6, 6.1e-6},
-                          Case{kCastIron, 507.0, 17.2e-6, 13.0e-6}}) {
+    for (const QuotedPeaks& k : {QuotedPeaks{kAlumina, 615.0, 8.09e-6, 6.1e-6},
+                                 QuotedPeaks{kCastIron, 507.0, 17.2e-6, 13.0e-6}}) {
         const std::string name = "T3 " + k.mat.name + " e=1";
         const WallImpact c = test3_case(k.mat, 1.0, false);
         const ImpactRecord r = run_wall_impact(c);
@@ -192,9 +190,7 @@ TEST(ChungOoi, Test3_ElasticPeaksOnRigidPlane) {
                                                    c.radius,
                                                    scenarios::sphere_mass(k.mat, c.radius), 3.9);
         expect_hertz(name, r, h, 0.01);
-        expect_rel(name, "F_max vs quoted [N]", k.quoted_f, r.peak_force, 0.01);
-        expect_rel(name, "delta_max vs quoted [m]", k.quoted_delta, r.max_overlap, 0.01);
-        expect_rel(name, "t_c vs quoted [s]", k.quoted_tc, r.contact_time, 0.01);
+        expect_quoted(name, k, r);
     }
 }
 

@@ -227,28 +227,24 @@ TEST(EngineProperties, NeighbourListFindsBruteForceContactSet) {
     // e = 0.5, mu = 0.3, dt = 1e-6 s.
     SceneMaterial mat;
     mat.dt = 1e-6;
-    {
-        PackingSpec p = dense_packing(21);
-        p.v_rms = 1.0;
-        Scene scene = boxed(p);
-        Simulation sim = scenarios::make_scene(scene, mat);
-        const std::size_t largest = check_contact_sets(sim, 3000, 50, "dense");
-        EXPECT_GT(sim.state.nbr.builds, 3);
-        EXPECT_GT(largest, 300u);
-    }
-    {
-        PackingSpec p = dense_packing(22);
-        p.spacing = 2.3e-3;
-        p.origin = {-3 * p.spacing, -3 * p.spacing, -3 * p.spacing};
-        p.r_mean = 0.8e-3;
-        p.r_spread = 0.4;
-        p.v_rms = 3.0;
-        Scene scene = boxed(p);
-        Simulation sim = scenarios::make_scene(scene, mat);
-        const std::size_t largest = check_contact_sets(sim, 3000, 50, "poly");
-        EXPECT_GT(sim.state.nbr.builds, 10);
-        EXPECT_GT(largest, 10u);
-    }
+    // The packing p boxed, 3000 steps: more than `builds` rebuilds and a largest contact set of
+    // more than `contacts`.
+    const auto check = [&](const PackingSpec& p, const char* name, std::int64_t builds, std::size_t contacts) {
+        Simulation sim = scenarios::make_scene(boxed(p), mat);
+        const std::size_t largest = check_contact_sets(sim, 3000, 50, name);
+        EXPECT_GT(sim.state.nbr.builds, builds) << name;
+        EXPECT_GT(largest, contacts) << name;
+    };
+    PackingSpec dense = dense_packing(21);
+    dense.v_rms = 1.0;
+    check(dense, "dense", 3, 300u);
+    PackingSpec poly = dense_packing(22);
+    poly.spacing = 2.3e-3;
+    poly.origin = {-3 * poly.spacing, -3 * poly.spacing, -3 * poly.spacing};
+    poly.r_mean = 0.8e-3;
+    poly.r_spread = 0.4;
+    poly.v_rms = 3.0;
+    check(poly, "poly", 10, 10u);
 }
 
 struct Trajectory {
