@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -39,6 +40,7 @@ RunLoop::RunLoop(const Model& m, RunLoopSetup setup, RunKind& kind, const Checkp
         series_.emplace((fs::path(setup_.dir) / "series.csv").string(), m,
                         records_ ? SeriesWriter::saved_offset(*records_) : -1);
     if (!records_) return;
+    if (!series_) throw std::logic_error("RunLoop: a timed loop writes no checkpoint and resumes from none");
     ByteReader& r = *records_;
     series_->load(r);
     std::vector<std::int64_t> counts;

@@ -81,7 +81,8 @@ struct RunLoopSetup {
     std::int64_t row_every = 1;   // series.csv: a row every this many steps of the run
     // A timed run (`rheodem bench`): no series.csv and no checkpoints, so that the loop adds no
     // per-particle work to the step (a stop request still ends the segment, End::interrupted,
-    // without a checkpoint; a failure still writes its snapshot); series() may not be called.
+    // without a checkpoint; a failure still writes its snapshot); series() may not be called and
+    // there is nothing to resume from (a `resume` checkpoint is a std::logic_error).
     bool timed = false;
 };
 
