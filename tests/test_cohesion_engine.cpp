@@ -126,7 +126,7 @@ Case sjkr_pair(double gap, double v_each) {
 // Started 1 um apart, approaching at 2 x 0.5 mm/s: the pair snaps in, rings (period ~6 ms,
 // damping ratio ~0.3 from e = 0.5) and comes to rest at delta_eq.
 TEST(CohesionEngine, SjkrPairSettlesAtZeroLoadOverlap) {
-    Timer timer("CohesionEngine.SjkrPairSettlesAtZeroLoadOverlap");
+    const Timer timer;
     Simulation sim = make_sim(sjkr_pair(1e-6, 5e-4).toml());
     State& s = sim.state;
     ASSERT_TRUE(sim.advance(10000)) << s.diag.failure;  // 0.2 s
@@ -147,7 +147,7 @@ TEST(CohesionEngine, SjkrPairSettlesAtZeroLoadOverlap) {
 // (separation speed 2e-5 m/s: the dashpot adds 0.4 N s/m x 2e-5 m/s = 8e-6 N, 0.18 % of
 // F_po), until they are 2 um apart. Then the prescription stops.
 TEST(CohesionEngine, SjkrPairQuasiStaticPullOff) {
-    Timer timer("CohesionEngine.SjkrPairQuasiStaticPullOff");
+    const Timer timer;
     const double v_pull = 1e-5;
     const double d0 = sjkr_pair_equilibrium_exact();
     Simulation sim = make_sim(sjkr_pair(-d0, -v_pull).toml());
@@ -206,7 +206,7 @@ TEST(CohesionEngine, SjkrPairQuasiStaticPullOff) {
 // A sphere approaching the plate (no gravity) settles at the wall's delta_eq, R* = R: twice the
 // pair value of the same sphere.
 TEST(CohesionEngine, SjkrWallEquilibriumUsesParticleRadius) {
-    Timer timer("CohesionEngine.SjkrWallEquilibriumUsesParticleRadius");
+    const Timer timer;
     Case c;
     c.cohesion = "sjkr";
     c.plane = true;
@@ -237,7 +237,7 @@ TEST(CohesionEngine, SjkrWallEquilibriumUsesParticleRadius) {
 // d = 9 pi^2 k^2 R* / Y*^2 = 4 x the sjkr closed form (78.1 um); on the wall the area is
 // 2 pi R delta, so there it equals the sjkr closed form with R* = R (39.0 um).
 TEST(CohesionEngine, Sjkr2AreaConventionsThroughTheEngine) {
-    Timer timer("CohesionEngine.Sjkr2AreaConventionsThroughTheEngine");
+    const Timer timer;
     Case pair = sjkr_pair(1e-6, 5e-4);
     pair.cohesion = "sjkr2";
     Simulation sp = make_sim(pair.toml());
@@ -270,7 +270,7 @@ TEST(CohesionEngine, Sjkr2AreaConventionsThroughTheEngine) {
 // over, or the contact would break at the first rebuild after delta = 0.
 
 TEST(CohesionEngine, JkrPullOffAndBreakAtCriticalSeparation) {
-    Timer timer("CohesionEngine.JkrPullOffAndBreakAtCriticalSeparation");
+    const Timer timer;
     const double gamma = 0.05, r0 = 5e-3, r1 = 2.5e-3, v_pull = 2.5e-6;
     const double r_eff = r0 * r1 / (r0 + r1);
     const double a0 = std::cbrt(9.0 * kPi * gamma * r_eff * r_eff / kYStar);
@@ -397,7 +397,7 @@ DragResult drag_on_plate(bool tangential_reduce, double k_coh, double delta0) {
 }
 
 TEST(CohesionEngine, TangentialReduceChangesSlidingForce) {
-    Timer timer("CohesionEngine.TangentialReduceChangesSlidingForce");
+    const Timer timer;
     const double k_coh = 3e4, mu = 0.5, m = sphere_mass(kRadius);
     const double delta0 = bisect(
         [&](double d) {

@@ -120,17 +120,17 @@ void expect_stops(const std::string& model) {
 }
 
 TEST(RollingEngine, CdtStoppingDistanceAndTime) {
-    Timer timer("RollingEngine.CdtStoppingDistanceAndTime");
+    const Timer timer;
     expect_stops("cdt");
 }
 
 TEST(RollingEngine, EpsdStoppingDistanceAndTime) {
-    Timer timer("RollingEngine.EpsdStoppingDistanceAndTime");
+    const Timer timer;
     expect_stops("epsd");
 }
 
 TEST(RollingEngine, Epsd2StoppingDistanceAndTime) {
-    Timer timer("RollingEngine.Epsd2StoppingDistanceAndTime");
+    const Timer timer;
     expect_stops("epsd2");
 }
 
@@ -171,12 +171,12 @@ void expect_pure_spin(const std::string& model) {
 }
 
 TEST(RollingEngine, CdtPureSpinDeceleration) {
-    Timer timer("RollingEngine.CdtPureSpinDeceleration");
+    const Timer timer;
     expect_pure_spin("cdt");
 }
 
 TEST(RollingEngine, Epsd2PureSpinDeceleration) {
-    Timer timer("RollingEngine.Epsd2PureSpinDeceleration");
+    const Timer timer;
     expect_pure_spin("epsd2");
 }
 
@@ -246,22 +246,22 @@ void expect_rolls_down_incline(const std::string& model) {
 }
 
 TEST(RollingEngine, Epsd2HoldsOnShallowIncline) {
-    Timer timer("RollingEngine.Epsd2HoldsOnShallowIncline");
+    const Timer timer;
     expect_held_on_incline("epsd2");
 }
 
 TEST(RollingEngine, EpsdHoldsOnShallowIncline) {
-    Timer timer("RollingEngine.EpsdHoldsOnShallowIncline");
+    const Timer timer;
     expect_held_on_incline("epsd");
 }
 
 TEST(RollingEngine, Epsd2RollsDownSteepIncline) {
-    Timer timer("RollingEngine.Epsd2RollsDownSteepIncline");
+    const Timer timer;
     expect_rolls_down_incline("epsd2");
 }
 
 TEST(RollingEngine, EpsdRollsDownSteepIncline) {
-    Timer timer("RollingEngine.EpsdRollsDownSteepIncline");
+    const Timer timer;
     expect_rolls_down_incline("epsd");
 }
 
@@ -271,7 +271,7 @@ TEST(RollingEngine, EpsdRollsDownSteepIncline) {
 // t* = 2 u0/(7 mu g) = 0.0971 s, then rolls at 5 u0/7 = 0.7143 m/s (benchmarks.md 3.1).
 
 TEST(RollingEngine, SlipToRollTransition) {
-    Timer timer("RollingEngine.SlipToRollTransition");
+    const Timer timer;
     const double u0 = 1.0, mu = 0.3;
     Case c;
     c.rolling = "none";
@@ -392,17 +392,17 @@ void expect_no_chatter(const std::string& model) {
 }
 
 TEST(RollingEngine, EpsdHoldsRestingSphereWithoutChatter) {
-    Timer timer("RollingEngine.EpsdHoldsRestingSphereWithoutChatter");
+    const Timer timer;
     expect_no_chatter("epsd");
 }
 
 TEST(RollingEngine, Epsd2HoldsRestingSphereWithoutChatter) {
-    Timer timer("RollingEngine.Epsd2HoldsRestingSphereWithoutChatter");
+    const Timer timer;
     expect_no_chatter("epsd2");
 }
 
 TEST(RollingEngine, CdtChattersAtRest) {
-    Timer timer("RollingEngine.CdtChattersAtRest");
+    const Timer timer;
     const RestRecord r = rest_after_rolling("cdt");
     const double steps = r.steps;
     const double m = sphere_mass(kRadius);
@@ -506,12 +506,12 @@ void expect_pair_rolling_decelerates(const std::string& model) {
 }
 
 TEST(RollingEngine, CdtPairRollingDecelerates) {
-    Timer timer("RollingEngine.CdtPairRollingDecelerates");
+    const Timer timer;
     expect_pair_rolling_decelerates("cdt");
 }
 
 TEST(RollingEngine, Epsd2PairRollingDecelerates) {
-    Timer timer("RollingEngine.Epsd2PairRollingDecelerates");
+    const Timer timer;
     expect_pair_rolling_decelerates("epsd2");
 }
 
@@ -597,12 +597,12 @@ void expect_torque_pair_balances(const std::string& model) {
 }
 
 TEST(RollingEngine, CdtPairTorquesObeyNewtonsThirdLaw) {
-    Timer timer("RollingEngine.CdtPairTorquesObeyNewtonsThirdLaw");
+    const Timer timer;
     expect_torque_pair_balances("cdt");
 }
 
 TEST(RollingEngine, EpsdPairTorquesObeyNewtonsThirdLaw) {
-    Timer timer("RollingEngine.EpsdPairTorquesObeyNewtonsThirdLaw");
+    const Timer timer;
     expect_torque_pair_balances("epsd");
 }
 

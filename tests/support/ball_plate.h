@@ -5,6 +5,8 @@
 // docs/physics-cohesion-rolling.md collects.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,16 +48,21 @@ inline double rel(double measured, double expected) {
     return std::fabs(measured - expected) / std::fabs(expected);
 }
 
-// Prints "TIME | name | seconds" when it goes out of scope.
+// Prints "TIME | name | seconds" when it goes out of scope; the name is the running test's,
+// "Suite.Name".
 class Timer {
 public:
-    explicit Timer(std::string name) : name_(std::move(name)), t0_(std::chrono::steady_clock::now()) {}
+    Timer() : name_(current_test()), t0_(std::chrono::steady_clock::now()) {}
     ~Timer() {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
         std::printf("TIME | %s | %.2f s\n", name_.c_str(), s);
     }
 
 private:
+    static std::string current_test() {
+        const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        return info ? std::string(info->test_suite_name()) + "." + info->name() : "?";
+    }
     std::string name_;
     std::chrono::steady_clock::time_point t0_;
 };
