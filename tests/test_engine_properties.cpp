@@ -75,6 +75,15 @@ PackingSpec dense_packing(std::uint64_t seed) {
     return p;
 }
 
+// The packing `p` (centred on the origin, 7 spheres a side) in a box of six walls half a
+// spacing outside the outer centres.
+Scene boxed(const PackingSpec& p) {
+    Scene scene = scenarios::random_packing(p);
+    const double half = 3.5 * p.spacing;
+    scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+    return scene;
+}
+
 // ---------------------------------------------------------------- Newton's third law, momentum
 
 TEST(EngineProperties, NewtonThirdLawAndMomentumConservation) {
@@ -137,18 +146,9 @@ TEST(EngineProperties, EnergyConservedInElasticFrictionlessGas) {
     // contact time of two mean spheres at 2 m/s. Total energy (kinetic + Hertz elastic
     // (8/15) Y* sqrt(R*) delta^(5/2)) sampled every 100 steps stays within 0.1 % of its initial
     // value over 1e5 steps.
-    PackingSpec p;
-    p.nx = 4;
-    p.ny = 4;
-    p.nz = 2;
-    p.spacing = 3e-3;
-    p.origin = {1.5e-3, 1.5e-3, 4.5e-3};
-    p.r_mean = 1e-3;
-    p.r_spread = 0.1;
-    p.jitter = 3e-4;
-    p.v_rms = 0.5;
-    p.w_rms = 50.0;
-    p.seed = 5;
+    const PackingSpec p{.nx = 4, .ny = 4, .nz = 2, .origin = {1.5e-3, 1.5e-3, 4.5e-3}, .spacing = 3e-3,
+                        .r_mean = 1e-3, .r_spread = 0.1, .jitter = 3e-4, .v_rms = 0.5, .drift = {},
+                        .w_rms = 50.0, .seed = 5};
     Scene scene = scenarios::random_packing(p);
     scene.walls = scenarios::box_walls({0, 0, 0}, {12e-3, 12e-3, 12e-3});
     SceneMaterial mat;
@@ -227,32 +227,24 @@ TEST(EngineProperties, NeighbourListFindsBruteForceContactSet) {
     // e = 0.5, mu = 0.3, dt = 1e-6 s.
     SceneMaterial mat;
     mat.dt = 1e-6;
-    {
-        PackingSpec p = dense_packing(21);
-        p.v_rms = 1.0;
-        Scene scene = scenarios::random_packing(p);
-        const double half = 3.5 * p.spacing;
-        scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
-        Simulation sim = scenarios::make_scene(scene, mat);
-        const std::size_t largest = check_contact_sets(sim, 3000, 50, "dense");
-        EXPECT_GT(sim.state.nbr.builds, 3);
-        EXPECT_GT(largest, 300u);
-    }
-    {
-        PackingSpec p = dense_packing(22);
-        p.spacing = 2.3e-3;
-        p.origin = {-3 * p.spacing, -3 * p.spacing, -3 * p.spacing};
-        p.r_mean = 0.8e-3;
-        p.r_spread = 0.4;
-        p.v_rms = 3.0;
-        Scene scene = scenarios::random_packing(p);
-        const double half = 3.5 * p.spacing;
-        scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
-        Simulation sim = scenarios::make_scene(scene, mat);
-        const std::size_t largest = check_contact_sets(sim, 3000, 50, "poly");
-        EXPECT_GT(sim.state.nbr.builds, 10);
-        EXPECT_GT(largest, 10u);
-    }
+    // The packing p boxed, 3000 steps: more than `builds` rebuilds and a largest contact set of
+    // more than `contacts`.
+    const auto check = [&](const PackingSpec& p, const char* name, std::int64_t builds, std::size_t contacts) {
+        Simulation sim = scenarios::make_scene(boxed(p), mat);
+        const std::size_t largest = check_contact_sets(sim, 3000, 50, name);
+        EXPECT_GT(sim.state.nbr.builds, builds) << name;
+        EXPECT_GT(largest, contacts) << name;
+    };
+    PackingSpec dense = dense_packing(21);
+    dense.v_rms = 1.0;
+    check(dense, "dense", 3, 300u);
+    PackingSpec poly = dense_packing(22);
+    poly.spacing = 2.3e-3;
+    poly.origin = {-3 * poly.spacing, -3 * poly.spacing, -3 * poly.spacing};
+    poly.r_mean = 0.8e-3;
+    poly.r_spread = 0.4;
+    poly.v_rms = 3.0;
+    check(poly, "poly", 10, 10u);
 }
 
 struct Trajectory {
@@ -291,9 +283,7 @@ TEST(EngineProperties, RebuildScheduleDoesNotChangeTrajectory) {
     // contact opens, so they do not depend on when a pair leaves the list.
     PackingSpec p = dense_packing(31);
     p.v_rms = 1.0;
-    Scene scene = scenarios::random_packing(p);
-    const double half = 3.5 * p.spacing;
-    scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+    Scene scene = boxed(p);
     const Trajectory big = run_with_skin(scene, 4e-3, 200, 2000);
     const Trajectory small = run_with_skin(scene, 1e-5, 24, 2000);
     double worst = 0;
@@ -327,9 +317,7 @@ TEST(EngineProperties, RotatingTheSceneRotatesForcesAndTorques) {
     // likewise for torques; the touching sets are identical.
     PackingSpec p = dense_packing(41);
     p.v_rms = 0.5;
-    Scene scene = scenarios::random_packing(p);
-    const double half = 3.5 * p.spacing;
-    scene.walls = scenarios::box_walls({-half, -half, -half}, {half, half, half});
+    Scene scene = boxed(p);
     scene.gravity = {0, 0, -9.81};
     const scenarios::Rotation q = scenarios::rotation_about({0.3, -0.5, 0.8}, 1.1);
     SceneMaterial mat;
@@ -396,15 +384,8 @@ TEST(EngineProperties, BitIdenticalForOneAndTwoThreads) {
     // which the passes run on one thread, and more than the 64-row chunks), 2 % gaps, random velocities 0.1 m/s, gravity, e = 0.5, mu = 0.3, in a box of six
     // walls, dt = 1e-5 s, 3000 steps. Every state array (positions, velocities, spins, forces,
     // torques, per-entry and wall forces and histories, flags, list layout) must be exactly equal.
-    PackingSpec p;
-    p.nx = p.ny = 12;
-    p.nz = 8;
-    p.spacing = 2.04e-3;
-    p.origin = {1.1e-3, 1.1e-3, 1.1e-3};
-    p.r_mean = 1e-3;
-    p.r_spread = 0.0;
-    p.v_rms = 0.1;
-    p.seed = 51;
+    const PackingSpec p{.nx = 12, .ny = 12, .nz = 8, .origin = {1.1e-3, 1.1e-3, 1.1e-3}, .spacing = 2.04e-3,
+                        .r_mean = 1e-3, .r_spread = 0.0, .v_rms = 0.1, .drift = {}, .seed = 51};
     Scene scene = scenarios::random_packing(p);
     scene.walls = scenarios::box_walls({0, 0, 0}, {24.7e-3, 24.7e-3, 40e-3});
     scene.gravity = {0, 0, -9.81};

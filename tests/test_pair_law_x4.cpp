@@ -113,6 +113,43 @@ Branches branches(const Lane& l, double dt) {
     return {ns.k_t * norm(xi) > f_max, norm(m) > m_max};
 }
 
+// Lane l's start history into the X4 history registers.
+void set_history(V4& ht, V4& hr, int l, const double* hist) {
+    set_lane(ht, l, hist[0], hist[1], hist[2]);
+    set_lane(hr, l, hist[3], hist[4], hist[5]);
+}
+
+// Lane l of the X4 output (`out`, histories `ht` and `hr`) against the scalar law,
+// `scalar(hist, res)` -> touching, run on a copy of the lane's start history `hist0`: the same
+// touching (returned in `touching`), history and bits of the first `results` values of force,
+// torque_i, torque_j (6 for a wall lane: no torque on j).
+template <class Scalar>
+::testing::AssertionResult same_lane(const PairOutputX4& out, const V4& ht, const V4& hr, int l, const double* hist0,
+                                     int results, Scalar scalar, bool& touching) {
+    double hist[6];
+    std::memcpy(hist, hist0, sizeof hist);
+    ContactResult res;
+    touching = scalar(hist, res);
+    if ((out.touching[l] != 0) != touching) return ::testing::AssertionFailure() << "touching differs";
+    double got_hist[6];
+    get_lane(ht, l, got_hist);
+    get_lane(hr, l, got_hist + 3);
+    for (int k = 0; k < 6; ++k)
+        if (!same_bits(got_hist[k], hist[k]))
+            return ::testing::AssertionFailure() << "history " << k << ": " << got_hist[k] << " vs " << hist[k];
+    if (!touching) return ::testing::AssertionSuccess();
+    const double want[9] = {res.force.x,    res.force.y,    res.force.z,
+                            res.torque_i.x, res.torque_i.y, res.torque_i.z,
+                            res.torque_j.x, res.torque_j.y, res.torque_j.z};
+    const double got[9] = {out.force.x[l],    out.force.y[l],    out.force.z[l],
+                           out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l],
+                           out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]};
+    for (int k = 0; k < results; ++k)
+        if (!same_bits(got[k], want[k]))
+            return ::testing::AssertionFailure() << "result " << k << ": " << got[k] << " vs " << want[k];
+    return ::testing::AssertionSuccess();
+}
+
 }  // namespace
 
 TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
@@ -143,39 +180,19 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
             set_lane(in.v_rel, l, a.v_rel.x, a.v_rel.y, a.v_rel.z);
             set_lane(in.w_i, l, a.w_i.x, a.w_i.y, a.w_i.z);
             set_lane(in.w_j, l, a.w_j.x, a.w_j.y, a.w_j.z);
-            set_lane(ht, l, a.hist[0], a.hist[1], a.hist[2]);
-            set_lane(hr, l, a.hist[3], a.hist[4], a.hist[5]);
+            set_history(ht, hr, l, a.hist);
         }
         PairOutputX4 out;
         X4::evaluate(PairParamsX4::from(pp), in, dt, ht, hr, out);
         for (int l = 0; l < kLanes; ++l) {
-            double hist[6];
-            std::memcpy(hist, lanes[l].hist, sizeof hist);
-            ContactResult res;
-            const bool t = scalar(lanes[l], dt, hist, res);
-            ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
-            double got_hist[6];
-            get_lane(ht, l, got_hist);
-            get_lane(hr, l, got_hist + 3);
-            for (int k = 0; k < 6; ++k)
-                ASSERT_TRUE(same_bits(got_hist[k], hist[k]))
-                    << "trial " << trial << " lane " << l << " history " << k << ": " << got_hist[k]
-                    << " vs " << hist[k];
+            bool t = false;
+            const auto law = [&](double* hist, ContactResult& res) { return scalar(lanes[l], dt, hist, res); };
+            ASSERT_TRUE(same_lane(out, ht, hr, l, lanes[l].hist, 9, law, t)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;
             }
             ++touching;
-            const double want[9] = {res.force.x,    res.force.y,    res.force.z,
-                                    res.torque_i.x, res.torque_i.y, res.torque_i.z,
-                                    res.torque_j.x, res.torque_j.y, res.torque_j.z};
-            const double got[9] = {out.force.x[l],    out.force.y[l],    out.force.z[l],
-                                   out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l],
-                                   out.torque_j.x[l], out.torque_j.y[l], out.torque_j.z[l]};
-            for (int k = 0; k < 9; ++k)
-                ASSERT_TRUE(same_bits(got[k], want[k]))
-                    << "trial " << trial << " lane " << l << " result " << k << ": " << got[k]
-                    << " vs " << want[k];
             // Which branches this lane took, from the trial values of contact_law.h (counted
             // so that the test shows it reached them).
             const Branches br = branches(lanes[l], dt);
@@ -225,35 +242,19 @@ TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
             set_lane(g.v_rel, l, c.v_rel.x, c.v_rel.y, c.v_rel.z);
             set_lane(g.w_i, l, c.w_i.x, c.w_i.y, c.w_i.z);
             set_lane(g.w_j, l, 0.0, 0.0, 0.0);
-            set_lane(ht, l, a.hist[0], a.hist[1], a.hist[2]);
-            set_lane(hr, l, a.hist[3], a.hist[4], a.hist[5]);
+            set_history(ht, hr, l, a.hist);
         }
         PairOutputX4 out;
         X4::evaluate_wall(PairParamsX4::from(pp), g, dt, ht, hr, out);
         for (int l = 0; l < kLanes; ++l) {
-            double hist[6];
-            std::memcpy(hist, lanes[l].hist, sizeof hist);
-            ContactResult res;
-            const bool t = Law::evaluate(lanes[l].p, geo[l], dt, hist, res);
-            ASSERT_EQ(out.touching[l] != 0, t) << "trial " << trial << " lane " << l;
-            double got_hist[6];
-            get_lane(ht, l, got_hist);
-            get_lane(hr, l, got_hist + 3);
-            for (int k = 0; k < 6; ++k)
-                ASSERT_TRUE(same_bits(got_hist[k], hist[k])) << "trial " << trial << " lane " << l;
+            bool t = false;
+            const auto law = [&](double* hist, ContactResult& res) { return Law::evaluate(lanes[l].p, geo[l], dt, hist, res); };
+            ASSERT_TRUE(same_lane(out, ht, hr, l, lanes[l].hist, 6, law, t)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;
             }
             ++touching;
-            const double want[6] = {res.force.x, res.force.y, res.force.z,
-                                    res.torque_i.x, res.torque_i.y, res.torque_i.z};
-            const double got[6] = {out.force.x[l], out.force.y[l], out.force.z[l],
-                                   out.torque_i.x[l], out.torque_i.y[l], out.torque_i.z[l]};
-            for (int k = 0; k < 6; ++k)
-                ASSERT_TRUE(same_bits(got[k], want[k]))
-                    << "trial " << trial << " lane " << l << " result " << k << ": " << got[k]
-                    << " vs " << want[k];
         }
     }
     EXPECT_GT(touching, 20000);

@@ -1,5 +1,6 @@
 // ft4_case.h: what the bench and the LIGGGHTS export read off an FT4 case: its blade, its first
-// test step's helix, the case compiled on a saved bed, and the bed's top.
+// test step's helix, the case compiled on a saved bed (use_bed, also `rheodem run --from-bed`'s),
+// and the bed's top.
 #pragma once
 
 #include <string>
@@ -24,11 +25,16 @@ TestHelix first_test_helix(const Config& c);
 // Index of the mesh body named "blade"; InputError naming `source` when there is none.
 int blade_index(const Model& m, const std::string& source);
 
+// Replaces every particle source of the case by the saved bed file `bed` (its fill settings
+// still size the vessel, so the geometry is the one the bed was prepared in): `--from-bed`.
+void use_bed(Config& c, const std::string& bed);
+
 // The case read with its overrides and its particles replaced by the bed file, as
-// `rheodem run --from-bed` does, and compiled.
+// `rheodem run --from-bed` does, and compiled (immutable: a driver moves the blade by its drive
+// in the State, State::drives).
 struct CaseOnBed {
     Config config;
-    CompiledCase compiled;
+    const CompiledCase compiled;
 };
 CaseOnBed compile_with_bed(const std::string& case_path, const std::string& bed,
                            const std::vector<std::string>& overrides = {});
