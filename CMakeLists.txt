@@ -179,13 +179,19 @@ if(RHEO_BUILD_TESTS)
   target_include_directories(rheo_test_support INTERFACE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(rheo_test_support INTERFACE GTest::gtest)
   file(GLOB RHEO_TEST_SUPPORT_CODE CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/support/*.cpp)
-  # In Release the test programs' own code is compiled at -O1 (the layers they
-  # test keep theirs): at -O3 it is half of a clean build's compile time (ninja log) and runs
-  # for seconds.
-  # Without fast-math and with -ffp-contract=off the optimisation level changes no result.
-  set(RHEO_TEST_OPT -O1 CACHE STRING "Optimisation flags for the test programs' own code")
+  # The test programs' own code (not the layers they test, which keep the build type's flags) is
+  # compiled at RHEO_TEST_OPT: -O1 in Release (at -O3 it is half of a clean build's compile time,
+  # ninja log, and runs for seconds), -O0 in the ASan preset (its -O1 build is the longest step
+  # of .ci/run), the build type's own flags otherwise. Without fast-math and with
+  # -ffp-contract=off the optimisation level changes no result.
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    set(rheo_test_opt_default -O1)
+  else()
+    set(rheo_test_opt_default "")
+  endif()
+  set(RHEO_TEST_OPT "${rheo_test_opt_default}" CACHE STRING "Optimisation flags for the test programs' own code")
   add_library(rheo_test_support_code STATIC ${RHEO_TEST_SUPPORT_CODE})
-  target_compile_options(rheo_test_support_code PRIVATE $<$<CONFIG:Release>:${RHEO_TEST_OPT}>)
+  target_compile_options(rheo_test_support_code PRIVATE ${RHEO_TEST_OPT})
   target_link_libraries(rheo_test_support_code PUBLIC rheo_test_support)
   rheo_link_included_layers(rheo_test_support_code ${RHEO_TEST_SUPPORT_CODE})
   file(GLOB RHEO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
@@ -195,7 +201,7 @@ if(RHEO_BUILD_TESTS)
     get_filename_component(test_name ${test_src} NAME_WE)
     add_executable(${test_name} ${test_src})
     target_link_libraries(${test_name} PRIVATE rheo_test_support GTest::gtest_main)
-    target_compile_options(${test_name} PRIVATE $<$<CONFIG:Release>:${RHEO_TEST_OPT}>)
+    target_compile_options(${test_name} PRIVATE ${RHEO_TEST_OPT})
     rheo_link_included_layers(${test_name} ${test_src})
     # (rheodem, a dependency, generates rheo_version.h first)
     target_include_directories(${test_name} PRIVATE ${CMAKE_BINARY_DIR}/generated)

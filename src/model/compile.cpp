@@ -13,6 +13,7 @@
 #include "model/model.h"
 #include "model/clump_library.h"
 #include "model/particle_sources.h"
+#include "model/point_hash.h"
 
 namespace rheo {
 
@@ -111,34 +112,22 @@ void check_initial_overlaps(const Config& config, const Model& m, const SphereVi
     const double frac = config.checks.max_initial_overlap;
     double rmax = 0;
     for (double r : ps.radius) rmax = std::max(rmax, r);
-    const double cell = 2.0 * rmax;
-    std::map<std::array<long, 3>, std::vector<std::size_t>> grid;
-    auto key = [&](const Vec3& x) {
-        return std::array<long, 3>{static_cast<long>(std::floor(x.x / cell)),
-                                   static_cast<long>(std::floor(x.y / cell)),
-                                   static_cast<long>(std::floor(x.z / cell))};
-    };
-    for (std::size_t i = 0; i < n; ++i) grid[key(ps.position[i])].push_back(i);
+    PointHash grid(2.0 * rmax);
+    for (std::size_t i = 0; i < n; ++i) grid.insert(ps.position[i], i);
     for (std::size_t i = 0; i < n; ++i) {
-        const auto k = key(ps.position[i]);
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-                    if (it == grid.end()) continue;
-                    for (std::size_t j : it->second) {
-                        if (j <= i) continue;
-                        if (ps.body[i] >= 0 && ps.body[i] == ps.body[j]) continue;
-                        const double d = norm(ps.position[i] - ps.position[j]);
-                        const double ov = ps.radius[i] + ps.radius[j] - d;
-                        const double rmin = std::min(ps.radius[i], ps.radius[j]);
-                        if (ov > frac * rmin)
-                            throw InputError(fmt::format(
-                                "{}: particles {} and {} start in deep overlap: {:.4g} m = "
-                                "{:.3g} of the smaller radius (allowed: checks.max_initial_overlap"
-                                " = {})", config.source, ps.id[i], ps.id[j], ov, ov / rmin, frac));
-                    }
-                }
+        grid.any_near(ps.position[i], [&](std::size_t j) {
+            if (j <= i) return false;
+            if (ps.body[i] >= 0 && ps.body[i] == ps.body[j]) return false;
+            const double d = norm(ps.position[i] - ps.position[j]);
+            const double ov = ps.radius[i] + ps.radius[j] - d;
+            const double rmin = std::min(ps.radius[i], ps.radius[j]);
+            if (ov > frac * rmin)
+                throw InputError(fmt::format(
+                    "{}: particles {} and {} start in deep overlap: {:.4g} m = "
+                    "{:.3g} of the smaller radius (allowed: checks.max_initial_overlap"
+                    " = {})", config.source, ps.id[i], ps.id[j], ov, ov / rmin, frac));
+            return false;
+        });
     }
     for (std::size_t i = 0; i < n; ++i) {
         for (const Wall& w : m.walls) {

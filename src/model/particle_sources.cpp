@@ -17,6 +17,7 @@
 #include "core/input_file.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "model/point_hash.h"
 
 namespace rheo {
 
@@ -211,40 +212,26 @@ void check_inside(const VesselBounds& vessel, const Vec3& x, double r, const std
 }
 
 
-// Spatial hash of placed spheres for overlap tests during random placement.
+// Placed spheres, hashed for the overlap tests of random placement.
 class PlacementGrid {
 public:
-    explicit PlacementGrid(double cell) : cell_(cell) {}
+    explicit PlacementGrid(double cell) : hash_(cell) {}
     void insert(const Vec3& x, double r) {
-        const std::size_t idx = pos_.size();
+        hash_.insert(x, pos_.size());
         pos_.push_back(x);
         rad_.push_back(r);
-        cells_[key(x)].push_back(idx);
     }
     bool overlaps(const Vec3& x, double r) const {
-        const auto k = key(x);
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dz = -1; dz <= 1; ++dz) {
-                    auto it = cells_.find({k[0] + dx, k[1] + dy, k[2] + dz});
-                    if (it == cells_.end()) continue;
-                    for (std::size_t i : it->second) {
-                        const double d = r + rad_[i];
-                        if (norm2(pos_[i] - x) < d * d) return true;
-                    }
-                }
-        return false;
+        return hash_.any_near(x, [&](std::size_t i) {
+            const double d = r + rad_[i];
+            return norm2(pos_[i] - x) < d * d;
+        });
     }
 
 private:
-    std::array<long, 3> key(const Vec3& x) const {
-        return {static_cast<long>(std::floor(x.x / cell_)), static_cast<long>(std::floor(x.y / cell_)),
-                static_cast<long>(std::floor(x.z / cell_))};
-    }
-    double cell_;
+    PointHash hash_;
     std::vector<Vec3> pos_;
     std::vector<double> rad_;
-    std::map<std::array<long, 3>, std::vector<std::size_t>> cells_;
 };
 
 // Uniformly distributed random orientation (Shoemake 1992), from three uniform draws.
