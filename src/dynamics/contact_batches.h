@@ -109,6 +109,7 @@ struct PairSource {
     const Model& m;
     State& s;
     const int stride;
+    const double range = m.interaction_range;  // a local: the stores of a row cannot change it
     double xi = 0, yi = 0, zi = 0, ri = 0;
 
     RHEO_SIMD_INLINE bool start_row(int i) {
@@ -123,7 +124,7 @@ struct PairSource {
         const int j = s.nbr.j[k];
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        const double reach = ri + s.radius[j] + m.interaction_range;
+        const double reach = ri + s.radius[j] + range;
         if (!(r2 < reach * reach && r2 > 0.0)) return false;
         c = Candidate{k, i, j, dx, dy, dz, r2};
         return true;
