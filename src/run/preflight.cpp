@@ -9,25 +9,13 @@
 
 #include "config/program_presets.h"
 #include "core/error.h"
+#include "run/program_plan.h"
 
 namespace rheo {
 
 namespace {
 
 constexpr double kMaxBladeSpeed = 1.0;  // [m/s] tip and axial speed without checks.allow_fast_blade
-
-bool moves_blade(ProgramStepKind k) {
-    return k == ProgramStepKind::condition || k == ProgramStepKind::test || k == ProgramStepKind::traverse;
-}
-
-int traverses_of(const ProgramStepConfig& st) {
-    switch (st.kind) {
-        case ProgramStepKind::condition: return 2;
-        case ProgramStepKind::test: return st.return_up ? 2 : 1;
-        case ProgramStepKind::traverse: return 1;
-        default: return 0;
-    }
-}
 
 // Height of the vessel wall above its floor (the rim), or infinity without a vessel.
 double rim_height(const Config& c) {
@@ -226,34 +214,23 @@ private:
         top += p_.start_clearance;
         const double dt = m_.dt;
         double total = 0;
-        auto add = [&](double n, const std::string& what) {
-            if (!(n <= kMaxRunSteps))
-                fail(fmt::format("{} takes up to {:.4g} time steps of dt = {:.4g} s: at most {:.0e} per phase",
-                                 what, n, dt, kMaxRunSteps));
-            total += n;
-        };
-        for (std::size_t k = 0; k < p_.steps.size(); ++k) {
-            const ProgramStepConfig& st = p_.steps[k];
-            const std::string w = step_where(k);
-            if (st.kind == ProgramStepKind::settle)
-                add(std::ceil(c_.fill.settle_max_time / dt) + 100,
-                    fmt::format("{}: settling for up to particles.fill.settle_max_time = {} s", w,
-                                c_.fill.settle_max_time));
-            if (st.kind == ProgramStepKind::pause)
-                add(std::round(st.duration / dt), fmt::format("{}: a pause of {} s", w, st.duration));
-            if (!moves_blade(st.kind)) continue;
-            const double h0 = st.start_height >= 0 ? st.start_height : top;
-            const double h1 = st.stop_height >= 0 ? st.stop_height : st.down ? p_.stop_height : top;
-            const double dist = st.start_height >= 0 && st.stop_height >= 0 ? std::fabs(h1 - h0)
-                                                                             : std::max({top, h0, h1});
-            const double v_ax = st.tip_speed * std::tan(std::fabs(st.helix_angle_deg) * M_PI / 180.0);
-            for (int t = 0; t < traverses_of(st); ++t) {
-                add(std::max(1.0, std::round(dist / v_ax / dt)),
-                    fmt::format("{}: a traverse of up to {:.4g} m at tip speed {} m/s and helix angle {} deg "
-                                "({:.4g} m/s along the axis)", w, dist, st.tip_speed, st.helix_angle_deg, v_ax));
-                if (p_.pause > 0)
-                    add(std::round(p_.pause / dt), fmt::format("program.pause = {} s", p_.pause));
+        for (const ProgramLoop& l : program_loops(c_, dt, top, true)) {
+            if (!(l.steps <= kMaxRunSteps)) {
+                const ProgramStepConfig& st = p_.steps[l.step];
+                const std::string what =
+                    st.kind == ProgramStepKind::settle
+                        ? fmt::format("{}: settling for up to particles.fill.settle_max_time = {} s", step_where(l.step),
+                                      c_.fill.settle_max_time)
+                    : st.kind == ProgramStepKind::pause
+                        ? fmt::format("{}: a pause of {} s", step_where(l.step), st.duration)
+                    : l.traverse
+                        ? fmt::format("{}: a traverse of up to {:.4g} m at tip speed {} m/s ({:.4g} m/s along the axis)",
+                                      step_where(l.step), l.distance, st.tip_speed, l.axial_speed)
+                        : fmt::format("program.pause = {} s", p_.pause);
+                fail(fmt::format("{} takes up to {:.4g} time steps of dt = {:.4g} s: at most {:.0e} per phase", what,
+                                 l.steps, dt, kMaxRunSteps));
             }
+            total += l.steps;
         }
         if (!(total <= kMaxRunSteps))
             fail(fmt::format("program.preset = \"{}\" takes up to {:.4g} time steps of dt = {:.4g} s: at most "

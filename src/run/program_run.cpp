@@ -21,6 +21,7 @@
 #include "measure/probes.h"
 #include "model/particle_sources.h"
 #include "particles/psd_stats.h"
+#include "run/program_plan.h"
 #include "run/run_loop.h"
 #include "state/state.h"
 #include "step/initial_forces.h"
@@ -55,7 +56,7 @@ public:
         : cfg_(c), full_(cc.model), fill_copy_(fill_model(cc.model, c)),
           fill_(fill_copy_ ? *fill_copy_ : cc.model), opt_(o), dir_(o.out_dir),
           loop_(cc.model, {o.out_dir, o.case_hash, "program", "runs an FT4 program", o.quiet,
-                           program_row_every(c, cc.model)},
+                           program_row_every(c, cc.model), false, o.on_progress},
                 *this, o.resume) {
         for (std::size_t b = 0; b < full_.meshes.size(); ++b)
             if (full_.meshes[b].name == "blade") blade_ = static_cast<int>(b);
@@ -163,6 +164,18 @@ private:
     std::string progress_note(const State&) const override {
         return fmt::format("blade {:.2f} mm", blade_height() * 1e3);
     }
+    // The loops after the current one (run/program_plan.h), their traverses from the bed as it is.
+    StepsLeft steps_after_segment() const override {
+        StepsLeft left;
+        left.plan = true;
+        const std::size_t cur = static_cast<std::size_t>(std::max(program_step_ - 1, 0));
+        for (const ProgramLoop& l : program_loops(cfg_, full_.dt, start_height(), false))
+            if (l.step > cur || (l.step == cur && l.loop > current_loop_)) {
+                left.steps += l.steps;
+                left.bound = left.bound || l.bound;
+            }
+        return left;
+    }
 
     // The Model stepped now: the fill's while settling, else the case's.
     const Model& model() const { return phase_fill_ ? fill_ : full_; }
@@ -243,6 +256,7 @@ private:
         Segment seg;
         seg.first = k0;
         seg.label = "settle";
+        seg.open_end = true;  // ends when the bed is still, at most at settle_max_time
         seg.after_step = [&](std::int64_t done) {
             if (done % 100 != 0) return true;  // the settle test every 100 steps
             const double el = s_.time - t_start;

@@ -123,6 +123,7 @@ int run_program_case(const RunOptions& opt, const Loaded& l, const fs::path& dir
     po.from_bed = !opt.from_bed.empty();
     po.case_hash = hash;
     po.resume = resume;
+    po.on_progress = opt.on_progress;
     int code = kExitOk;
     json result;
     try {
@@ -530,8 +531,9 @@ int run_plain_case(const RunOptions& opt, const Loaded& l, const fs::path& dir, 
     const double row_dt = m.output.series_interval > 0 ? m.output.series_interval : duration / 200.0;
     State s;
     PlainRun run(m, dir, s);
-    RunLoop loop(m, {dir.string(), hash, "run", "is a plain run", opt.quiet, std::llround(row_dt / m.dt)}, run,
-                 resume);
+    RunLoop loop(m, {dir.string(), hash, "run", "is a plain run", opt.quiet, std::llround(row_dt / m.dt), false,
+                     opt.on_progress},
+                 run, resume);
     s = resume ? restore_state(m, resume->state, ck_path) : make_state(m, l.compiled.particles);
     if (!resume) compute_initial_forces(m, s);
     const std::int64_t vtk_every =

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/stop_flag.h"  // g_stop_requested, g_stop_cooperative (the CLI and study set them)
+#include "run/progress.h"
 
 namespace rheo {
 
@@ -31,6 +32,10 @@ struct RunOptions {
     std::string resume_dir;              // --resume DIR: continue the run in DIR from its checkpoint
     bool overwrite = false;              // --overwrite: replace the earlier run in out_dir
     std::uint64_t max_memory = 0;        // --max-memory: the memory limit (0 = MemAvailable)
+    // Progress reports of the run (run/progress.h), also when `quiet`: on the run's thread,
+    // between steps, at most every 0.5 s and at the end of each phase. It may request a stop
+    // (g_stop_requested), which ends the run as SIGINT does: checkpoint, exit 130, resumable.
+    ProgressCallback on_progress;
 };
 
 // Directory (run or study) policy and I/O errors (docs/reliability.md):

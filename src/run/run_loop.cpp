@@ -48,9 +48,22 @@ RunLoop::RunLoop(const Model& m, RunLoopSetup setup, RunKind& kind, const Checkp
     if (counts.size() != 3 || counts[0] < 0 || counts[1] < 0 || counts[2] < 0)
         r.fail("the run loop's counters are of the wrong size or negative");
     steps_ = counts[0], since_row_ = counts[1], particle_steps_ = counts[2];
+    steps0_ = steps_;
 }
 
 RunLoop::End RunLoop::run(State& s, const Segment& seg) {
+    seg_t0_ = std::chrono::steady_clock::now();
+    seg_frac0_ = seg.fraction ? std::clamp(seg.fraction(seg.first), 0.0, 1.0) : 0.0;
+    const End end = run_steps(s, seg);
+    if (seg.fraction && (end == End::done || end == End::ended)) progress(s, seg, -1, true);
+    if (bar_drawn_) {  // the next line (a phase, the summary on stdout) starts on a clean line
+        std::cerr << "\r\033[K" << std::flush;
+        bar_drawn_ = false;
+    }
+    return end;
+}
+
+RunLoop::End RunLoop::run_steps(State& s, const Segment& seg) {
     const Model& m = *seg.model;
     for (std::int64_t k = seg.first; seg.count < 0 || k < seg.count; ++k) {
         step(m, s);
@@ -69,7 +82,8 @@ RunLoop::End RunLoop::run(State& s, const Segment& seg) {
             }
         }
         if (seg.after_step && !seg.after_step(k + 1)) return End::ended;
-        if (seg.fraction && !setup_.quiet && (steps_ & 63) == 0) progress(s, seg, k + 1);
+        if (seg.fraction && (!setup_.quiet || setup_.on_progress) && (steps_ & 63) == 0)
+            progress(s, seg, k + 1, false);
         const bool stop = g_stop_requested.load(std::memory_order_relaxed);
         if (!setup_.timed && (stop || ((!last || seg.checkpoint_after_last) && clock_.due(steps_))))
             save(s, k + 1);
@@ -98,7 +112,7 @@ void RunLoop::write_snapshot(const std::string& prefix, const State& s) const {
 }
 
 void RunLoop::note(const std::string& line) const {
-    if (tty_) std::cerr << "\r\033[K";
+    if (bar_drawn_) std::cerr << "\r\033[K";
     std::cerr << line << "\n";
 }
 
@@ -106,30 +120,53 @@ double RunLoop::wall_seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
-void RunLoop::progress(const State& s, const Segment& seg, std::int64_t done) {
+// `done`: iterations of the segment so far; `end`: the segment has just ended (done = -1).
+void RunLoop::progress(const State& s, const Segment& seg, std::int64_t done, bool end) {
+    using sec = std::chrono::duration<double>;
     const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last_progress_).count() < (tty_ ? 0.5 : 10.0)) return;
-    last_progress_ = now;
-    const double frac = std::clamp(seg.fraction(done), 0.0, 1.0);
-    if (seg.label != phase_label_ || frac < phase_frac_) {  // a new segment: restart its clock
-        phase_label_ = seg.label;
-        phase_t0_ = now;
+    const double line_every = tty_ ? setup_.progress_interval_s : 10.0;
+    const bool line_due = !setup_.quiet && !end && sec(now - last_line_).count() >= line_every;
+    const bool call_due = setup_.on_progress && (end || sec(now - last_call_).count() >= setup_.progress_interval_s);
+    if (!line_due && !call_due) return;
+    ProgressReport r;
+    r.phase = seg.label;
+    r.phase_fraction = end ? 1.0 : std::clamp(seg.fraction(done), 0.0, 1.0);
+    r.time_s = s.time;
+    r.elapsed_s = sec(now - t0_).count();
+    r.steps = steps_;
+    r.note = kind_.progress_note(s);
+    r.phase_done = end;
+    // The phase: the rest of its fraction at its rate since this process entered it.
+    const double el_seg = sec(now - seg_t0_).count(), df = r.phase_fraction - seg_frac0_;
+    double seg_steps_left = 0;
+    if (end) {
+        r.phase_eta_s = 0;
+    } else if (df > 1e-4 && el_seg > 0) {
+        r.phase_eta_s = el_seg * (1 - r.phase_fraction) / df;
+        r.phase_eta_bound = seg.open_end;
+        seg_steps_left = static_cast<double>(done - seg.first) * (1 - r.phase_fraction) / df;
     }
-    phase_frac_ = frac;
-    const double el = std::chrono::duration<double>(now - t0_).count();
-    const double el_phase = std::chrono::duration<double>(now - phase_t0_).count();
-    // The ETA of the segment from its own rate (segments have known lengths).
-    const std::string eta = frac > 0.01 ? fmt::format("{:.0f} s", el_phase / frac - el_phase) : "?";
-    std::string note = kind_.progress_note(s);
-    if (!note.empty()) note += "  ";
+    // The run: the phases still to come at the wall time per step of this process.
+    const RunKind::StepsLeft after = kind_.steps_after_segment();
+    r.whole = after.plan;
+    if (r.whole && r.phase_eta_s >= 0) {
+        const double per_step = steps_ > steps0_ ? r.elapsed_s / static_cast<double>(steps_ - steps0_) : 0.0;
+        r.run_eta_s = r.phase_eta_s + after.steps * per_step;
+        r.run_eta_bound = r.phase_eta_bound || after.bound;
+        const double total = static_cast<double>(steps_) + seg_steps_left + after.steps;
+        r.run_fraction = total > 0 ? static_cast<double>(steps_) / total : 1.0;
+    }
+    if (call_due) {
+        last_call_ = now;
+        setup_.on_progress(r);
+    }
+    if (!line_due) return;
+    last_line_ = now;
     if (tty_) {
-        const int w = 30, fill = static_cast<int>(frac * w);
-        std::cerr << fmt::format("\r\033[K  {} [{}{}] {:5.1f}%  t = {:.4f} s  {}elapsed {:.0f} s  ETA {}",
-                                 seg.label, std::string(fill, '#'), std::string(w - fill, '.'), 100 * frac,
-                                 s.time, note, el, eta);
+        std::cerr << "\r\033[K" << progress_line(r, true) << std::flush;
+        bar_drawn_ = true;
     } else {
-        std::cerr << fmt::format("  {} {:5.1f}%  t = {:.4f} s  {}elapsed {:.0f} s  ETA {}\n", seg.label,
-                                 100 * frac, s.time, note, el, eta);
+        std::cerr << progress_line(r, false) << "\n";
     }
 }
 

@@ -14,7 +14,9 @@
 //     schedule (simulated and wall intervals, io/checkpoint_clock.h): checkpoint.ckpt holds the
 //     State (with the drives) and the driver records (the series, the loop's counters, then the
 //     run kind's records), checkpoint.json says where the run is;
-//   - progress lines on stderr (a redrawn bar on a terminal) and notes that clear it;
+//   - progress lines on stderr (a redrawn bar on a terminal, a line every 10 s in a log) with the
+//     ETA of the segment and of the whole run (run/progress.h), the same report to a callback,
+//     and notes that clear the bar; the bar is cleared when a segment ends;
 //   - the wall time and the stage profile of summary.json (profile_json).
 // Per step the loop makes a few indirect calls (the segment's after_step, the run kind's
 // hooks), none per particle or contact; series.csv's sums (measure/probes.h wall_loads) are its
@@ -37,6 +39,7 @@
 #include "io/checkpoint_clock.h"
 #include "io/series_writer.h"
 #include "model/model.h"
+#include "run/progress.h"
 #include "state/state.h"
 
 namespace rheo {
@@ -50,6 +53,8 @@ struct Segment {
                                         // (the run ends there); a stop request still writes one
     bool row_after_last = false;        // a series row after the last iteration
     std::string label;                  // of the progress lines
+    bool open_end = false;              // may end before `fraction` reaches 1 (settling): the ETA
+                                        // from the fraction is an upper bound
     // After each step that did not fail (or whose failure the run kind took): `done` iterations
     // so far; false ends the segment on this step. Null: always go on.
     std::function<bool(std::int64_t done)> after_step;
@@ -70,6 +75,14 @@ public:
     virtual void describe(nlohmann::ordered_json& info, std::int64_t done) const = 0;
     // The run kind's part of a progress line (e.g. "blade 12.34 mm").
     virtual std::string progress_note(const State&) const { return ""; }
+    // The time steps of the phases after the current segment (an estimate; `bound`: an upper
+    // bound), for the ETA of the whole run; `plan` false: the run is this segment alone.
+    struct StepsLeft {
+        double steps = 0;
+        bool bound = false;
+        bool plan = false;
+    };
+    virtual StepsLeft steps_after_segment() const { return {}; }
 };
 
 struct RunLoopSetup {
@@ -84,6 +97,11 @@ struct RunLoopSetup {
     // without a checkpoint; a failure still writes its snapshot); series() may not be called and
     // there is nothing to resume from (a `resume` checkpoint is a std::logic_error).
     bool timed = false;
+    // Called with every progress report (at most every progress_interval_s of wall time, and at
+    // the end of each segment that has a `fraction`), also when `quiet`; on the loop's thread,
+    // between steps. It may request a stop (core/stop_flag.h), which ends the run as SIGINT does.
+    ProgressCallback on_progress;
+    double progress_interval_s = 0.5;  // of the callback and of the terminal bar (log lines: 10 s)
 };
 
 class RunLoop {
@@ -115,7 +133,8 @@ public:
 
 private:
     void save(const State& s, std::int64_t done);
-    void progress(const State& s, const Segment& seg, std::int64_t done);
+    End run_steps(State& s, const Segment& seg);
+    void progress(const State& s, const Segment& seg, std::int64_t done, bool end);
 
     const Model& m_;
     RunLoopSetup setup_;
@@ -125,9 +144,10 @@ private:
     CheckpointClock clock_;
     std::int64_t steps_ = 0, since_row_ = 0, particle_steps_ = 0;
     bool tty_ = false;
-    std::chrono::steady_clock::time_point t0_, last_progress_{}, phase_t0_{};
-    std::string phase_label_;
-    double phase_frac_ = 0;
+    bool bar_drawn_ = false;  // a progress bar is on the terminal's last line
+    std::int64_t steps0_ = 0; // steps_ when this process started the run (after a resume)
+    std::chrono::steady_clock::time_point t0_, last_line_{}, last_call_{}, seg_t0_{};
+    double seg_frac0_ = 0;    // the segment's fraction when this process entered it
 };
 
 // summary.json "profile_s": the stage times of the run [s].
