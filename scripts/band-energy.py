@@ -37,19 +37,35 @@ def fail(msg):
     sys.exit(2)
 
 
-def start_height(path):
-    """The start tip height (mm) from the traverse file's first comment line."""
+def start_height(path, config):
+    """The start tip height (mm) of a traverse file: its sidecar traverse_NN.json (start_height_mm,
+    written when the traverse ends), else the first comment line of a run before session 14, else
+    (a traverse cut short by a failure: traverse_NN.csv.tmp, no sidecar) the first row's height
+    plus program.row_spacing (the first row is written one row spacing below the start, to within
+    one time step's travel)."""
+    side = Path(str(path).removesuffix(".tmp").removesuffix(".csv") + ".json")
+    if side.exists():
+        try:
+            return float(json.loads(side.read_text())["start_height_mm"])
+        except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
+            fail(f"{side}: no start_height_mm ({e})")
     with open(path) as f:
         first = f.readline()
-    try:
-        return float(first.split("tip height")[1].split("->")[0])
-    except (IndexError, ValueError):
-        fail(f"{path}: first line has no 'tip height A -> B mm'")
+    if first.startswith("#"):
+        try:
+            return float(first.split("tip height")[1].split("->")[0])
+        except (IndexError, ValueError):
+            fail(f"{path}: first line has no 'tip height A -> B mm'")
+    hs = traverse(path, ("height_mm",))[0]
+    if not hs:
+        fail(f"{path}: no rows and no sidecar {side.name}: the start height is unknown")
+    return hs[0] + 1e3 * config["program"]["row_spacing"]
 
 
 def traverse(path, columns=("height_mm", "energy_mJ")):
     """The named columns of a traverse CSV, as lists of floats."""
     with open(path, newline="") as f:
+        # RFC 4180; runs before session 14 also had '#' comment lines (skipped)
         rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
     if not rows or any(c not in rows[0] for c in columns):
         fail(f"{path}: no header with {', '.join(columns)}")
@@ -175,7 +191,7 @@ def main():
             if not tfile.exists():
                 continue  # failed before the test
             man = json.loads((cdir / "manifest.json").read_text())
-            top = start_height(tfile) - 1e3 * man["config"]["program"]["start_clearance"]
+            top = start_height(tfile, man["config"]) - 1e3 * man["config"]["program"]["start_clearance"]
             total = ""
         else:
             continue

@@ -100,8 +100,12 @@ TEST(Ft4Overload, JamUnderTheHubStopsTheTraverse) {
               std::string::npos);
     EXPECT_GT(t["energy_mJ"].get<double>(), 0.0);  // the energy to the stop is kept
     EXPECT_EQ(r.summary["warnings"].size(), 1u);
-    EXPECT_EQ(last_line(r.dir / "traverse_01.csv").rfind("# overload (jam): the overlap guard tripped on particle 0", 0),
-              0u) << last_line(r.dir / "traverse_01.csv");
+    // The CSV is data only (RFC 4180, no comment lines); what happened is in its sidecar.
+    EXPECT_EQ(slurp(r.dir / "traverse_01.csv").find('#'), std::string::npos) << last_line(r.dir / "traverse_01.csv");
+    const json side = json::parse(slurp(r.dir / "traverse_01.json"));
+    EXPECT_EQ(side["overload"], t["overload"]);
+    EXPECT_EQ(side["overload"]["message"].get<std::string>().rfind("the overlap guard tripped on particle 0", 0), 0u)
+        << side.dump(1);
     EXPECT_TRUE(fs::exists(r.dir / "overload_snapshot.vtp"));
     EXPECT_TRUE(fs::exists(r.dir / "overload_state.ckpt"));
     EXPECT_FALSE(fs::exists(r.dir / "failure_snapshot.vtp"));
@@ -122,9 +126,10 @@ TEST(Ft4Overload, ForceLimitStopsTheTraverseBeforeTheJam) {
     EXPECT_GT(o["height_mm"].get<double>(), 0.3);
     EXPECT_EQ(r.summary["traverses"][0]["max_force_N"], o["force_N"]);
     EXPECT_FALSE(fs::exists(r.dir / "overload_snapshot.vtp"));
-    EXPECT_EQ(last_line(r.dir / "traverse_01.csv").rfind("# overload (force): the mean force of the row exceeds "
-                                                        "program.max_force = 2 N", 0), 0u)
-        << last_line(r.dir / "traverse_01.csv");
+    EXPECT_EQ(slurp(r.dir / "traverse_01.csv").find('#'), std::string::npos);
+    const json side = json::parse(slurp(r.dir / "traverse_01.json"));
+    EXPECT_EQ(side["overload"]["message"].get<std::string>().rfind(
+                  "the mean force of the row exceeds program.max_force = 2 N", 0), 0u) << side.dump(1);
 }
 
 // The sphere 9.5 mm from the axis is pushed aside by an arm (0.034 mN m at most): with

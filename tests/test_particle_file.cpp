@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "config/load_config.h"
 #include "io/bed_file.h"
 #include "model/model.h"
@@ -162,25 +164,86 @@ preset = "ft4-25mm"
     const State s = make_state(cc.model, cc.particles);
     const fs::path bed = dir() / "bed.csv";
     write_bed_file(bed.string(), cc.model, s);
-    const std::string text = rheo::test::slurp(bed);
-    EXPECT_EQ(text.rfind("# rheodem bed: 250 spheres, 0 clumps", 0), 0u) << text.substr(0, 80);
+    const std::string csv = rheo::test::slurp(bed);
+    // RFC 4180 data only: the header first, no comment line; the counts and units in bed.json.
+    EXPECT_EQ(csv.rfind("id,x,y,z,radius,material,vx,vy,vz,wx,wy,wz\n", 0), 0u) << csv.substr(0, 80);
+    EXPECT_EQ(csv.find('#'), std::string::npos);
+    const nlohmann::json side = nlohmann::json::parse(rheo::test::slurp(dir() / "bed.json"));
+    EXPECT_EQ(side["format"], "rheodem bed");
+    EXPECT_EQ(side["version"], 1);
+    EXPECT_EQ(side["spheres"], 250);
+    EXPECT_EQ(side["clumps"], 0);
+    EXPECT_EQ(side["units"]["x"], "m");
+    EXPECT_EQ(side["units"]["vx"], "m/s");
+    EXPECT_EQ(side["units"]["wz"], "rad/s");
+    EXPECT_FALSE(side["units"].contains("shape"));  // no clumps, no clump columns
     const VesselBounds v{0.0125, 0.0};
-    const ParticleSet back = read(bed, 1.0, v);
-    ASSERT_EQ(back.size(), 250u);
-    for (std::size_t i = 0; i < back.size(); ++i) {
-        EXPECT_EQ(back.id[i], s.id[i]);
-        EXPECT_EQ(back.position[i].x, s.x[i]);
-        EXPECT_EQ(back.position[i].z, s.z[i]);
-        EXPECT_EQ(back.radius[i], s.radius[i]);
+    // The new form (sidecar) and the old one (the "# rheodem bed:" line, no sidecar) read back
+    // bit-identical and hold the file to the same counts.
+    const std::string old_text = "# rheodem bed: 250 spheres, 0 clumps, SI units\n" + csv;
+    for (const bool old_form : {false, true}) {
+        SCOPED_TRACE(old_form ? "old form" : "sidecar");
+        const std::string stem = old_form ? "old" : "new";
+        const std::string text = old_form ? old_text : csv;
+        // A copy of the bed, with the sidecar (new form) or without it (old form).
+        auto copy = [&](const std::string& suffix, const std::string& body) {
+            const fs::path p = write(stem + suffix + ".csv", body);
+            std::error_code ec;
+            fs::remove(dir() / (stem + suffix + ".json"), ec);
+            if (!old_form) fs::copy_file(dir() / "bed.json", dir() / (stem + suffix + ".json"));
+            return p;
+        };
+        const ParticleSet back = read(copy("_whole", text), 1.0, v);
+        ASSERT_EQ(back.size(), 250u);
+        for (std::size_t i = 0; i < back.size(); ++i) {
+            EXPECT_EQ(back.id[i], s.id[i]);
+            EXPECT_EQ(back.position[i].x, s.x[i]);
+            EXPECT_EQ(back.position[i].y, s.y[i]);
+            EXPECT_EQ(back.position[i].z, s.z[i]);
+            EXPECT_EQ(back.radius[i], s.radius[i]);
+            EXPECT_EQ(back.velocity[i].x, s.vx[i]);
+            EXPECT_EQ(back.velocity[i].z, s.vz[i]);
+        }
+        // Cut in half at a line end: 125 whole rows, 250 declared.
+        const std::size_t line_end = text.find('\n', text.size() / 2) + 1;
+        const std::string half = stem + "_half.csv", mid = stem + "_mid.csv:",
+                          tail = stem + "_tail.csv:" + std::to_string(old_form ? 252 : 251);
+        expect_input_error([&] { read(copy("_half", text.substr(0, line_end)), 1.0, v); },
+                           {half.c_str(), "declares 250 spheres", "cut short",
+                            old_form ? "'# rheodem bed:' line" : "its sidecar"});
+        // Cut in the middle of a row: that row is incomplete.
+        expect_input_error([&] { read(copy("_mid", text.substr(0, line_end + 40)), 1.0, v); },
+                           {mid.c_str(), "fields, the header has 12"});
+        // Only the final line end lost: every row is whole and the count matches, but the file was cut.
+        expect_input_error([&] { read(copy("_tail", text.substr(0, text.size() - 1)), 1.0, v); },
+                           {tail.c_str(), "no line end"});
     }
-    // Cut in half at a line end: 125 whole rows, 250 declared.
-    const std::size_t line_end = text.find('\n', text.size() / 2) + 1;
-    const fs::path half = write("bed_half.csv", text.substr(0, line_end));
-    expect_input_error([&] { read(half, 1.0, v); }, {"bed_half.csv", "declares 250 spheres", "cut short"});
-    // Cut in the middle of a row: that row is incomplete.
-    const fs::path mid = write("bed_mid.csv", text.substr(0, line_end + 40));
-    expect_input_error([&] { read(mid, 1.0, v); }, {"bed_mid.csv:", "fields, the header has 12"});
-    // Only the final line end lost: every row is whole and the count matches, but the file was cut.
-    const fs::path tail = write("bed_tail.csv", text.substr(0, text.size() - 1));
-    expect_input_error([&] { read(tail, 1.0, v); }, {"bed_tail.csv:252", "no line end"});
+    // Both forms at once must agree; a sidecar that is not valid is refused by name.
+    write("both.csv", "# rheodem bed: 249 spheres, 0 clumps, SI units\n" + csv);
+    fs::copy_file(dir() / "bed.json", dir() / "both.json", fs::copy_options::overwrite_existing);
+    expect_input_error([&] { read(dir() / "both.csv", 1.0, v); }, {"both.csv:1", "249 spheres", "both.json"});
+    write("badside.csv", csv);
+    write("badside.json", R"({"format": "rheodem bed", "version": 1, "spheres": -1, "clumps": 0})");
+    expect_input_error([&] { read(dir() / "badside.csv", 1.0, v); }, {"badside.json", "\"spheres\""});
+    // A JSON file of that name that is not a bed sidecar is not the reader's business.
+    write("other.csv", csv);
+    write("other.json", R"({"something": "else"})");
+    EXPECT_EQ(read(dir() / "other.csv", 1.0, v).size(), 250u);
+}
+
+// Fields in double quotes (RFC 4180): a material name with a comma, a doubled quote.
+TEST(ParticleFile, QuotedFieldsAreRead) {
+    const MaterialLookup lookup = [](const std::string& name, const std::string& where) {
+        if (name == "glass, coarse") return 1;
+        if (name == "say \"hi\"") return 2;
+        throw InputError(where + ": unknown material '" + name + "'");
+    };
+    ParticleSet ps;
+    const fs::path p = write("quoted.csv", "x,y,z,radius,material\n0,0,0.01,0.001,\"glass, coarse\"\n"
+                                           "0.005,0,0.01,0.001,\"say \"\"hi\"\"\"\n");
+    read_particle_file(p.string(), 1.0, lookup, 0, ps);
+    ASSERT_EQ(ps.size(), 2u);
+    EXPECT_EQ(ps.material[0], 1);
+    EXPECT_EQ(ps.material[1], 2);
+    expect_refused("unclosed.csv", "x,y,z,radius\n0,0,0.01,\"0.001\n", {"unclosed.csv:2", "no closing double quote"});
 }

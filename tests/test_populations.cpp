@@ -40,21 +40,21 @@ TEST(Populations, NormalFillMatchesTheTruncatedNormalAndRespectsTheCut) {
     const json p = summary("normal")["psd"];
     const auto d = rheo::SizeDistribution::normal_distribution(2e-3, 0.6e-3, 0.6e-3);
     EXPECT_EQ(p["count"], 3000);
-    EXPECT_GE(p["min"].get<double>(), 0.6e-3);
+    EXPECT_GE(p["min_m"].get<double>(), 0.6e-3);
     // 3000 draws: standard errors 0.2 % (mean), 1.3 % (sigma); tolerances about 4 of them.
     std::printf("sampled mean %.5g m sigma %.5g m; truncated normal %.5g m, %.5g m\n",
-                p["mean"].get<double>(), p["sigma"].get<double>(), d.expected_mean(), d.expected_sigma());
-    EXPECT_NEAR(p["mean"].get<double>(), d.expected_mean(), 0.01 * d.expected_mean());
-    EXPECT_NEAR(p["sigma"].get<double>(), d.expected_sigma(), 0.05 * d.expected_sigma());
+                p["mean_m"].get<double>(), p["sigma_m"].get<double>(), d.expected_mean(), d.expected_sigma());
+    EXPECT_NEAR(p["mean_m"].get<double>(), d.expected_mean(), 0.01 * d.expected_mean());
+    EXPECT_NEAR(p["sigma_m"].get<double>(), d.expected_sigma(), 0.05 * d.expected_sigma());
     // By mass the distribution is coarser than by number.
-    EXPECT_GT(p["mass"]["d50"].get<double>(), p["number"]["d50"].get<double>());
+    EXPECT_GT(p["d50_mass_m"].get<double>(), p["d50_number_m"].get<double>());
 }
 
 TEST(Populations, CoarseGrainingScalesTheFill) {
     const std::string size = "diameter = 1e-3\n";
     ASSERT_EQ(run("cg1", box_case(size)), 0);
     ASSERT_EQ(run("cg2", box_case(size, "[particles.coarse_grain]\nscale = 2\n")), 0);
-    EXPECT_DOUBLE_EQ(summary("cg2")["psd"]["mean"].get<double>(), 2 * summary("cg1")["psd"]["mean"].get<double>());
+    EXPECT_DOUBLE_EQ(summary("cg2")["psd"]["mean_m"].get<double>(), 2 * summary("cg1")["psd"]["mean_m"].get<double>());
     // Bond-number scaling of the particle-particle cohesion, echoed in the manifest.
     const json m = json::parse(rheo::test::slurp(root() / "cg2" / "manifest.json"));
     EXPECT_EQ(m["config"]["particles"]["coarse_grain"]["scale"], 2.0);

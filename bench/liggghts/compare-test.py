@@ -99,7 +99,7 @@ def rheodem_rows(traverse_csv, start_height_mm):
     travel; contacts: particle-triangle contacts after de-duplication at the row's last step)."""
     rows, prev = [], start_height_mm
     with open(traverse_csv) as f:
-        lines = [l for l in f if not l.startswith("#")]
+        lines = [l for l in f if not l.startswith("#")]  # RFC 4180 (old runs: '#' lines)
     for r in csv.DictReader(lines):
         h = float(r["height_mm"])
         rows.append(((prev - h) * 1e-3, float(r["force_N"]), 1e-3 * float(r["torque_mNm"]), 0.5 * (prev + h),

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace rheo {
 
 bool jam_of_failure(const Model& m, const State& s, int blade, TraverseOverload& jam) {
@@ -47,6 +49,16 @@ bool jam_of_failure(const Model& m, const State& s, int blade, TraverseOverload&
 nlohmann::ordered_json overload_json(const TraverseOverload& o, double floor_z) {
     nlohmann::ordered_json j = {{"kind", o.kind}, {"height_mm", o.height * 1e3}, {"force_N", o.force},
                                 {"torque_mNm", o.torque * 1e3}};
+    // What a person reads (the last comment line of traverse files before session 14).
+    const std::string why =
+        o.kind == "jam"
+            ? fmt::format("the overlap guard tripped on particle {} ({:.3g} of its radius; {:.3f} mm from the axis, "
+                          "{:.3f} mm above the floor)", o.particle, o.overlap,
+                          std::hypot(o.position.x, o.position.y) * 1e3, (o.position.z - floor_z) * 1e3)
+            : fmt::format("the mean {} of the row exceeds program.max_{} = {} {}", o.kind, o.kind, o.limit,
+                          o.kind == "force" ? "N" : "N m");
+    j["message"] = fmt::format("{}; the traverse stopped at tip height {:.4f} mm (force {:.6g} N, torque {:.6g} "
+                               "mN m) and the program ended there", why, o.height * 1e3, o.force, o.torque * 1e3);
     if (o.kind == "force") j["limit_N"] = o.limit;
     if (o.kind == "torque") j["limit_mNm"] = o.limit * 1e3;
     if (o.kind == "jam")

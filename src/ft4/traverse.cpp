@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "core/csv.h"
+
 namespace rheo {
 
 TraverseRecorder::TraverseRecorder(const std::string& path, const TraverseResult& meta,
@@ -14,14 +16,6 @@ TraverseRecorder::TraverseRecorder(const std::string& path, const TraverseResult
     : out_(path, resume_offset), meta_(meta), tip_radius_(tip_radius), floor_z_(floor_z),
       row_spacing_(row_spacing), max_force_(max_force), max_torque_(max_torque), tan_alpha_(std::tan(std::fabs(meta.helix_angle_deg) * M_PI / 180.0)) {
     if (resume_offset >= 0) return;
-    out_.stream() << fmt::format(
-        "# traverse {} ({}{}): {} at tip speed {} mm/s, helix angle {} deg, tip height {:.4f} -> "
-        "{:.4f} mm\n# force_N: axial force resisting the blade; torque_mNm: torque resisting its "
-        "rotation; energy_gradient_mJ_per_mm = T/(R tan|alpha|) + F (R = {:.4f} mm); energy_mJ: "
-        "running FT4 integral from the start height; work_mJ: running integral of the power\n",
-        meta.index, meta.kind, meta.test_number ? fmt::format(" {}", meta.test_number) : "",
-        meta.down ? "down" : "up", meta.tip_speed * 1e3, meta.helix_angle_deg,
-        meta.start_height * 1e3, meta.stop_height * 1e3, tip_radius * 1e3);
     out_.stream() << "height_mm,time_s,force_N,torque_mNm,energy_gradient_mJ_per_mm,power_mW,"
                      "energy_mJ,work_mJ,contacts,kind,test\n";
 }
@@ -63,7 +57,7 @@ void TraverseRecorder::row(const MeshBodyState& blade) {
     out_.stream() << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{},{},{}\n",
                                  (blade.origin.z - floor_z_) * 1e3, time_, f, t * 1e3, grad, p * 1e3,
                                  (blade.ft4_energy - e0_) * 1e3, (blade.work - w0_) * 1e3,
-                                 blade.contacts, meta_.kind, meta_.test_number);
+                                 blade.contacts, csv_field(meta_.kind), meta_.test_number);
     sum_f_ = sum_t_ = sum_p_ = 0;
     count_ = 0;
 }
@@ -79,18 +73,6 @@ void TraverseRecorder::finish(const MeshBodyState& blade, TraverseResult& out) {
     row(blade);
     if (overloaded_) {
         overload_.height = last_h_, overload_.force = last_f_, overload_.torque = last_t_;
-        const TraverseOverload& o = overload_;
-        std::string why;
-        if (o.kind == "jam")
-            why = fmt::format("the overlap guard tripped on particle {} ({:.3g} of its radius; {:.3f} mm "
-                              "from the axis, {:.3f} mm above the floor)", o.particle, o.overlap,
-                              std::hypot(o.position.x, o.position.y) * 1e3, (o.position.z - floor_z_) * 1e3);
-        else
-            why = fmt::format("the mean {} of the row exceeds program.max_{} = {} {}", o.kind, o.kind,
-                              o.limit, o.kind == "force" ? "N" : "N m");
-        out_.stream() << fmt::format("# overload ({}): {}; the traverse stopped at tip height {:.4f} mm "
-                                     "(force {:.6g} N, torque {:.6g} mN m) and the program ended there\n",
-                                     o.kind, why, o.height * 1e3, o.force, o.torque * 1e3);
     }
     out_.commit();
     out = meta_;
@@ -103,6 +85,44 @@ void TraverseRecorder::finish(const MeshBodyState& blade, TraverseResult& out) {
     out.work = blade.work - w0_;
     out.max_force = std::isfinite(max_f_) ? max_f_ : 0.0;
     out.max_torque = std::isfinite(max_t_) ? max_t_ : 0.0;
+}
+
+nlohmann::ordered_json traverse_json(const TraverseResult& t, double floor_z) {
+    nlohmann::ordered_json j = {
+        {"index", t.index}, {"kind", t.kind}, {"test_number", t.test_number},
+        {"direction", t.down ? "down" : "up"}, {"tip_speed_mm_per_s", t.tip_speed * 1e3},
+        {"helix_angle_deg", t.helix_angle_deg}, {"start_height_mm", t.start_height * 1e3},
+        {"stop_height_mm", t.stop_height * 1e3}, {"energy_mJ", t.energy * 1e3}, {"work_mJ", t.work * 1e3},
+        {"max_force_N", t.max_force}, {"max_torque_mNm", t.max_torque * 1e3}, {"duration_s", t.duration},
+        {"file", t.file}};
+    if (t.overloaded) j["overload"] = overload_json(t.overload, floor_z);
+    return j;
+}
+
+nlohmann::ordered_json traverse_sidecar_json(const TraverseResult& t, double floor_z, double tip_radius) {
+    nlohmann::ordered_json j = traverse_json(t, floor_z);
+    j["tip_radius_mm"] = tip_radius * 1e3;
+    const char* cols[][3] = {
+        {"height_mm", "mm", "blade tip height above the vessel floor at the end of the row"},
+        {"time_s", "s", "simulated time at the end of the row (the program's clock)"},
+        {"force_N", "N", "axial force resisting the blade, mean over the row"},
+        {"torque_mNm", "mN m", "torque resisting the blade's rotation, mean over the row"},
+        {"energy_gradient_mJ_per_mm", "mJ/mm",
+         "T/(R tan|alpha|) + F, R = tip_radius_mm, alpha = helix_angle_deg (the FT4 energy gradient)"},
+        {"power_mW", "mW", "power of the blade on the powder, mean over the row"},
+        {"energy_mJ", "mJ", "running FT4 energy integral from the start height"},
+        {"work_mJ", "mJ", "running integral of the power from the start of the traverse"},
+        {"contacts", "", "particle contacts of the blade at the end of the row"},
+        {"kind", "", "the traverse's kind (as in this file's kind)"},
+        {"test", "", "the FT4 test number (0: not a test traverse)"}};
+    j["columns"] = nlohmann::ordered_json::array();
+    for (const auto& c : cols) j["columns"].push_back({{"name", c[0]}, {"unit", c[1]}, {"meaning", c[2]}});
+    return j;
+}
+
+std::string traverse_sidecar_name(const std::string& csv_name) {
+    const auto dot = csv_name.rfind(".csv");
+    return (dot == std::string::npos ? csv_name : csv_name.substr(0, dot)) + ".json";
 }
 
 }  // namespace rheo

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "ft4/overload.h"
 #include "io/atomic_file.h"
 #include "io/binary_io.h"
@@ -60,8 +62,7 @@ public:
     void stop_on_jam(const TraverseOverload& jam);
     // A row reached a limit, or stop_on_jam(): the traverse ends after this step.
     bool overloaded() const { return overloaded_; }
-    // Writes the last row (and, after an overload, a last comment line) and commits the file;
-    // fills energy/work/max/overload in `out`.
+    // Writes the last row and commits the file; fills energy/work/max/overload in `out`.
     void finish(const MeshBodyState& blade, TraverseResult& out);
     // Checkpoint records (file offset, running sums, maxima); load() after the resume constructor.
     void save(ByteWriter& w);
@@ -82,5 +83,16 @@ private:
     bool overloaded_ = false;
     TraverseOverload overload_;
 };
+
+// The traverse's entry of summary.json `traverses` (docs/outputs.md): FT4 units, heights above
+// the floor at floor_z [m].
+nlohmann::ordered_json traverse_json(const TraverseResult& t, double floor_z);
+
+// traverse_NN.json, the sidecar of traverse_NN.csv: traverse_json plus tip_radius_mm and
+// `columns` ({name, unit, meaning} of every column of the CSV). tip_radius [m].
+nlohmann::ordered_json traverse_sidecar_json(const TraverseResult& t, double floor_z, double tip_radius);
+
+// "traverse_03.csv" -> "traverse_03.json".
+std::string traverse_sidecar_name(const std::string& csv_name);
 
 }  // namespace rheo

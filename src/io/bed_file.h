@@ -11,8 +11,12 @@
 
 namespace rheo {
 
-// First line "# rheodem bed: N spheres, M clumps, SI units": the reader holds the file to these
-// counts (and to a line end after the last row), so a bed cut short is refused, not run.
+// An RFC 4180 CSV (core/csv.h): the header line, then one row per sphere or clump, no comment
+// lines. Written with its sidecar bed_sidecar_path(path) (bed_settled.csv -> bed_settled.json):
+// {"format": "rheodem bed", "version": 1, "spheres": N, "clumps": M, "units": {column: unit}};
+// the reader holds the file to these counts (and to a line end after the last row), so a bed cut
+// short is refused, not run. (Beds before session 14 declared the counts in a first line
+// "# rheodem bed: N spheres, M clumps, SI units", which the reader still accepts.)
 // Columns: id,x,y,z,radius,material,vx,vy,vz,wx,wy,wz (SI; material by name). A bed with clumps
 // adds shape,shape_diameter,qw,qx,qy,qz,lx,ly,lz: free spheres have shape "-"; a clump row gives
 // its centre of mass, radius = half its volume-equivalent diameter, velocity, angular velocity,

@@ -26,7 +26,7 @@ namespace {
 const char* const kRunFileNames[] = {
     "manifest.json", "summary.json", "series.csv", "checkpoint.ckpt", "checkpoint.json",
     "failure_snapshot.vtp", "failure_state.ckpt", "particles.pvd", "clumps.pvd", "bed_settled.csv",
-    "bed_split.csv"};
+    "bed_settled.json", "bed_split.csv", "bed_split.json"};
 
 // "<name>.tmp" (AtomicOutput, checkpoints) or "<name>.tmp.<pid>" (write_file_atomic) -> "<name>".
 std::string without_temp_suffix(const std::string& rel) {
@@ -95,7 +95,7 @@ bool is_run_output(const std::string& rel_in, const std::vector<std::string>& al
     const std::string rel = without_temp_suffix(rel_in);
     for (const char* n : kRunFileNames)
         if (rel == n) return true;
-    static const std::regex traverse(R"(traverse_[0-9]{2,}\.csv)");
+    static const std::regex traverse(R"(traverse_[0-9]{2,}\.(csv|json))");
     static const std::regex frame(R"(vtk/([A-Za-z0-9_.+-]+)_[0-9]{6}\.vtp)");
     static const std::regex pvd(R"(([^/]+)\.pvd)");
     if (std::regex_match(rel, traverse) || std::regex_match(rel, frame)) return true;
@@ -112,7 +112,8 @@ bool is_rheodem_run_directory(const std::string& dir) {
     if (!in) return false;
     try {
         const auto j = nlohmann::json::parse(in);
-        return j.is_object() && j.value("program", "") == "rheodem";
+        // "software" since session 14; "program" in the manifests of earlier runs.
+        return j.is_object() && (j.value("software", "") == "rheodem" || j.value("program", "") == "rheodem");
     } catch (const std::exception&) {
         return false;
     }

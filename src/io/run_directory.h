@@ -8,7 +8,7 @@
 // - A new run goes only into a missing or empty directory (the lock file aside). `--overwrite`
 //   first removes the files an earlier run wrote, and only those: the directory must hold a
 //   manifest.json written by rheodem, and only the names rheodem's runs write are removed
-//   (kRunFileNames, traverse_NN.csv, NAME.pvd with its vtk/NAME_NNNNNN.vtp frames, their .tmp
+//   (kRunFileNames, traverse_NN.csv with its sidecar traverse_NN.json, NAME.pvd with its vtk/NAME_NNNNNN.vtp frames, their .tmp
 //   and .tmp.PID temporaries); anything else stays and is named. A directory without a rheodem
 //   manifest that holds one of those names is refused even with --overwrite (it is not ours).
 #pragma once
@@ -48,7 +48,8 @@ std::vector<std::string> directory_entries(const std::string& dir);
 // Whether `rel` (a path relative to a run directory) is a name rheodem's runs write.
 bool is_run_output(const std::string& rel, const std::vector<std::string>& all_entries);
 
-// Whether DIR/manifest.json is a manifest written by rheodem (JSON with "program": "rheodem").
+// Whether DIR/manifest.json is a manifest written by rheodem (JSON with "software": "rheodem",
+// or "program": "rheodem" as runs before session 14 wrote it).
 bool is_rheodem_run_directory(const std::string& dir);
 
 // Checks that a new run may be written into `dir`: missing, empty, or with `overwrite` a rheodem

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/csv.h"
 #include "io/atomic_file.h"
 #include "io/binary_io.h"
 #include "model/model.h"
@@ -27,12 +28,13 @@ public:
         auto& os = out_.stream();
         os << "time_s,kinetic_energy_J,rotational_energy_J,pair_contacts,wall_contacts,"
               "max_overlap_ratio,bed_top_m";
+        // A body's name heads its columns; RFC 4180 quotes a column name that needs it (core/csv.h).
         for (const Wall& w : m.walls)
-            os << fmt::format(",{0}_Fx_N,{0}_Fy_N,{0}_Fz_N", w.name);
+            for (const char* q : {"Fx_N", "Fy_N", "Fz_N"}) os << ',' << csv_field(w.name + "_" + q);
         for (const MeshBody& b : m.meshes)
-            os << fmt::format(",{0}_height_m,{0}_Fx_N,{0}_Fy_N,{0}_Fz_N,{0}_Tx_Nm,{0}_Ty_Nm,"
-                              "{0}_Tz_Nm,{0}_F_axial_N,{0}_T_resist_Nm,{0}_power_W,{0}_work_J,"
-                              "{0}_ft4_energy_J,{0}_contacts", b.name);
+            for (const char* q : {"height_m", "Fx_N", "Fy_N", "Fz_N", "Tx_Nm", "Ty_Nm", "Tz_Nm", "F_axial_N",
+                                  "T_resist_Nm", "power_W", "work_J", "ft4_energy_J", "contacts"})
+                os << ',' << csv_field(b.name + "_" + q);
         os << "\n";
     }
     void accumulate(const State& s) {

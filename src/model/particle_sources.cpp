@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "config/range.h"
 #include "core/input_file.h"
@@ -23,19 +24,64 @@ namespace rheo {
 
 namespace {
 
-std::vector<std::string> split_fields(const std::string& line) {
+// Fields separated by commas, blanks, tabs or semicolons; a field in double quotes (RFC 4180,
+// as rheodem writes a name with a comma) keeps its separators, "" inside it is one quote.
+std::vector<std::string> split_fields(const std::string& line, const std::string& where) {
     std::vector<std::string> out;
     std::string cur;
-    for (char ch : line) {
-        if (ch == ',' || ch == ' ' || ch == '\t' || ch == ';' || ch == '\r') {
-            if (!cur.empty()) out.push_back(cur);
+    bool quoted = false, was_quoted = false;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+        const char ch = line[k];
+        if (quoted) {
+            if (ch != '"') {
+                cur.push_back(ch);
+            } else if (k + 1 < line.size() && line[k + 1] == '"') {
+                cur.push_back('"');
+                ++k;
+            } else {
+                quoted = false;
+            }
+        } else if (ch == '"' && cur.empty() && !was_quoted) {
+            quoted = was_quoted = true;
+        } else if (ch == ',' || ch == ' ' || ch == '\t' || ch == ';' || ch == '\r') {
+            if (!cur.empty() || was_quoted) out.push_back(cur);
             cur.clear();
+            was_quoted = false;
+        } else if (was_quoted) {
+            throw InputError(fmt::format("{}: text after the closing double quote of a field (a quote inside "
+                                         "a quoted field is written twice)", where));
         } else {
             cur.push_back(ch);
         }
     }
-    if (!cur.empty()) out.push_back(cur);
+    if (quoted)
+        throw InputError(fmt::format("{}: a quoted field has no closing double quote", where));
+    if (!cur.empty() || was_quoted) out.push_back(cur);
     return out;
+}
+
+// The counts of a bed sidecar, if `csv_path` has one ("format": "rheodem bed"); a JSON file of
+// that name that is not a bed sidecar is no business of the reader.
+std::optional<std::pair<std::int64_t, std::int64_t>> sidecar_counts(const std::string& csv_path) {
+    const std::string side = bed_sidecar_path(csv_path);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(side, ec)) return std::nullopt;
+    const std::optional<std::string> text = read_whole_file(side);
+    if (!text) return std::nullopt;
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(*text);
+    } catch (const nlohmann::json::exception&) {
+        return std::nullopt;
+    }
+    if (!j.is_object() || j.value("format", "") != kBedFormat) return std::nullopt;
+    auto count = [&](const char* k) {
+        if (!j.contains(k) || !j[k].is_number_integer() || j[k].get<std::int64_t>() < 0)
+            throw InputError(fmt::format("{}: the bed sidecar's \"{}\" must be an integer >= 0 (the {} of {}); "
+                                         "write the bed again", side, k, k, csv_path));
+        return j[k].get<std::int64_t>();
+    };
+    return std::pair{count("spheres"), count("clumps")};
 }
 
 bool parse_double(const std::string& s, double& v) {
@@ -360,6 +406,12 @@ void add_lattice(const Config& config, int material, ParticleSet& out) {
 
 }  // namespace
 
+std::string bed_sidecar_path(const std::string& csv_path) {
+    const std::size_t n = csv_path.size();
+    if (n > 4 && csv_path.compare(n - 4, 4, ".csv") == 0) return csv_path.substr(0, n - 4) + ".json";
+    return csv_path + ".json";
+}
+
 void read_particle_file(const std::string& path, double scale, const MaterialLookup& lookup,
                         int default_material, ParticleSet& out, const ShapeLookup& shapes,
                         const std::optional<VesselBounds>& vessel) {
@@ -369,7 +421,9 @@ void read_particle_file(const std::string& path, double scale, const MaterialLoo
     std::string line;
     int line_no = 0;
     std::optional<Header> header;
-    std::optional<std::pair<std::int64_t, std::int64_t>> declared;  // (spheres, clumps)
+    // (spheres, clumps): from the sidecar, or from the first line of an old bed
+    std::optional<std::pair<std::int64_t, std::int64_t>> declared = sidecar_counts(path);
+    const bool from_sidecar = declared.has_value();
     std::unordered_map<std::int64_t, int> id_line;                    // id -> line (0: earlier source)
     for (std::int64_t i : out.id) id_line.emplace(i, 0);
     for (const ClumpInit& c : out.clumps) id_line.emplace(c.id, 0);
@@ -383,10 +437,18 @@ void read_particle_file(const std::string& path, double scale, const MaterialLoo
         const auto first = line.find_first_not_of(" \t\r");
         if (first == std::string::npos) continue;
         if (line[first] == '#') {
-            if (!header && line.find(kBedDeclaration) != std::string::npos) declared = parse_declaration(line, where);
+            if (!header && line.find(kBedDeclaration) != std::string::npos) {
+                const auto in_file = parse_declaration(line, where);
+                if (declared && *declared != in_file)
+                    throw InputError(fmt::format("{}: the '{}' line declares {} spheres and {} clumps, its sidecar "
+                                                 "{} {} and {}: one of them is not this bed's", where,
+                                                 kBedDeclaration, in_file.first, in_file.second,
+                                                 bed_sidecar_path(path), declared->first, declared->second));
+                declared = in_file;
+            }
             continue;
         }
-        auto fields = split_fields(line);
+        auto fields = split_fields(line, where);
         if (!header) {
             header = parse_header(fields, scale, where);
             continue;
@@ -472,9 +534,12 @@ void read_particle_file(const std::string& path, double scale, const MaterialLoo
     if (declared) {
         if (declared->first != spheres_read || declared->second != clumps_read)
             throw InputError(fmt::format(
-                "{}: the file declares {} spheres and {} clumps ('{}' line) but holds {} sphere rows and {} clump "
+                "{}: the file declares {} spheres and {} clumps ({}) but holds {} sphere rows and {} clump "
                 "rows: it is incomplete (cut short) or was edited; write it again", path, declared->first,
-                declared->second, kBedDeclaration, spheres_read, clumps_read));
+                declared->second,
+                from_sidecar ? fmt::format("its sidecar {}", bed_sidecar_path(path))
+                             : fmt::format("'{}' line", kBedDeclaration),
+                spheres_read, clumps_read));
         if (!last_line_ended)
             throw InputError(fmt::format("{}:{}: the last row has no line end: the file was cut short (a bed "
                                          "file always ends with one)", path, last_row));

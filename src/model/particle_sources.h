@@ -25,9 +25,14 @@ using ShapeLookup = std::function<int(const std::string& name, double diameter, 
 void build_particles(const Config& config, const MaterialLookup& lookup, ClumpLibrary& lib,
                      ParticleSet& out);
 
-// The start of the line that declares a bed file's counts: "# rheodem bed: N spheres, M clumps"
-// (io/bed_file.h writes it, read_particle_file checks it).
+// The start of the line that declared a bed file's counts before session 14: "# rheodem bed: N
+// spheres, M clumps" (read_particle_file still checks it in old beds).
 inline constexpr const char* kBedDeclaration = "# rheodem bed:";
+
+// A bed file's sidecar (io/bed_file.h writes it): "X.csv" -> "X.json" (else the path + ".json"),
+// a JSON object with "format": kBedFormat and the counts "spheres" and "clumps".
+inline constexpr const char* kBedFormat = "rheodem bed";
+std::string bed_sidecar_path(const std::string& csv_path);
 
 // The vessel a particle file's centres must lie in: within `radius` of the axis x = y = 0 (at any
 // height: above the rim only inside the bore) and not below `floor_z`.
@@ -37,15 +42,17 @@ struct VesselBounds {
     double max_overlap = 0;  // fraction of a sphere's radius it may start into the wall or floor
 };
 
-// Reads a particle file (CSV or whitespace separated, '#' comments, a header naming the columns;
+// Reads a particle file (CSV or whitespace separated, '#' comments, a header naming the columns,
+// fields in double quotes as RFC 4180 writes them (a quote inside doubled);
 // docs/config.md "Particle files"). Strict: an unknown column, a unit other than those listed
 // for the column, radius and diameter both, a row with another number of fields, an id that is
 // not a unique integer >= 0 (also against the particles already in `out`), a value outside its
 // plausible range (config/range.h) or a centre outside `vessel` is an InputError naming the
 // file, the line and the id. Lengths without a unit are in units of `scale` m (a length column
 // with a unit and scale != 1 is an error); velocities in m/s, angular velocities in rad/s.
-// A "# rheodem bed: N spheres, M clumps" line before the header (io/bed_file.h writes it) makes
-// the counts binding: other counts, or a last row without its line end, mean a cut or edited
+// A bed sidecar next to the file (bed_sidecar_path, "format": "rheodem bed"; io/bed_file.h writes
+// it) or a "# rheodem bed: N spheres, M clumps" line before the header (old beds) makes the
+// counts binding: other counts, or a last row without its line end, mean a cut or edited
 // file. With a `shape` column rows whose shape is not "-" are clumps, resolved by `shapes`
 // (required then). Relative paths are resolved by the caller.
 void read_particle_file(const std::string& path, double scale, const MaterialLookup& lookup,

@@ -18,10 +18,6 @@ PsdPercentiles percentiles(std::span<const double> sorted, std::span<const doubl
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
-nlohmann::json percentiles_json(const PsdPercentiles& p) {
-    return {{"d10", number_or_null(p.d10)}, {"d50", number_or_null(p.d50)}, {"d90", number_or_null(p.d90)}};
-}
-
 }  // namespace
 
 double weighted_percentile(std::span<const double> sorted, std::span<const double> weights, double p) {
@@ -71,13 +67,18 @@ PsdStats psd_stats(std::span<const double> diameters) {
 }
 
 nlohmann::json to_json(const PsdStats& s) {
+    // Flat, with the unit in every name (docs/outputs.md): d10_number_m is the number-weighted d10.
     return {{"count", s.count},
-            {"mean", number_or_null(s.mean)},
-            {"sigma", number_or_null(s.sigma)},
-            {"min", number_or_null(s.min)},
-            {"max", number_or_null(s.max)},
-            {"number", percentiles_json(s.by_number)},
-            {"mass", percentiles_json(s.by_mass)}};
+            {"mean_m", number_or_null(s.mean)},
+            {"sigma_m", number_or_null(s.sigma)},
+            {"min_m", number_or_null(s.min)},
+            {"max_m", number_or_null(s.max)},
+            {"d10_number_m", number_or_null(s.by_number.d10)},
+            {"d50_number_m", number_or_null(s.by_number.d50)},
+            {"d90_number_m", number_or_null(s.by_number.d90)},
+            {"d10_mass_m", number_or_null(s.by_mass.d10)},
+            {"d50_mass_m", number_or_null(s.by_mass.d50)},
+            {"d90_mass_m", number_or_null(s.by_mass.d90)}};
 }
 
 }  // namespace rheo

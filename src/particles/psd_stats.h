@@ -37,7 +37,8 @@ PsdStats psd_stats(std::span<const double> diameters);
 // with a positive sum, same length.
 double weighted_percentile(std::span<const double> sorted, std::span<const double> weights, double p);
 
-// {"count", "mean", "sigma", "min", "max", "number": {"d10", "d50", "d90"}, "mass": {...}}, metres.
+// {"count", "mean_m", "sigma_m", "min_m", "max_m", "d10_number_m", "d50_number_m", "d90_number_m",
+// "d10_mass_m", "d50_mass_m", "d90_mass_m"} (metres; null for an empty set).
 nlohmann::json to_json(const PsdStats& s);
 
 }  // namespace rheo

@@ -16,6 +16,7 @@
 #include "ft4/indices.h"
 #include "ft4/overload.h"
 #include "ft4/traverse.h"
+#include "io/atomic_file.h"
 #include "io/bed_file.h"
 #include "io/clump_shapes_json.h"
 #include "measure/probes.h"
@@ -386,6 +387,8 @@ private:
         TraverseResult res;
         rec.finish(s_.bodies[blade_], res);
         res.duration = s_.time - t_start;
+        write_file_atomic((dir_ / traverse_sidecar_name(res.file)).string(),
+                          traverse_sidecar_json(res, floor_z_, body.tip_radius).dump(2) + "\n");
         // Hold the blade where it stopped.
         const MeshBodyState& end = s_.bodies[blade_];
         set_blade_still(end.origin.z, end.theta);
@@ -616,7 +619,7 @@ IndexPlan ProgramRunner::index_plan() const {
 
 void ProgramRunner::write_summary_entries(json& out) {
     const double wall = loop_.wall_seconds();
-    out["program"] = cfg_.program.preset;
+    out["program_preset"] = cfg_.program.preset;
     Ft4Indices idx = compute_indices(traverses_, split_done_ ? split_mass_ : 0.0, split_volume_,
                                      cfg_.program.preset == "specific-energy", index_plan());
     json ij;
@@ -638,15 +641,8 @@ void ProgramRunner::write_summary_entries(json& out) {
                         {"volume_mL", split_volume_ * 1e6}, {"removed", split_removed_}};
     json tl = json::array();
     for (const auto& t : traverses_) {
-        tl.push_back({{"index", t.index}, {"kind", t.kind}, {"test_number", t.test_number},
-                      {"direction", t.down ? "down" : "up"}, {"tip_speed_mm_per_s", t.tip_speed * 1e3},
-                      {"helix_angle_deg", t.helix_angle_deg},
-                      {"start_height_mm", t.start_height * 1e3}, {"stop_height_mm", t.stop_height * 1e3},
-                      {"energy_mJ", t.energy * 1e3}, {"work_mJ", t.work * 1e3},
-                      {"max_force_N", t.max_force}, {"max_torque_mNm", t.max_torque * 1e3},
-                      {"duration_s", t.duration}, {"file", t.file}});
+        tl.push_back(traverse_json(t, floor_z_));
         if (t.overloaded) {
-            tl.back()["overload"] = overload_json(t.overload, floor_z_);
             out["overload"] = overload_json(t.overload, floor_z_);
             out["overload"]["traverse"] = t.index;
             out["overload"]["traverse_kind"] = t.kind;

@@ -160,7 +160,7 @@ int run_program_case(const RunOptions& opt, const Loaded& l, const fs::path& dir
     write_manifest(dir, manifest);
     if (!opt.quiet) {
         std::cout << fmt::format("done: FT4 program '{}', {} particles, bed {:.2f} mm, {:.1f} s wall\n",
-                                 result["program"].get<std::string>(), result["particles"].get<int>(),
+                                 result["program_preset"].get<std::string>(), result["particles"].get<int>(),
                                  result["bed_height_mm"].get<double>(), result["wall_time_s"].get<double>());
         for (const auto& t : result["traverses"])
             if (t["kind"] == "test")
@@ -432,6 +432,10 @@ int run_case(const RunOptions& opt_in) {
     try {
     if (resume) {
         manifest = resume->manifest;
+        if (manifest.value("program", "") == "rheodem") {  // a run before session 14: the new name
+            manifest.erase("program");
+            manifest["software"] = "rheodem";
+        }
         manifest["status"] = "running";
         manifest["end_time"] = nullptr;
         manifest.erase("failure");
@@ -441,7 +445,7 @@ int run_case(const RunOptions& opt_in) {
         manifest["resumes"].push_back({{"time", utc_now()}, {"from_step", resume->checkpoint.state.step}});
         write_manifest(dir, manifest);
     } else {
-    manifest["program"] = "rheodem";
+    manifest["software"] = "rheodem";
     manifest["version"] = RHEO_VERSION;
     manifest["git_revision"] = RHEO_GIT_REV;
     manifest["case_file"] = fs::absolute(opt.case_path).string();

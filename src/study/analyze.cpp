@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/csv.h"
 #include "io/atomic_file.h"
 #include "stats/pca.h"
 #include "study/point_stats.h"
@@ -107,9 +108,11 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
 
     // Replicate statistics per design point.
     const auto ps = point_stats(r);
-    std::string csv = "point";
-    for (const auto& f : F) csv += fmt::format(",{}", f);
-    csv += ",response,n,mean,sd,rsd_pct\n";
+    CsvRecord rec;  // RFC 4180: a label with a comma or a quote is quoted (core/csv.h)
+    rec.add("point");
+    for (const auto& f : F) rec.add(f);
+    for (const char* c : {"response", "n", "mean", "sd", "rsd_pct"}) rec.add(c);
+    std::string csv = rec.line();
     md += "## Replicates per design point (mean, SD, %RSD)\n\n";
     std::vector<std::string> head = {"point"};
     head.insert(head.end(), F.begin(), F.end());
@@ -120,9 +123,10 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         for (std::size_t f = 0; f < p.factors.size(); ++f) cells.push_back(level_cell(r, f, p.factors[f]));
         for (std::size_t k = 0; k < R.size(); ++k) {
             const Summary& s = p.responses[k];
-            csv += fmt::format("{}", p.point);
-            for (std::size_t f = 0; f < p.factors.size(); ++f) csv += fmt::format(",{}", level_cell(r, f, p.factors[f]));
-            csv += fmt::format(",{},{},{},{},{}\n", R[k], s.n, g(s.mean), g(s.sd), g(s.rsd_pct));
+            rec.add_raw(std::to_string(p.point));
+            for (std::size_t f = 0; f < p.factors.size(); ++f) rec.add(level_cell(r, f, p.factors[f]));
+            rec.add(R[k]).add_raw(std::to_string(s.n)).add_raw(g(s.mean)).add_raw(g(s.sd)).add_raw(g(s.rsd_pct));
+            csv += rec.line();
             cells.push_back(s.n ? fmt::format("{:.4g} ± {:.2g} ({:.1f}%, n={})", s.mean, s.sd, s.rsd_pct, s.n) : "–");
             j["point_stats"].push_back({{"point", p.point}, {"response", R[k]}, {"n", s.n}, {"mean", s.mean},
                                         {"sd", s.sd}, {"rsd_pct", s.rsd_pct}});
@@ -134,11 +138,15 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
     // Level means (main-effect and interaction plots).
     csv = "response,factor_a,level_a,factor_b,level_b,n,mean,sd\n";
     for (const auto& lm : level_means(r))
-        csv += fmt::format("{},{},{},{},{},{},{},{}\n", R[lm.response], F[lm.factor_a],
-                           level_cell(r, static_cast<std::size_t>(lm.factor_a), lm.level_a),
-                           lm.factor_b < 0 ? "" : F[lm.factor_b],
-                           lm.factor_b < 0 ? "" : level_cell(r, static_cast<std::size_t>(lm.factor_b), lm.level_b),
-                           lm.s.n, g(lm.s.mean), g(lm.s.sd));
+        csv += rec.add(R[lm.response])
+                   .add(F[lm.factor_a])
+                   .add(level_cell(r, static_cast<std::size_t>(lm.factor_a), lm.level_a))
+                   .add(lm.factor_b < 0 ? "" : F[lm.factor_b])
+                   .add(lm.factor_b < 0 ? "" : level_cell(r, static_cast<std::size_t>(lm.factor_b), lm.level_b))
+                   .add_raw(std::to_string(lm.s.n))
+                   .add_raw(g(lm.s.mean))
+                   .add_raw(g(lm.s.sd))
+                   .line();
     write(out_dir, "level_means.csv", csv);
 
     // Effects (interaction model) and the response surface.
@@ -166,9 +174,17 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         const stats::SurfaceFit e = stats::fit_surface(x, y, "interaction", NF);
         for (std::size_t t = 0; t < e.terms.size(); ++t) {
             const double se = 2 * e.std_error[t], tval = e.coefficient[t] / e.std_error[t];
-            eff += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", R[k], e.terms[t], kinds[e.kind[t]],
-                               g(2 * e.coefficient[t]), g(e.coefficient[t]), g(e.std_coefficient[t]), g(se),
-                               g(tval), g(e.p_value[t]), e.dof);
+            eff += rec.add(R[k])
+                       .add(e.terms[t])
+                       .add(kinds[e.kind[t]])
+                       .add_raw(g(2 * e.coefficient[t]))
+                       .add_raw(g(e.coefficient[t]))
+                       .add_raw(g(e.std_coefficient[t]))
+                       .add_raw(g(se))
+                       .add_raw(g(tval))
+                       .add_raw(g(e.p_value[t]))
+                       .add_raw(std::to_string(e.dof))
+                       .line();
             md += md_row({R[k], e.terms[t], g(2 * e.coefficient[t]), std::isfinite(se) ? fmt::format("{:.3g}", se) : "–",
                           p_cell(e.p_value[t]), g(e.std_coefficient[t])});
             ojson ej = {{"response", R[k]}, {"term", e.terms[t]}, {"kind", kinds[e.kind[t]]},
@@ -181,11 +197,20 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
             j["effects"].push_back(ej);
         }
         const stats::SurfaceFit s = stats::fit_surface(x, y, model, NF);
-        surf += fmt::format("{},{},intercept,{},,{},{},,\n", R[k], model, g(s.intercept), g(s.r2), s.n);
+        surf += rec.add(R[k]).add(model).add("intercept").add_raw(g(s.intercept)).add_raw("").add_raw(g(s.r2))
+                    .add_raw(std::to_string(s.n)).add_raw("").add_raw("").line();
         md_surf += md_row({R[k], "intercept", g(s.intercept), "", "", g(s.r2), std::to_string(s.n)});
         for (std::size_t t = 0; t < s.terms.size(); ++t) {
-            surf += fmt::format("{},{},{},{},{},{},{},{},{}\n", R[k], model, s.terms[t], g(s.coefficient[t]),
-                                g(s.std_coefficient[t]), g(s.r2), s.n, g(s.std_error[t]), g(s.p_value[t]));
+            surf += rec.add(R[k])
+                        .add(model)
+                        .add(s.terms[t])
+                        .add_raw(g(s.coefficient[t]))
+                        .add_raw(g(s.std_coefficient[t]))
+                        .add_raw(g(s.r2))
+                        .add_raw(std::to_string(s.n))
+                        .add_raw(g(s.std_error[t]))
+                        .add_raw(g(s.p_value[t]))
+                        .line();
             md_surf += md_row({R[k], s.terms[t], g(s.coefficient[t]), g(s.std_coefficient[t]), p_cell(s.p_value[t]),
                                "", ""});
         }
@@ -248,7 +273,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         md += md_header(lh);
     }
     for (std::size_t v = 0; v < p.variables.size(); ++v) {
-        load += p.variables[v];
+        load += csv_field(p.variables[v]);
         std::vector<std::string> cells = {p.variables[v]};
         for (Eigen::Index c = 0; c < nc; ++c) {
             load += fmt::format(",{}", g(p.loadings(static_cast<Eigen::Index>(v), c)));
@@ -259,7 +284,7 @@ ojson analyze_results(const Results& r, const std::string& out_dir, const Analyz
         j["pca"]["variables"].push_back(p.variables[v]);
     }
     for (std::size_t i = 0; i < rows.size() && nc > 0; ++i) {
-        sc += rows[i]->id;
+        sc += csv_field(rows[i]->id);
         for (Eigen::Index c = 0; c < nc; ++c) sc += fmt::format(",{}", g(p.scores(static_cast<Eigen::Index>(i), c)));
         sc += "\n";
     }

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/csv.h"
 #include "io/atomic_file.h"
 #include "study/study_dir.h"
 #include "study/study_plan.h"
@@ -87,10 +88,11 @@ Results gather_results(const Study& st, const std::string& dir) {
 
 Results collect_results(const Study& st, const std::string& dir) {
     const Results r = gather_results(st, dir);
-    std::string csv = "case,point,replicate,seed";
-    for (const auto& l : r.factor_labels) csv += fmt::format(",{}", l);
-    for (const auto& n : r.response_names) csv += fmt::format(",{}", n);
-    csv += ",wall_time_s,status\n";
+    CsvRecord rec;  // RFC 4180: a factor label or level with a comma or a quote is quoted
+    for (const char* c : {"case", "point", "replicate", "seed"}) rec.add(c);
+    for (const auto& l : r.factor_labels) rec.add(l);
+    for (const auto& n : r.response_names) rec.add(n);
+    std::string csv = rec.add("wall_time_s").add("status").line();
     ojson j;
     j["study"] = st.name;
     j["factors"] = r.factor_labels;
@@ -102,23 +104,24 @@ Results collect_results(const Study& st, const std::string& dir) {
     j["responses"] = r.response_names;
     j["rows"] = ojson::array();
     for (const auto& row : r.rows) {
-        csv += fmt::format("{},{},{},{}", row.id, row.point, row.replicate, row.seed);
+        rec.add(row.id).add_raw(std::to_string(row.point)).add_raw(std::to_string(row.replicate))
+            .add_raw(std::to_string(row.seed));
         ojson jr;
         jr["case"] = row.id;
         jr["point"] = row.point;
         jr["replicate"] = row.replicate;
         jr["seed"] = row.seed;
         for (std::size_t j2 = 0; j2 < row.factors.size(); ++j2) {
-            csv += fmt::format(",{}", r.factor_text(j2, row.factors[j2]));
+            rec.add(r.factor_text(j2, row.factors[j2]));
             if (r.categorical(j2)) jr["factors"][r.factor_labels[j2]] = r.factor_text(j2, row.factors[j2]);
             else jr["factors"][r.factor_labels[j2]] = row.factors[j2];
         }
         jr["responses"] = ojson::object();
         for (std::size_t k = 0; k < row.responses.size(); ++k) {
-            csv += fmt::format(",{}", num(row.responses[k]));
+            rec.add_raw(num(row.responses[k]));
             if (std::isfinite(row.responses[k])) jr["responses"][r.response_names[k]] = row.responses[k];
         }
-        csv += fmt::format(",{:.3f},{}\n", row.wall_time_s, row.status);
+        csv += rec.add_raw(fmt::format("{:.3f}", row.wall_time_s)).add(row.status).line();
         jr["wall_time_s"] = row.wall_time_s;
         jr["status"] = row.status;
         j["rows"].push_back(jr);
