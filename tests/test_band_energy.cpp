@@ -33,21 +33,32 @@ int sh(const std::string& args, std::string* log) {
 // down to `stop`; complete (summary.json, traverse_01.csv) or failed there (manifest.json with the
 // clearance, the traverse's rows in traverse_01.csv.tmp, no summary).
 void write_case(const fs::path& study, const std::string& id, double top, double g, double stop,
-                bool failed = false) {
+                bool failed = false, bool new_format = false) {
     const fs::path c = study / "cases" / id;
     fs::create_directories(c);
     std::ofstream(c / "case_status.json") << (failed ? R"({"status": "failed", "exit_code": 3})"
                                                      : R"({"status": "complete", "exit_code": 0})");
     if (failed)
-        std::ofstream(c / "manifest.json") << R"({"config": {"program": {"start_clearance": 0.002}}})";
+        std::ofstream(c / "manifest.json")
+            << R"({"config": {"program": {"start_clearance": 0.002, "row_spacing": 0.00025}}})";
     else
         std::ofstream(c / "summary.json") << fmt::format(R"({{"bed_height_mm": {}, "flow_energy_mJ": {}}})", top,
                                                           g * (top - stop));
     std::ofstream t(c / (failed ? "traverse_01.csv.tmp" : "traverse_01.csv"));
-    t << fmt::format("# traverse 1 (test 1): down at tip speed 100 mm/s, helix angle -5 deg, tip height "
-                     "{:.4f} -> 7.0000 mm\n# columns\nheight_mm,time_s,force_N,torque_mNm,"
-                     "energy_gradient_mJ_per_mm,power_mW,energy_mJ,work_mJ,contacts,kind,test\n", top + 2.0);
-    for (double h = top + 2.0; h >= stop - 1e-9; h -= 0.25)
+    const std::string header = "height_mm,time_s,force_N,torque_mNm,energy_gradient_mJ_per_mm,power_mW,energy_mJ,"
+                               "work_mJ,contacts,kind,test\n";
+    double h0 = top + 2.0;
+    if (new_format) {
+        // Since session 14: no comment lines; the start height in the sidecar (written when the
+        // traverse ends, so a failed one has none); the first row one row spacing below it.
+        t << header;
+        if (!failed) std::ofstream(c / "traverse_01.json") << fmt::format(R"({{"start_height_mm": {}}})", h0);
+        h0 -= 0.25;
+    } else {
+        t << fmt::format("# traverse 1 (test 1): down at tip speed 100 mm/s, helix angle -5 deg, tip height "
+                         "{:.4f} -> 7.0000 mm\n# columns\n", h0) << header;
+    }
+    for (double h = h0; h >= stop - 1e-9; h -= 0.25)
         t << fmt::format("{},0,0,0,0,0,{},0,0,test,1\n", h, h > top ? 0.0 : g * (top - h));
 }
 
@@ -115,4 +126,22 @@ TEST(BandEnergy, IntegratesTheTopBandOfEachBedAndAveragesPerPoint) {
     EXPECT_EQ(sh(s.string() + " 0", &log), 2) << log;
     EXPECT_NE(log.find("DEPTH_MM = 0.0: must be > 0"), std::string::npos) << log;
     EXPECT_EQ(sh((root() / "nowhere").string() + " 5", &log), 2) << log;
+}
+
+// Runs since session 14: traverse files without comment lines, the start height from the sidecar
+// traverse_01.json (complete) or, for a traverse cut short (no sidecar), the first row plus
+// program.row_spacing; the same band energies as from the old files.
+TEST(BandEnergy, ReadsTheNewTraverseFilesAndSidecars) {
+    const fs::path s = root() / "study_new";
+    fs::create_directories(s);
+    std::ofstream(s / "study.json") << R"({"factors": [{"label": "shape", "categories": ["sphere", "cube"]}],
+      "cases": [{"id": "p0000_r00", "point": 0, "replicate": 0, "values": [0]},
+                {"id": "p0001_r03", "point": 1, "replicate": 3, "values": [1]}]})";
+    write_case(s, "p0000_r00", 14.0, 0.2, 7.0, false, true);
+    write_case(s, "p0001_r03", 16.0, 3.0, 10.0, true, true);
+    std::string log;
+    ASSERT_EQ(sh(s.string() + " 5 -o " + (root() / "band_new.csv").string(), &log), 0) << log;
+    const std::string out = slurp(root() / "band_new.csv");
+    EXPECT_NE(out.find("p0000_r00,0,0,sphere,complete,14.0000,1,1.4"), std::string::npos) << out;
+    EXPECT_NE(out.find("p0001_r03,1,3,cube,failed,16.0000,15,\n"), std::string::npos) << out;
 }

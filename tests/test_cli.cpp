@@ -147,7 +147,7 @@ TEST(Cli, ValidateDescribesAProgram) {
     std::ofstream(d / "case.toml") << std::string(kFill50) + "[program]\npreset = \"paper\"\n";
     std::string out;
     ASSERT_EQ(run_cli("validate " + (d / "case.toml").string(), &out), 0) << out;
-    EXPECT_NE(out.find("FT4 program 'paper' (3 steps: 1 fill, 1 settle, 1 test; 1 traverse; at most "),
+    EXPECT_NE(out.find("FT4 program 'paper' (3 program steps: 1 fill, 1 settle, 1 test; 1 traverse; at most "),
               std::string::npos) << out;
     EXPECT_EQ(out.find("0 steps"), std::string::npos) << out;
 }

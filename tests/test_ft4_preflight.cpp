@@ -62,13 +62,13 @@ std::string step(const std::string& keys) { return "[[program.step]]\n" + keys; 
 
 TEST(Ft4Preflight, PresetsPassAndAreDescribed) {
     const Preflight paper = check(vessel_case("[program]\npreset = \"paper\"\n"));
-    EXPECT_EQ(paper.program, "3 steps: 1 fill, 1 settle, 1 test");
+    EXPECT_EQ(paper.program, "3 program steps: 1 fill, 1 settle, 1 test");
     EXPECT_EQ(paper.traverses, 1);
     // Settling up to settle_max_time (3 s, checked every 100 steps), then a traverse of at most the
     // rim (85 mm) + start_clearance (2 mm) at 100 mm/s tan 5 deg.
     EXPECT_EQ(paper.steps, 300000 + 100 + std::llround(0.087 / (0.1 * std::tan(5 * M_PI / 180)) / 1e-5));
     const Preflight svfr = check(vessel_case("[program]\npreset = \"stability-variable-flow-rate\"\n"));
-    EXPECT_EQ(svfr.program, "26 steps: 1 fill, 1 settle, 12 condition, 1 split, 11 test");
+    EXPECT_EQ(svfr.program, "26 program steps: 1 fill, 1 settle, 12 condition, 1 split, 11 test");
     EXPECT_EQ(svfr.traverses, 46);
     const Preflight se = check(vessel_case("[program]\npreset = \"specific-energy\"\n"));
     EXPECT_EQ(se.traverses, 30);

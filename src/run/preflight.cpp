@@ -261,7 +261,7 @@ private:
         return static_cast<std::int64_t>(total);
     }
 
-    // "26 steps: 1 fill, 1 settle, 12 condition, 1 split, 11 test".
+    // "26 program steps: 1 fill, 1 settle, 12 condition, 1 split, 11 test" (program steps, not time steps).
     std::string describe() const {
         std::vector<std::pair<ProgramStepKind, int>> counts;
         for (const ProgramStepConfig& st : p_.steps) {
@@ -269,7 +269,7 @@ private:
             if (it == counts.end()) counts.emplace_back(st.kind, 1);
             else ++it->second;
         }
-        std::string s = fmt::format("{} step{}:", p_.steps.size(), p_.steps.size() == 1 ? "" : "s");
+        std::string s = fmt::format("{} program step{}:", p_.steps.size(), p_.steps.size() == 1 ? "" : "s");
         for (std::size_t i = 0; i < counts.size(); ++i)
             s += fmt::format("{} {} {}", i ? "," : "", counts[i].second, step_kind_name(counts[i].first));
         return s;

@@ -23,7 +23,7 @@ namespace rheo {
 struct Preflight {
     std::int64_t steps = 0;  // plain run: its time steps; program: an upper bound over all phases
     int traverses = 0;       // program: blade traverses
-    std::string program;     // program: its steps by kind, e.g. "3 steps: 1 fill, 1 settle, 1 test"
+    std::string program;     // program: its steps by kind, e.g. "3 program steps: 1 fill, 1 settle, 1 test"
 };
 
 // Throws InputError naming the key, its value and what is allowed.

@@ -454,7 +454,12 @@ int run_case(const RunOptions& opt_in) {
     manifest["threads"] = threads;
     manifest["dt_s"] = m.dt;
     manifest["rayleigh_time_s"] = m.rayleigh_time;
-    manifest["steps"] = m.steps;
+    if (l.config.config.program.preset == "none") {
+        manifest["steps"] = m.steps;
+    } else {  // a program's steps are known at its end (the settle stops when the bed is still)
+        manifest["steps"] = nullptr;
+        manifest["steps_upper_bound"] = l.plan.steps;
+    }
     manifest["particles"] = l.compiled.particles.size();
     manifest["clumps"] = l.compiled.particles.clumps.size();
     manifest["start_time"] = utc_now();
