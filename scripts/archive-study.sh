@@ -4,7 +4,7 @@
 # `rheodem analyze DEST` and `rheodem report DEST` regenerate its tables and figures.
 #   scripts/archive-study.sh STUDY_DIR DEST
 # Kept: study.json, results.csv/json, analysis/, report/*.png, and per case its status,
-# manifest, summary and traverse CSVs. Left out: beds, series.csv, VTK, checkpoints (large, and
+# manifest, summary, traverse CSVs and their JSON sidecars. Left out: beds, series.csv, VTK, checkpoints (large, and
 # not read by analyze or report).
 set -euo pipefail
 if [ $# -ne 2 ]; then
@@ -37,6 +37,7 @@ for c in "$src"/cases/*/; do
         [ -f "$c/$f" ] && cp "$c/$f" "$dest/cases/$name/"
     done
     cp "$c"/traverse_*.csv "$dest/cases/$name/" 2>/dev/null || true
+    cp "$c"/traverse_*.json "$dest/cases/$name/" 2>/dev/null || true  # sidecars (runs since session 14)
     cp "$c"/traverse_*.csv.tmp "$dest/cases/$name/" 2>/dev/null || true  # a failed case: its rows up to the failure
     n=$((n + 1))
 done

@@ -104,7 +104,7 @@ nlohmann::ordered_json traverse_sidecar_json(const TraverseResult& t, double flo
     j["tip_radius_mm"] = tip_radius * 1e3;
     const char* cols[][3] = {
         {"height_mm", "mm", "blade tip height above the vessel floor at the end of the row"},
-        {"time_s", "s", "simulated time at the end of the row (the program's clock)"},
+        {"time_s", "s", "simulated time at the row's last step (restarts at 0 after each bed reload)"},
         {"force_N", "N", "axial force resisting the blade, mean over the row"},
         {"torque_mNm", "mN m", "torque resisting the blade's rotation, mean over the row"},
         {"energy_gradient_mJ_per_mm", "mJ/mm",
@@ -113,7 +113,7 @@ nlohmann::ordered_json traverse_sidecar_json(const TraverseResult& t, double flo
         {"energy_mJ", "mJ", "running FT4 energy integral from the start height"},
         {"work_mJ", "mJ", "running integral of the power from the start of the traverse"},
         {"contacts", "", "particle contacts of the blade at the end of the row"},
-        {"kind", "", "the traverse's kind (as in this file's kind)"},
+        {"kind", "", "test, test-up, conditioning-down, conditioning-up, or the label of a custom traverse step"},
         {"test", "", "the FT4 test number (0: not a test traverse)"}};
     j["columns"] = nlohmann::ordered_json::array();
     for (const auto& c : cols) j["columns"].push_back({{"name", c[0]}, {"unit", c[1]}, {"meaning", c[2]}});
