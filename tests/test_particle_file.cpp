@@ -245,5 +245,10 @@ TEST(ParticleFile, QuotedFieldsAreRead) {
     ASSERT_EQ(ps.size(), 2u);
     EXPECT_EQ(ps.material[0], 1);
     EXPECT_EQ(ps.material[1], 2);
+    // A quoted number is the number (pandas and csv.QUOTE_NONNUMERIC write them so).
+    EXPECT_EQ(read(write("quoted_numbers.csv", "x,y,z,radius\n\"0\",\"0\",\"0.01\",\"0.001\"\n"))
+                  .radius.at(0), 0.001);
+    expect_refused("quoted_text_after.csv", "x,y,z,radius\n\"0\"1,0,0.01,0.001\n",
+                   {"quoted_text_after.csv:2", "after the closing double quote"});
     expect_refused("unclosed.csv", "x,y,z,radius\n0,0,0.01,\"0.001\n", {"unclosed.csv:2", "no closing double quote"});
 }

@@ -193,13 +193,16 @@ TEST(PsdStats, JsonShapeAndEmptyList) {
     const std::vector<double> d = {1e-3, 2e-3};
     const nlohmann::json j = to_json(psd_stats(d));
     EXPECT_EQ(j.at("count"), 2);
-    EXPECT_DOUBLE_EQ(j.at("mean").get<double>(), 1.5e-3);
-    EXPECT_TRUE(j.at("number").contains("d50"));
-    EXPECT_TRUE(j.at("mass").contains("d90"));
+    EXPECT_DOUBLE_EQ(j.at("mean_m").get<double>(), 1.5e-3);
+    // Flat, the unit in every name (docs/outputs.md "Tables and units").
+    EXPECT_EQ(j.size(), 11u) << j.dump();
+    for (const char* k : {"sigma_m", "min_m", "max_m", "d10_number_m", "d50_number_m", "d90_number_m",
+                          "d10_mass_m", "d50_mass_m", "d90_mass_m"})
+        EXPECT_TRUE(j.at(k).is_number()) << k;
     const nlohmann::json e = to_json(psd_stats(std::vector<double>{}));
     EXPECT_EQ(e.at("count"), 0);
-    EXPECT_TRUE(e.at("mean").is_null());
-    EXPECT_TRUE(e.at("mass").at("d10").is_null());
+    EXPECT_TRUE(e.at("mean_m").is_null());
+    EXPECT_TRUE(e.at("d10_mass_m").is_null());
 }
 
 TEST(SizeDistribution, BadInputNamesKeyValueAndRange) {
