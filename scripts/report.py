@@ -132,11 +132,11 @@ KEY_NAMES = {
     "rolling_damping": ("rolling damping", "–"),
     "rolling_stiffness": ("rolling stiffness", "–"),
     "restitution": ("restitution e", "–"),
-    "cohesion_energy_density": ("cohesion energy density k", "J/m^3"),
-    "surface_energy": ("surface energy γ", "J/m^2"),
+    "cohesion_energy_density": ("cohesion energy density k", "J/m³"),
+    "surface_energy": ("surface energy γ", "J/m²"),
     "youngs_modulus": ("Young's modulus E", "Pa"),
     "poisson_ratio": ("Poisson's ratio ν", "–"),
-    "density": ("density ρ", "kg/m^3"),
+    "density": ("density ρ", "kg/m³"),
     "diameter": ("diameter d", "m"),
     "count": ("particle count", "–"),
     "mass": ("bed mass", "kg"),
@@ -228,6 +228,15 @@ def save(fig, out, name, exts=("png", "svg")):
         fig.savefig(os.path.join(out, "%s.%s" % (name, ext)), dpi=120, bbox_inches="tight")
     plt.close(fig)
     print("  " + ", ".join("%s.%s" % (name, e) for e in exts))
+
+
+def fmt_level(v):
+    """A numeric factor level for a legend: plain digits from 1e-3 to 1e6, else 3 significant."""
+    if v != v:
+        return "?"
+    if 1e3 <= abs(v) < 1e6:
+        return "%.0f" % v
+    return "%.3g" % v
 
 
 def fmt_value(v, digits=4):
@@ -607,7 +616,7 @@ def report_run(d, out):
 # Study figures
 
 def point_label(r):
-    return ", ".join("%s=%s" % (k, v if isinstance(v, str) else "%.3g" % v) for k, v in r["factors"].items())
+    return ", ".join("%s=%s" % (k, v if isinstance(v, str) else fmt_level(v)) for k, v in r["factors"].items())
 
 
 def level_order(rows, factor):
@@ -775,8 +784,8 @@ def report_study(d, out):
                 sel.sort(key=lambda p: p[0])
                 a.errorbar([p[0] for p in sel], [fnum(p[1]["mean"]) for p in sel],
                            yerr=[fnum(p[1]["sd"]) for p in sel], fmt="o-", capsize=3, color=cl[v], lw=0.8,
-                           label=v if fis[ob].levels is not None else fmt_value(fnum(v), 3))
-            a.legend(title=fis[ob].label, fontsize=7, title_fontsize=7)
+                           label=v if fis[ob].levels is not None else fmt_level(fnum(v)))
+            a.legend(title=fis[ob].label, fontsize=7, title_fontsize=7, loc="best")
         else:
             a.errorbar(x, [fnum(r["mean"]) for r in ps], yerr=[fnum(r["sd"]) for r in ps], fmt="o", capsize=3)
     ax[0][0].set_ylabel("%s\n(mean ± SD over replicates)" % rname)
@@ -812,8 +821,8 @@ def report_study(d, out):
                 same = (lambda r: r["level_b"] == lb) if cat else (lambda r: fnum(r["level_b"]) == lb)
                 m = sorted((xa, fnum(r["mean"])) for xa, r in zip(x, cell) if same(r))
                 ax[0][j].plot([a for a, _ in m], [b for _, b in m], "o-", color=colr,
-                              label=lb if cat else fmt_value(lb, 3))
-            ax[0][j].legend(title=fis[fb].name, fontsize=7, title_fontsize=7)
+                              label=lb if cat else fmt_level(lb))
+            ax[0][j].legend(title=fis[fb].label, fontsize=7, title_fontsize=7, loc="best")
             ax[0][j].set_ylabel("mean %s" % rname, fontsize=8)
         fig.suptitle("two-factor interactions")
         fig.tight_layout()

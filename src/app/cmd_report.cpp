@@ -1,5 +1,7 @@
-// cmd_report.cpp: `rheodem report DIR`: PNG and SVG figures of a run or a study directory,
-// drawn by the bundled scripts/report.py (Debian python3-matplotlib and python3-numpy).
+// cmd_report.cpp: `rheodem report DIR`: the report of a run directory (an FT4 program run: a
+// one-page FT4-style report.pdf / report.png with the indices; a plain run: series.csv figures)
+// or of a study directory (PNG and SVG figures), drawn by the bundled scripts/report.py (Debian
+// python3-matplotlib and python3-numpy). The script's exit code is passed on (2: bad input).
 // The script is $RHEO_REPORT_SCRIPT, else <source>/scripts/report.py, else
 // <exe>/../share/rheodem/report.py; the interpreter $RHEO_PYTHON, else /usr/bin/python3.
 #include <sys/wait.h>
@@ -50,12 +52,15 @@ int shell(const std::string& cmd) {
 
 Command add_report_command(CLI::App& app) {
     auto a = std::make_shared<ReportArgs>();
-    auto* cmd = app.add_subcommand("report", "PNG and SVG figures of a run or study directory");
+    auto* cmd = app.add_subcommand("report", "FT4-style report (PDF, PNG) and figures of a run or study directory");
     cmd->add_option("dir", a->dir, "Run directory (rheodem run -o) or study directory (rheodem study -o)")
         ->required();
-    cmd->add_option("-o,--out", a->out, "Figure directory (default DIR/report)");
+    cmd->add_option("-o,--out", a->out, "Report directory (default DIR/report)");
     return {cmd, [a] {
                 const fs::path d(a->dir);
+                if (!fs::is_directory(d))
+                    throw InputError(fmt::format("{}: no such directory (give a run directory, rheodem run -o, or a "
+                                                 "study directory, rheodem study -o)", a->dir));
                 const bool is_study = fs::exists(d / "study.json");
                 if (!is_study && !fs::exists(d / "manifest.json"))
                     throw InputError(fmt::format("{}: neither a run directory (manifest.json) nor a study "

@@ -1,0 +1,237 @@
+// test_report.cpp: `rheodem report` end to end (scripts/report.py through the command line): the
+// one-page FT4 report of a tiny SVFR run (150 spheres, fast traverses, about 3 s) carries
+// summary.json's indices and tip speeds, in the output formats before and after session 14
+// (CSV comment lines, key names); a plain run's report; a study with a log-scaled factor; bad
+// directories and a failing script give a non-zero exit and a message.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "support/files.h"
+#include "support/ft4_case.h"
+#include "support/study_case.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using rheo::test::slurp;
+
+namespace {
+
+const fs::path& root() { return rheo::test::test_root("report"); }
+
+int sh(const std::string& cmd, std::string* log = nullptr) { return rheo::test::shell(cmd, root() / "last.log", log); }
+
+std::string exe() { return RHEODEM_EXE; }
+
+bool have_matplotlib() { return sh("/usr/bin/python3 -c 'import matplotlib, numpy'") == 0; }
+
+// The stability-variable-flow-rate program on 150 spheres of 2.5 mm: conditioning, split at
+// 4 mm, tests 1-7 at 500 mm/s and 8-11 at 500, 350, 200, 100 mm/s, every traverse at +-30 deg
+// down to 2.5 mm (46 short traverses).
+const std::string kSvfrCase = rheo::test::ft4_case("rayleigh_fraction = 0.25\n", R"([particles.fill]
+count = 150
+diameter = 0.0025
+settle_min_time = 0.02
+[program]
+preset = "stability-variable-flow-rate"
+stop_height = 0.0025
+start_clearance = 0.001
+split_height = 0.004
+test_tip_speed = 0.5
+conditioning_tip_speed = 0.5
+vfr_tip_speeds = [0.5, 0.35, 0.2, 0.1]
+test_helix_angle_deg = -30
+up_helix_angle_deg = 30
+conditioning_helix_angle_deg = 30
+)");
+
+// The SVFR run, made once.
+const fs::path& svfr_run() {
+    static const fs::path d = [] {
+        std::string log;
+        EXPECT_EQ(rheo::test::run_case_cli(root(), "svfr", kSvfrCase, "-q", &log), 0) << log;
+        return root() / "svfr";
+    }();
+    return d;
+}
+
+json read_json(const fs::path& p) { return json::parse(slurp(p)); }
+
+void write_json(const fs::path& p, const json& j) { std::ofstream(p) << j.dump(2) << "\n"; }
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+// A copy of the run directory `from` in the output format of one side of session 14: `old_format`
+// (traverse CSVs begin with two '#' lines, summary.json "program" is the preset, psd keys without
+// "_m", manifest "program": "rheodem") or the new one (no '#' lines, a traverse_NN.json sidecar,
+// "program_preset", "mean_m", ..., "software"), whichever format the writer has today.
+fs::path format_copy(const fs::path& from, const std::string& name, bool old_format) {
+    const fs::path to = root() / name;
+    fs::remove_all(to);
+    fs::copy(from, to, fs::copy_options::recursive);
+    fs::remove_all(to / "report");
+    json s = read_json(to / "summary.json");
+    json m = read_json(to / "manifest.json");
+    const std::string preset = s.contains("program_preset") ? s["program_preset"] : s["program"];
+    s.erase("program");
+    s.erase("program_preset");
+    m.erase("program");
+    m.erase("software");
+    json psd;
+    for (auto it = s["psd"].begin(); it != s["psd"].end(); ++it) {
+        std::string k = it.key();
+        if (k.size() > 2 && k.compare(k.size() - 2, 2, "_m") == 0) k.resize(k.size() - 2);
+        psd[old_format || k == "count" ? k : k + "_m"] = it.value();
+    }
+    s["psd"] = psd;
+    s[old_format ? "program" : "program_preset"] = preset;
+    m[old_format ? "program" : "software"] = "rheodem";
+    write_json(to / "summary.json", s);
+    write_json(to / "manifest.json", m);
+    for (const auto& t : s["traverses"]) {
+        const fs::path f = to / t["file"].get<std::string>();
+        std::istringstream in(slurp(f));
+        std::string line, body;
+        while (std::getline(in, line))
+            if (!starts_with(line, "#")) body += line + "\n";
+        std::ofstream out(f);
+        if (old_format)
+            out << "# traverse " << t["index"] << " (" << t["kind"].get<std::string>() << ")\n"
+                << "# force_N: axial force resisting the blade\n";
+        out << body;
+        fs::path side = f;
+        side.replace_extension(".json");
+        if (old_format) fs::remove(side);
+        else write_json(side, t);
+    }
+    return to;
+}
+
+// report.json of `run` (written by `rheodem report run`) against its summary.json.
+void expect_report_matches_summary(const fs::path& run) {
+    const json s = read_json(run / "summary.json");
+    const json r = read_json(run / "report" / "report.json");
+    EXPECT_EQ(r["kind"], "program run");
+    EXPECT_EQ(r["preset"], "stability-variable-flow-rate");
+    for (const char* k : {"bfe_mJ", "si", "fri", "cbd_g_per_mL", "flow_energy_mJ"}) {
+        ASSERT_TRUE(s.contains(k) && s[k].is_number()) << k;
+        EXPECT_EQ(r["indices"][k].get<double>(), s[k].get<double>()) << k;  // the same double
+    }
+    EXPECT_TRUE(r["indices"]["se_mJ_per_g"].is_null());  // the SE preset's index
+    EXPECT_EQ(r["index_notes"]["se_mJ_per_g"], "specific-energy preset only");
+    ASSERT_EQ(r["tests"].size(), 11u);
+    const std::vector<double> speeds{500, 500, 500, 500, 500, 500, 500, 500, 350, 200, 100};
+    int n = 0;
+    for (const auto& t : s["traverses"]) {
+        if (t["kind"] != "test") continue;
+        EXPECT_EQ(r["tests"][n]["test_number"], t["test_number"]);
+        EXPECT_EQ(r["tests"][n]["energy_mJ"].get<double>(), t["energy_mJ"].get<double>());
+        EXPECT_EQ(r["tests"][n]["tip_speed_mm_per_s"].get<double>(), speeds[n]);
+        ++n;
+    }
+    EXPECT_EQ(n, 11);
+    const std::string pdf = slurp(run / "report" / "report.pdf");
+    EXPECT_TRUE(starts_with(pdf, "%PDF-")) << pdf.substr(0, 16);
+    EXPECT_GT(pdf.size(), 10000u);
+    const std::string png = slurp(run / "report" / "report.png");
+    EXPECT_TRUE(starts_with(png, "\x89PNG\r\n")) << png.size();
+    EXPECT_GT(png.size(), 10000u);
+    for (const char* f : {"run_curves.png", "run_curves.svg", "energy_per_test.png", "energy_per_test.svg"})
+        EXPECT_GT(fs::file_size(run / "report" / f), 1000u) << f;
+}
+
+}  // namespace
+
+TEST(Report, SvfrRunReportCarriesTheSummaryIndices) {
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    const fs::path run = svfr_run();
+    std::string log;
+    ASSERT_EQ(sh(exe() + " report " + run.string(), &log), 0) << log;
+    EXPECT_NE(log.find("report.pdf"), std::string::npos) << log;
+    expect_report_matches_summary(run);
+}
+
+TEST(Report, ReadsTheOutputFormatsBeforeAndAfterSession14) {
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    for (const bool old_format : {true, false}) {
+        const fs::path run = format_copy(svfr_run(), old_format ? "svfr_old" : "svfr_new", old_format);
+        std::string log;
+        ASSERT_EQ(sh(exe() + " report " + run.string(), &log), 0) << (old_format ? "old" : "new") << "\n" << log;
+        expect_report_matches_summary(run);
+    }
+}
+
+TEST(Report, PlainRunReportPlotsTheSeries) {
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    const std::string plain = rheo::test::ft4_case("dt = 1e-5\nduration = 0.02\n",
+                                                   "[particles.random]\nregion = \"cylinder\"\nradius_region = 0.0115\n"
+                                                   "z_min = 0.0\nz_max = 0.02\ncount = 60\ndiameter = 0.002\n"
+                                                   "[output]\nseries_interval = 0.001\n");
+    std::string log;
+    ASSERT_EQ(rheo::test::run_case_cli(root(), "plain", plain, "-q", &log), 0) << log;
+    const fs::path run = root() / "plain";
+    ASSERT_EQ(sh(exe() + " report " + run.string() + " -o " + (root() / "plain_report").string(), &log), 0) << log;
+    EXPECT_TRUE(starts_with(slurp(root() / "plain_report" / "report.pdf"), "%PDF-"));
+    for (const char* f : {"report.png", "series.png", "series.svg"})
+        EXPECT_GT(fs::file_size(root() / "plain_report" / f), 1000u) << f;
+    const json r = read_json(root() / "plain_report" / "report.json");
+    EXPECT_EQ(r["kind"], "plain run");
+    EXPECT_EQ(r["series_rows"].get<int>(), 21);
+}
+
+TEST(Report, StudyWithALogFactorGetsNamedLogAxes) {
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    const fs::path st = rheo::test::write_tiny_study(
+        root(), "logstudy",
+        "[study]\nbase_case = \"base.toml\"\nmaster_seed = 5\n[design]\nkind = \"latin-hypercube\"\npoints = 3\n"
+        "[[factors]]\nkey = \"pairs.particle-particle.cohesion_energy_density\"\nlabel = \"k_coh\"\n"
+        "min = 1000.0\nmax = 100000.0\nscale = \"log\"\n"
+        "[[factors]]\nkey = \"pairs.particle-blade.friction\"\nlabel = \"mu_blade\"\nmin = 0.1\nmax = 0.5\n");
+    const fs::path dir = root() / "logstudy";
+    std::string log;
+    ASSERT_EQ(sh(exe() + " study " + st.string() + " -o " + dir.string() + " -q", &log), 0) << log;
+    ASSERT_EQ(sh(exe() + " report " + dir.string(), &log), 0) << log;
+    for (const char* f : {"study_curves", "response_vs_factors", "main_effects", "pareto_effects", "pca_biplot"})
+        EXPECT_GT(fs::file_size(dir / "report" / (std::string(f) + ".png")), 1000u) << f;
+    const json r = read_json(dir / "report" / "report.json");
+    ASSERT_EQ(r["factors"].size(), 2u);
+    EXPECT_EQ(r["factors"][0]["key"], "pairs.particle-particle.cohesion_energy_density");
+    EXPECT_TRUE(r["factors"][0]["log"].get<bool>());
+    EXPECT_EQ(r["factors"][0]["axis"], "particle–particle cohesion energy density k [J/m³] (k_coh)");
+    EXPECT_FALSE(r["factors"][1]["log"].get<bool>());
+    EXPECT_EQ(r["factors"][1]["axis"], "particle–blade sliding friction μ_s [–] (mu_blade)");
+}
+
+TEST(Report, BadDirectoriesAndAFailingScriptAreErrors) {
+    std::string log;
+    // Neither a run nor a study: exit 2 naming the directory.
+    fs::create_directories(root() / "empty");
+    EXPECT_EQ(sh(exe() + " report " + (root() / "empty").string(), &log), 2);
+    EXPECT_NE(log.find("neither a run directory"), std::string::npos) << log;
+    EXPECT_EQ(sh(exe() + " report " + (root() / "no_such_dir").string(), &log), 2);
+    EXPECT_NE(log.find("no such directory"), std::string::npos) << log;
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    // An unfinished program run (no summary.json) and a missing traverse file: exit 2 naming it.
+    const fs::path run = svfr_run();
+    const fs::path part = root() / "svfr_partial";
+    fs::remove_all(part);
+    fs::copy(run, part, fs::copy_options::recursive);
+    fs::remove(part / "traverse_05.csv");
+    EXPECT_EQ(sh(exe() + " report " + part.string(), &log), 2);
+    EXPECT_NE(log.find("traverse_05.csv"), std::string::npos) << log;
+    fs::remove(part / "summary.json");
+    EXPECT_EQ(sh(exe() + " report " + part.string(), &log), 2);
+    EXPECT_NE(log.find("summary.json"), std::string::npos) << log;
+    // The script's own failure is passed on, not hidden: a script that crashes gives exit 1.
+    std::ofstream(root() / "crash.py") << "raise RuntimeError('boom')\n";
+    EXPECT_EQ(sh("RHEO_REPORT_SCRIPT=" + (root() / "crash.py").string() + " " + exe() + " report " + run.string(),
+                 &log),
+              1);
+    EXPECT_NE(log.find("report.py failed"), std::string::npos) << log;
+}
