@@ -363,7 +363,7 @@ def draw_title_block(ax, title, lines, extra):
 
 def draw_warnings(ax, s, extra=()):
     ax.axis("off")
-    warns = list(s.get("warnings") or []) + list(extra)
+    warns = list(s.get("warnings") or [])
     ov = s.get("overload")
     if isinstance(ov, dict):
         warns.append("overload (%s) in traverse %s (%s, test %s) at tip height %s mm: the program ended there" % (
@@ -371,6 +371,7 @@ def draw_warnings(ax, s, extra=()):
             fmt_value(ov.get("height_mm"))))
     if s.get("particles_lost"):
         warns.append("%s particles left the vessel (particles_lost)" % s["particles_lost"])
+    warns += list(extra)
     ax.text(0.0, 1.0, "Warnings", fontsize=9, weight="bold", va="top", transform=ax.transAxes)
     text = []
     for w in warns[:8] or ["none"]:
@@ -402,7 +403,9 @@ def energy_bars(ax, tests):
             ax.text(t["test_number"], t["energy_mJ"] + 0.01 * (top or 1), "%g" % t["tip_speed_mm_per_s"],
                     ha="center", va="bottom", fontsize=6)
     ax.set_xticks(n)
-    ax.set_xlim(min(n) - 0.7, max(n) + 0.7)
+    lo, hi = min(n) - 0.7, max(n) + 0.7
+    pad = max(0.0, (6.0 - (hi - lo)) / 2)  # a few tests: bars of the usual width, centred
+    ax.set_xlim(lo - pad, hi + pad)
     ax.set_ylim(0, (top or 1.0) * 1.15)
     ax.set_xlabel("test number")
     ax.set_ylabel("flow energy [mJ]")
