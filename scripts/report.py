@@ -537,7 +537,7 @@ def series_panels(axs, rows, cols):
     for name, lab in (("kinetic_energy_J", "kinetic ½mv²"), ("rotational_energy_J", "rotational ½Iω²")):
         if name in cols:
             y = col(name)
-            a.plot(t, y, label=lab)
+            a.plot(t, np.where(y > 0, y, np.nan), label=lab)  # log axis: zeros (at rest) left out
     if any(np.nanmax(col(n)) > 0 for n in ("kinetic_energy_J", "rotational_energy_J") if n in cols):
         a.set_yscale("log")
     a.set_ylabel("energy [J]")
@@ -592,6 +592,7 @@ def report_plain_run(d, out, man):
     fig, ax = plt.subplots(1, 3, figsize=(15, 4))
     series_panels(ax, rows, cols)
     fig.suptitle("%s: series.csv" % os.path.basename(os.path.abspath(d)))
+    fig.tight_layout()
     save(fig, out, "series")
     return 0
 
