@@ -68,9 +68,10 @@ void write_json(const fs::path& p, const json& j) { std::ofstream(p) << j.dump(2
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 // A copy of the run directory `from` in the output format of one side of session 14: `old_format`
-// (traverse CSVs begin with two '#' lines, summary.json "program" is the preset, psd keys without
-// "_m", manifest "program": "rheodem") or the new one (no '#' lines, a traverse_NN.json sidecar,
-// "program_preset", "mean_m", ..., "software"), whichever format the writer has today.
+// (traverse CSVs begin with two '#' lines and end with an '# overload' line, summary.json
+// "program" is the preset, psd keys without "_m", manifest "program": "rheodem") or the new one
+// (no '#' lines, a traverse_NN.json sidecar, "program_preset", "mean_m", ..., "software"),
+// whichever format the writer has today.
 fs::path format_copy(const fs::path& from, const std::string& name, bool old_format) {
     const fs::path to = root() / name;
     fs::remove_all(to);
@@ -105,6 +106,8 @@ fs::path format_copy(const fs::path& from, const std::string& name, bool old_for
             out << "# traverse " << t["index"] << " (" << t["kind"].get<std::string>() << ")\n"
                 << "# force_N: axial force resisting the blade\n";
         out << body;
+        if (old_format)  // the line an old traverse file ended with after an overload
+            out << "# overload (force): |F| above program.max_force; the traverse stopped at tip height 3 mm\n";
         fs::path side = f;
         side.replace_extension(".json");
         if (old_format) fs::remove(side);
