@@ -333,6 +333,7 @@ def title_lines(d, man, s):
         ("preset", preset),
         ("date (UTC)", "%s → %s" % (man.get("start_time", "?"), man.get("end_time") or "?")),
         ("rheodem", "%s (%s)" % (man.get("version", "?"), man.get("git_revision", "?"))),
+        ("--set overrides", ", ".join(man.get("overrides") or []) or "none"),
         ("status", man.get("status", "?")),
         ("seed, threads", "%s, %s" % (man.get("seed", "?"), man.get("threads", "?"))),
         ("particles", "%s%s" % (s.get("particles", man.get("particles", "?")),
@@ -345,9 +346,21 @@ def title_lines(d, man, s):
     if isinstance(fill, dict) and fill.get("shape"):
         out.append(("particle shape", str(fill.get("shape"))))
     dt = first(s, "dt_s", "dt", default=first(man, "dt_s", "dt"))
+    steps = s.get("steps", man.get("steps"))
     if dt is not None:
-        out.append(("time step", "%.4g s" % dt))
+        out.append(("time step, steps", "%.4g s, %s" % (dt, steps if steps is not None else "?")))
+    sim = first(s, "simulated_time_s", "simulated_time")
+    if sim is not None:
+        out.append(("simulated time", "%.4g s" % sim))
+    if "wall_time_s" in s:
+        out.append(("wall time", "%.1f s" % s["wall_time_s"]))
     return out
+
+
+def title_height(lines, extra):
+    """Height ratio of the title block in the page's grid (the other rows sum to about 5): room
+    for the title and every text line."""
+    return 0.35 + 0.085 * (len(lines) + len(extra))
 
 
 def draw_title_block(ax, title, lines, extra):
@@ -438,12 +451,12 @@ def report_program_run(d, out, man, s):
     preset = dict(title_lines(d, man, s)).get("preset")
 
     # The one-page report (A4 portrait).
+    head, conf = title_lines(d, man, s), config_summary(man.get("config"))
     fig = plt.figure(figsize=(8.27, 11.69))
-    gs = fig.add_gridspec(5, 2, height_ratios=[1.85, 1.0, 1.45, 1.65, 0.75], hspace=0.42, wspace=0.28,
-                          left=0.08, right=0.96, top=0.965, bottom=0.03)
+    gs = fig.add_gridspec(5, 2, height_ratios=[title_height(head, conf), 1.0, 1.45, 1.65, 0.7], hspace=0.42,
+                          wspace=0.28, left=0.08, right=0.96, top=0.965, bottom=0.03)
     ax = fig.add_subplot(gs[0, :])
-    draw_title_block(ax, "rheodem FT4 report: %s" % os.path.basename(os.path.abspath(d)),
-                     title_lines(d, man, s), config_summary(man.get("config")))
+    draw_title_block(ax, "rheodem FT4 report: %s" % os.path.basename(os.path.abspath(d)), head, conf)
     ax = fig.add_subplot(gs[1, :])
     ax.axis("off")
     # A long reason (an overload's, from index_notes) goes to the warnings panel in full.
@@ -576,11 +589,12 @@ def report_plain_run(d, out, man):
     s = {}
     if os.path.exists(os.path.join(d, "summary.json")):
         s = read_json(os.path.join(d, "summary.json"))
+    head, conf = title_lines(d, man, s), config_summary(man.get("config"))
     fig = plt.figure(figsize=(8.27, 11.69))
-    gs = fig.add_gridspec(5, 1, height_ratios=[1.5, 1.3, 1.3, 1.3, 0.6], hspace=0.45,
+    gs = fig.add_gridspec(5, 1, height_ratios=[title_height(head, conf), 1.3, 1.3, 1.3, 0.6], hspace=0.45,
                           left=0.1, right=0.96, top=0.965, bottom=0.04)
     draw_title_block(fig.add_subplot(gs[0]), "rheodem run report: %s" % os.path.basename(os.path.abspath(d)),
-                     title_lines(d, man, s), config_summary(man.get("config")))
+                     head, conf)
     series_panels([fig.add_subplot(gs[i]) for i in (1, 2, 3)], rows, cols)
     warns = draw_warnings(fig.add_subplot(gs[4]), s)
     fig.savefig(os.path.join(out, "report.pdf"), metadata={"Title": "rheodem run report", "Creator": "rheodem report"})
