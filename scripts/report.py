@@ -31,7 +31,6 @@ or unreadable: the message names it).
 import argparse
 import csv
 import json
-import math
 import os
 import sys
 import textwrap
@@ -40,7 +39,6 @@ try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.backends.backend_pdf import PdfPages
     import numpy as np
 except ImportError as e:  # pragma: no cover
     sys.stderr.write("report.py: needs python3-matplotlib and python3-numpy (%s)\n" % e)
