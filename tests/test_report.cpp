@@ -160,14 +160,23 @@ TEST(Report, SvfrRunReportCarriesTheSummaryIndices) {
     expect_report_matches_summary(run);
 }
 
-TEST(Report, ReadsTheOutputFormatsBeforeAndAfterSession14) {
+// The same run in the output format before and after session 14 (one test each: a report takes
+// seconds).
+static void expect_format_read(bool old_format) {
+    const fs::path run = format_copy(svfr_run(), old_format ? "svfr_old" : "svfr_new", old_format);
+    std::string log;
+    ASSERT_EQ(sh(exe() + " report " + run.string(), &log), 0) << log;
+    expect_report_matches_summary(run);
+}
+
+TEST(Report, ReadsTheOutputFormatBeforeSession14) {
     if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
-    for (const bool old_format : {true, false}) {
-        const fs::path run = format_copy(svfr_run(), old_format ? "svfr_old" : "svfr_new", old_format);
-        std::string log;
-        ASSERT_EQ(sh(exe() + " report " + run.string(), &log), 0) << (old_format ? "old" : "new") << "\n" << log;
-        expect_report_matches_summary(run);
-    }
+    expect_format_read(true);
+}
+
+TEST(Report, ReadsTheOutputFormatAfterSession14) {
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    expect_format_read(false);
 }
 
 TEST(Report, PlainRunReportPlotsTheSeries) {
