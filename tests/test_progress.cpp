@@ -1,10 +1,12 @@
 // test_progress.cpp: progress reports (run/progress.h): the text of a line, and the reports a
 // callback gets from a small FT4 program run (fill, settle, a traverse down and one back up): every phase
 // ends with a report, the whole program's fraction grows to 1 and its ETA to 0, an ETA that
-// counts a settle is marked as an upper bound, and a stop requested from the callback ends the
-// run as SIGINT does (exit 130, resumable).
+// counts a settle whose end is not forecast is marked as an upper bound, and a stop requested
+// from the callback ends the run as SIGINT does (exit 130, resumable); the settle forecast
+// (run/settle_forecast.h) on closed-form speed decays.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "core/stop_flag.h"
 #include "run/progress.h"
 #include "run/run_case.h"
+#include "run/settle_forecast.h"
 #include "support/ft4_case.h"
 
 namespace fs = std::filesystem;
@@ -101,12 +104,35 @@ TEST(Progress, CallbackSeesEveryPhaseEndAndTheProgramFinish) {
     }
     EXPECT_DOUBLE_EQ(ends.back().run_fraction, 1.0);
     EXPECT_EQ(ends.back().run_eta_s, 0.0);
-    // Reports during settling, once the rate is known, say that the ETA is at most that.
+    // While settling's end is not forecast, its ETA is a bound, and so is the program's.
     for (const ProgressReport& r : reps)
-        if (r.phase == "settle" && !r.phase_done && r.phase_eta_s >= 0) {
-            EXPECT_TRUE(r.phase_eta_bound);
+        if (r.phase == "settle" && r.phase_eta_bound) {
             EXPECT_TRUE(r.run_eta_bound);
         }
+}
+
+TEST(SettleForecast, ExponentialDecayIsForecastExactly) {
+    // rms = 0.5 exp(-10 t) crosses 0.01 m/s at t = ln(50) / 10 = 0.3912 s; tests every 0.01 s.
+    SettleForecast f(0.0, 2.0, 0.01);
+    EXPECT_FALSE(f.predicted());
+    EXPECT_EQ(f.end(), 2.0);
+    for (int k = 0; k <= 10; ++k) f.sample(0.01 * k, 0.5 * std::exp(-0.1 * k));
+    ASSERT_TRUE(f.predicted());
+    EXPECT_NEAR(f.end(), std::log(50.0) / 10, 1e-12);
+}
+
+TEST(SettleForecast, NoForecastWhileFallingAndTheMinimumTimeHolds) {
+    SettleForecast f(0.5, 2.0, 0.01);
+    for (int k = 0; k <= 10; ++k) f.sample(0.01 * k, 0.1 + 0.01 * k);  // speeding up: still falling
+    EXPECT_FALSE(f.predicted());
+    EXPECT_EQ(f.end(), 2.0);
+    for (int k = 11; k <= 21; ++k) f.sample(0.01 * k, 0.5 * std::exp(-0.5 * (k - 11)));  // fast decay
+    ASSERT_TRUE(f.predicted());
+    EXPECT_EQ(f.end(), 0.5);  // settles before settle_min_time: ends at it
+    SettleForecast slow(0.0, 2.0, 0.01);
+    for (int k = 0; k <= 10; ++k) slow.sample(0.01 * k, 0.5 * std::exp(-0.01 * k));  // too slow
+    EXPECT_FALSE(slow.predicted());
+    EXPECT_EQ(slow.end(), 2.0);
 }
 
 TEST(Progress, StopFromTheCallbackLeavesAResumableRun) {

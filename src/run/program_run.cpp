@@ -23,6 +23,7 @@
 #include "model/particle_sources.h"
 #include "particles/psd_stats.h"
 #include "run/program_plan.h"
+#include "run/settle_forecast.h"
 #include "run/run_loop.h"
 #include "state/state.h"
 #include "step/initial_forces.h"
@@ -257,13 +258,17 @@ private:
         Segment seg;
         seg.first = k0;
         seg.label = "settle";
-        seg.open_end = true;  // ends when the bed is still, at most at settle_max_time
+        // The progress lines' forecast of the end (run/settle_forecast.h): until the speed
+        // decays, settle_max_time, an upper bound.
+        SettleForecast forecast(cfg_.fill.settle_min_time, cfg_.fill.settle_max_time, cfg_.fill.settle_speed);
+        seg.eta_bound = [&] { return !forecast.predicted(); };
         seg.after_step = [&](std::int64_t done) {
             if (done % 100 != 0) return true;  // the settle test every 100 steps
             const double el = s_.time - t_start;
             double sum = 0;
             for (int i = 0; i < s_.n; ++i) sum += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i] + s_.vz[i] * s_.vz[i];
             rms = s_.n ? std::sqrt(sum / s_.n) : 0.0;
+            forecast.sample(el, rms);
             if (el >= cfg_.fill.settle_min_time && rms < cfg_.fill.settle_speed) return false;
             if (el >= cfg_.fill.settle_max_time) {
                 settle_reached_ = false;
@@ -271,7 +276,7 @@ private:
             }
             return true;
         };
-        seg.fraction = [&](std::int64_t) { return (s_.time - t_start) / cfg_.fill.settle_max_time; };
+        seg.fraction = [&](std::int64_t) { return (s_.time - t_start) / forecast.end(); };
         advance(seg);
         settle_time_ = s_.time - t_start;
         settle_rms_ = rms;

@@ -143,7 +143,7 @@ void RunLoop::progress(const State& s, const Segment& seg, std::int64_t done, bo
         r.phase_eta_s = 0;
     } else if (df > 1e-4 && el_seg > 0) {
         r.phase_eta_s = el_seg * (1 - r.phase_fraction) / df;
-        r.phase_eta_bound = seg.open_end;
+        r.phase_eta_bound = seg.eta_bound && seg.eta_bound();
         seg_steps_left = static_cast<double>(done - seg.first) * (1 - r.phase_fraction) / df;
     }
     // The run: the phases still to come at the wall time per step of this process.

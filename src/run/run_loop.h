@@ -53,8 +53,9 @@ struct Segment {
                                         // (the run ends there); a stop request still writes one
     bool row_after_last = false;        // a series row after the last iteration
     std::string label;                  // of the progress lines
-    bool open_end = false;              // may end before `fraction` reaches 1 (settling): the ETA
-                                        // from the fraction is an upper bound
+    // Whether the ETA from `fraction` is now an upper bound (settling, before its end can be
+    // forecast: it may end before the fraction reaches 1); null: never.
+    std::function<bool()> eta_bound;
     // After each step that did not fail (or whose failure the run kind took): `done` iterations
     // so far; false ends the segment on this step. Null: always go on.
     std::function<bool(std::int64_t done)> after_step;
