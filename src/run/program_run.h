@@ -42,7 +42,7 @@ struct ProgramRunOptions {
     bool from_bed = false;   // the particles come from a bed file: skip fill and settle
     std::uint64_t case_hash = 0;          // written into checkpoints
     const Checkpoint* resume = nullptr;   // continue from this checkpoint (kind "program")
-    ProgressCallback on_progress;         // run/progress.h (RunOptions::on_progress)
+    ProgressCallback on_progress{};       // run/progress.h (RunOptions::on_progress)
 };
 
 // Runs the program; writes traverse CSVs, beds, series.csv and returns the summary entries

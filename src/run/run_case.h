@@ -35,7 +35,7 @@ struct RunOptions {
     // Progress reports of the run (run/progress.h), also when `quiet`: on the run's thread,
     // between steps, at most every 0.5 s and at the end of each phase. It may request a stop
     // (g_stop_requested), which ends the run as SIGINT does: checkpoint, exit 130, resumable.
-    ProgressCallback on_progress;
+    ProgressCallback on_progress{};
 };
 
 // Directory (run or study) policy and I/O errors (docs/reliability.md):

@@ -101,7 +101,7 @@ struct RunLoopSetup {
     // Called with every progress report (at most every progress_interval_s of wall time, and at
     // the end of each segment that has a `fraction`), also when `quiet`; on the loop's thread,
     // between steps. It may request a stop (core/stop_flag.h), which ends the run as SIGINT does.
-    ProgressCallback on_progress;
+    ProgressCallback on_progress{};
     double progress_interval_s = 0.5;  // of the callback and of the terminal bar (log lines: 10 s)
 };
 
