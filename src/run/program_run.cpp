@@ -18,6 +18,7 @@
 #include "ft4/traverse.h"
 #include "io/bed_file.h"
 #include "io/clump_shapes_json.h"
+#include "io/vtk_series.h"
 #include "measure/probes.h"
 #include "model/particle_sources.h"
 #include "particles/psd_stats.h"
@@ -66,6 +67,13 @@ public:
         for (const ClumpInit& cl : cc.particles.clumps)
             park_z_ = std::max(park_z_, cl.position.z + full_.clump_shapes[cl.shape].bounding_radius + 0.01);
         warnings_ = cc.warnings;  // the case's (printed by the caller); a checkpoint has them all
+        // ParaView snapshots every output.vtk_interval of simulated time, counted in steps of the
+        // whole program (RunLoop::steps), so that the series is continuous across its phases.
+        if (full_.output.vtk_interval > 0) {
+            vtk_every_ = std::max<std::int64_t>(1, std::llround(full_.output.vtk_interval / full_.dt));
+            vtk_.emplace(full_, o.out_dir);
+            vtk_->write_walls();
+        }
         if (o.resume) {
             load_checkpoint(*o.resume);
             return;
@@ -82,6 +90,7 @@ public:
         int step_no = 0;
         const auto& steps = cfg_.program.steps;
         try {
+            if (vtk_ && !resuming_) write_vtk_frame();  // the bed as placed (or loaded)
             for (const ProgramStepConfig& st : steps) {
                 ++step_no;
                 if (resuming_ && step_no < resume_step_) continue;  // finished before the checkpoint
@@ -171,6 +180,12 @@ private:
     // program (its snapshot or checkpoint is written).
     void advance(Segment seg) {
         seg.model = &model();
+        if (vtk_) {  // a snapshot on every vtk_every_-th step of the program, whatever the phase
+            seg.after_step = [this, inner = std::move(seg.after_step)](std::int64_t done) {
+                if (loop_.steps() % vtk_every_ == 0) write_vtk_frame();
+                return inner ? inner(done) : true;
+            };
+        }
         switch (loop_.run(s_, seg)) {
             case RunLoop::End::failed:
                 status_ = "failed";
@@ -182,6 +197,9 @@ private:
             default: return;
         }
     }
+
+    // One frame of the VTK series at the program's continuous time (series.csv time_s).
+    void write_vtk_frame() { vtk_->write(s_, time_base_ + s_.time); }
 
     double blade_height() const {
         return blade_ >= 0 ? s_.bodies[blade_].origin.z - floor_z_ : 0.0;
@@ -499,6 +517,9 @@ private:
     int split_removed_ = 0, particles_lost_ = 0;
     double prepared_bed_height_ = -1;
     double time_base_ = 0;
+    // ParaView output (output.vtk_interval > 0): the series and its interval in steps.
+    std::optional<VtkSeries> vtk_;
+    std::int64_t vtk_every_ = 0;
 };
 
 // The instrument stops the test on an overload: the program ends here, complete (exit 0).
@@ -541,6 +562,7 @@ void ProgramRunner::save(ByteWriter& w, std::int64_t done) const {
         w("t.kind", t.kind);
         w("t.file", t.file);
     }
+    if (vtk_) vtk_->save(w);
     w("runner.recording", recording_ != nullptr);
     if (recording_) recording_->save(w);
 }
@@ -591,6 +613,7 @@ void ProgramRunner::load_checkpoint(const Checkpoint& c) {
         r("t.kind", t.kind);
         r("t.file", t.file);
     }
+    if (vtk_) vtk_->load(r);
     bool recording = false;
     r("runner.recording", recording);
     if (recording) resume_recorder_ = r;  // the open traverse reads its records from here

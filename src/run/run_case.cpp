@@ -21,7 +21,7 @@
 #include "io/checkpoint.h"
 #include "io/run_directory.h"
 #include "io/series_writer.h"
-#include "io/vtk_writer.h"
+#include "io/vtk_series.h"
 #include "measure/probes.h"
 #include "io/clump_shapes_json.h"
 #include "particles/psd_stats.h"
@@ -476,50 +476,38 @@ int run_case(const RunOptions& opt_in) {
 
 namespace {
 
-// A plain run: one segment of m.steps steps on the run loop; it records the VTK frame lists.
+// A plain run: one segment of m.steps steps on the run loop; it records the VTK frame lists
+// (io/vtk_series.h), in its checkpoint as the particles' list and each mesh body's.
 class PlainRun final : public RunKind {
 public:
-    PlainRun(const Model& m, const fs::path& dir, const State& s) : m_(m), dir_(dir), s_(s), meshes_(m.meshes.size()) {}
+    PlainRun(const Model& m, const fs::path& dir, const State& s) : m_(m), dir_(dir), s_(s) {
+        if (m.output.vtk_interval > 0) vtk_.emplace(m, dir.string());
+    }
 
     void save(ByteWriter& w, std::int64_t) const override {
-        save_frames(w, frames_);
-        for (const auto& f : meshes_) save_frames(w, f);
+        save_frames(w, vtk_ ? vtk_->particle_frames() : FrameList{});
+        for (std::size_t b = 0; b < m_.meshes.size(); ++b) save_frames(w, vtk_ ? vtk_->mesh_frames(b) : FrameList{});
     }
     void load(ByteReader& r) {
-        load_frames(r, frames_);
-        for (auto& f : meshes_) load_frames(r, f);
+        FrameList particles;
+        std::vector<FrameList> meshes(m_.meshes.size());
+        load_frames(r, particles);
+        for (auto& f : meshes) load_frames(r, f);
+        if (vtk_) vtk_->restore(std::move(particles), std::move(meshes), s_.clumps.nb > 0);
     }
     void describe(json& info, std::int64_t) const override { info["time_s"] = s_.time; }
     std::string progress_note(const State& s) const override { return fmt::format("step {}/{}", s.step, m_.steps); }
 
-    // The particles (clumps, mesh bodies) now, as VTK frames listed in their .pvd files.
-    void write_frame() {
-        const fs::path vtk = dir_ / "vtk";
-        const bool binary = m_.output.vtk_binary;
-        const std::string name = fmt::format("particles_{:06d}.vtp", frames_.size());
-        write_particles_vtp((vtk / name).string(), s_, binary);
-        frames_.emplace_back(s_.time, "vtk/" + name);
-        write_pvd((dir_ / "particles.pvd").string(), frames_);
-        if (s_.clumps.nb > 0) {
-            const std::string cname = fmt::format("clumps_{:06d}.vtp", frames_.size() - 1);
-            write_clumps_vtp((vtk / cname).string(), s_, binary);
-            clumps_.emplace_back(s_.time, "vtk/" + cname);
-            write_pvd((dir_ / "clumps.pvd").string(), clumps_);
-        }
-        for (std::size_t b = 0; b < m_.meshes.size(); ++b) {
-            const std::string mesh_name = fmt::format("{}_{:06d}.vtp", m_.meshes[b].name, frames_.size() - 1);
-            write_mesh_vtp((vtk / mesh_name).string(), m_.meshes[b], s_.bodies[b], binary);
-            meshes_[b].emplace_back(s_.time, "vtk/" + mesh_name);
-            write_pvd((dir_ / (m_.meshes[b].name + ".pvd")).string(), meshes_[b]);
-        }
-    }
+    // The walls (once) and the particles (clumps, mesh bodies) now, as VTK frames listed in their
+    // .pvd files.
+    void write_walls() { vtk_->write_walls(); }
+    void write_frame() { vtk_->write(s_, s_.time); }
 
 private:
     const Model& m_;
     const fs::path dir_;
     const State& s_;
-    FrameList frames_, clumps_;
-    std::vector<FrameList> meshes_;
+    std::optional<VtkSeries> vtk_;
 };
 
 int run_plain_case(const RunOptions& opt, const Loaded& l, const fs::path& dir, json& manifest,
@@ -536,14 +524,16 @@ int run_plain_case(const RunOptions& opt, const Loaded& l, const fs::path& dir, 
     if (!resume) compute_initial_forces(m, s);
     const std::int64_t vtk_every =
         m.output.vtk_interval > 0 ? std::max<std::int64_t>(1, std::llround(m.output.vtk_interval / m.dt)) : 0;
-    if (vtk_every) fs::create_directories(dir / "vtk");
     if (resume) {
         run.load(loop.resume_records());
         if (loop.steps() > m.steps) loop.resume_records().fail("the step loop position is outside this case");
     } else {
         loop.series().accumulate(s);
         loop.series().row(s);
-        if (vtk_every) run.write_frame();
+        if (vtk_every) {
+            run.write_walls();
+            run.write_frame();
+        }
     }
     Segment seg;
     seg.model = &m;

@@ -93,7 +93,7 @@ void RunLoop::save(const State& s, std::int64_t done) {
 
 void RunLoop::write_snapshot(const std::string& prefix, const State& s) const {
     const fs::path dir(setup_.dir);
-    write_particles_vtp((dir / (prefix + "_snapshot.vtp")).string(), s, m_.output.vtk_binary);
+    write_particles_vtp((dir / (prefix + "_snapshot.vtp")).string(), s, m_.output.vtk_binary, &m_.material_name, s.time);
     write_checkpoint((dir / (prefix + "_state.ckpt")).string(), setup_.case_hash, "failure", s, ByteWriter{});
 }
 
