@@ -196,7 +196,8 @@ if(RHEO_BUILD_TESTS)
   rheo_link_included_layers(rheo_test_support_code ${RHEO_TEST_SUPPORT_CODE})
   file(GLOB RHEO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
   set(RHEO_LONG_TESTS test_ft4_program test_resume test_ft4_clumps test_mesh_engine test_paper_studies
-                      test_study_runner test_study_categorical test_study_adopt test_band_energy)
+                      test_study_runner test_study_categorical test_study_adopt test_band_energy
+                      test_vtk_output)
   foreach(test_src ${RHEO_TESTS})
     get_filename_component(test_name ${test_src} NAME_WE)
     add_executable(${test_name} ${test_src})

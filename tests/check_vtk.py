@@ -98,7 +98,7 @@ def check_cells(piece, tag, n_points, where):
 
 
 def check_vtp(path, kind):
-    where = os.path.relpath(path)
+    where = path
     try:
         root = ET.parse(path).getroot()
     except ET.ParseError as e:
