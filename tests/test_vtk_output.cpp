@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "io/run_directory.h"
 #include "io/vtk_series.h"
 #include "io/vtk_writer.h"
 #include "measure/triangle_loads.h"
@@ -174,10 +175,13 @@ TEST(VtkWriter, ParticlesWithVertexCellsAndTheVessel) {
         for (const char* a : {"radius", "diameter", "mass", "velocity", "speed", "angular_velocity", "force",
                               "torque", "material", "id", "body", "contacts", "material_names"})
             EXPECT_NE(p.find(fmt::format("Name=\"{}\"", a)), std::string::npos) << a;
-        const std::string v = slurp(dir / "vtk" / "vessel.vtp");
+        const std::string v = slurp(dir / "vtk" / "vessel_000000.vtp");
         EXPECT_EQ(attribute(v, "NumberOfPolys"), "65") << "64 facets of the side and the floor disc";
         std::string log;
         EXPECT_EQ(check_vtk(dir, "--expect particles --expect vessel", &log), 0) << log;
+        // Every file is one --overwrite removes (io/run_directory.h).
+        const std::vector<std::string> entries = directory_entries(dir.string());
+        for (const std::string& e : entries) EXPECT_TRUE(is_run_output(e, entries)) << e;
     }
 }
 
@@ -189,6 +193,11 @@ TEST(VtkProgram, SnapshotsThroughEveryPhase) {
     ASSERT_EQ(rheo::test::run_case_cli(root(), "program", program_case(""), "-q", &log), 0) << log;
     const fs::path d = root() / "program";
     ASSERT_EQ(check_vtk(d, "--expect particles --expect blade --expect vessel", &log), 0) << log;
+    // scripts/paraview_state.py opens every series as docs/paraview.md says (against a stand-in for
+    // ParaView's Python module: ParaView is not installed here).
+    EXPECT_EQ(rheo::test::shell(fmt::format("/usr/bin/python3 {0}/tests/check_paraview_state.py "
+                                            "{0}/scripts/paraview_state.py {1}", RHEO_SOURCE_DIR, d.string()),
+                                root() / "state_check.log", &log), 0) << log;
     const json summary = json::parse(slurp(d / "summary.json"));
     const double settle = summary["settle"]["time_s"].get<double>();
     const double end = settle + summary["traverses"][0]["duration_s"].get<double>();

@@ -35,7 +35,7 @@ VtkSeries::VtkSeries(const Model& m, std::string dir)
 void VtkSeries::write_walls() {
     if (walls_name_.empty()) return;
     const fs::path dir(dir_);
-    const std::string name = "vtk/" + walls_name_ + ".vtp";
+    const std::string name = "vtk/" + walls_name_ + "_000000.vtp";  // one frame, named as frames are
     write_walls_vtp((dir / name).string(), m_, m_.output.vtk_binary);
     write_pvd((dir / (walls_name_ + ".pvd")).string(), {{0.0, name}});
 }

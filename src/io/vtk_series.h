@@ -1,8 +1,9 @@
 // vtk_series.h: the ParaView snapshot series of a run (docs/paraview.md): on each call of
 // write(), one .vtp file per body in vtk/ (particles, clumps if any, each mesh body with its
 // per-triangle loads) and the .pvd collections in the run directory rewritten to list every
-// frame so far; the analytic walls (the vessel) once, as vtk/vessel.vtp (walls.vtp without a
-// cylinder wall) listed by vessel.pvd (walls.pvd) at time 0. Frame k of every body is
+// frame so far; the analytic walls (the vessel) once, as vtk/vessel_000000.vtp (walls_000000.vtp
+// without a cylinder wall) listed by vessel.pvd (walls.pvd) at time 0: one frame, which ParaView
+// shows at every time. Frame k of every body is
 // NAME_<k, six digits>.vtp. The frame lists go into a run's checkpoint (save/load), so that a
 // resumed run continues the series where the checkpoint was taken: frames written after it are
 // written again, under the same names, and listed once.

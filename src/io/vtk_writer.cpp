@@ -232,17 +232,12 @@ void write_mesh_vtp(const std::string& path, const MeshBody& body, const MeshBod
                     const TriangleLoads* loads, double time) {
     std::ostringstream os;
     const std::size_t nv = body.mesh.vertices.size(), nt = body.mesh.triangles.size();
-    std::vector<double> pts(3 * nv), vel(3 * nv);
-    const Vec3 w = pose.omega * body.axis;
+    std::vector<double> pts(3 * nv);
     for (std::size_t v = 0; v < nv; ++v) {
         const Vec3 p = pose.origin + rotate_about(body.axis, pose.theta, body.mesh.vertices[v]);
-        const Vec3 u = pose.velocity + cross(w, p - pose.origin);
         pts[3 * v] = p.x;
         pts[3 * v + 1] = p.y;
         pts[3 * v + 2] = p.z;
-        vel[3 * v] = u.x;
-        vel[3 * v + 1] = u.y;
-        vel[3 * v + 2] = u.z;
     }
     std::vector<std::vector<std::int32_t>> polys(nt);
     for (std::size_t t = 0; t < nt; ++t)
@@ -264,9 +259,6 @@ void write_mesh_vtp(const std::string& path, const MeshBody& body, const MeshBod
     data_array(os, "Float64", "position", 3, pts, binary);
     os << "      </Points>\n";
     polygons(os, polys, binary);
-    os << "      <PointData Vectors=\"velocity\">\n";
-    data_array(os, "Float64", "velocity", 3, vel, binary);
-    os << "      </PointData>\n";
     if (loads && loads->fx.size() == nt) {
         os << "      <CellData Scalars=\"force_magnitude\" Vectors=\"force\">\n";
         std::vector<double> f(3 * nt);

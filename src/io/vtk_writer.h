@@ -10,10 +10,9 @@
 //              material_names), id, body (clump index, -1 for a free sphere), contacts;
 //   clumps     one point and vertex per clump at its centre of mass: velocity, speed,
 //              angular_velocity, orientation, principal axes, shape, material, id;
-//   mesh body  its triangles at the body's pose (world coordinates), with the point data
-//              velocity (of the rigid motion at the vertex), the cell data force (of the
-//              particles on the triangle), force_magnitude and contacts, and the field data of
-//              the body's pose and total loads;
+//   mesh body  its triangles at the body's pose (world coordinates), with the cell data force
+//              (of the particles on the triangle), force_magnitude and contacts, and the field
+//              data of the body's pose, velocity and total loads;
 //   walls      the case's analytic walls as surfaces, written once: a cylinder as its side
 //              (64 facets), a plane as a disc (the cylinder's radius, else 50 mm) around the
 //              point nearest the cylinder's axis (else its own point).
