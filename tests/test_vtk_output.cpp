@@ -181,7 +181,8 @@ TEST(VtkWriter, ParticlesWithVertexCellsAndTheVessel) {
         EXPECT_EQ(check_vtk(dir, "--expect particles --expect vessel", &log), 0) << log;
         // Every file is one --overwrite removes (io/run_directory.h).
         const std::vector<std::string> entries = directory_entries(dir.string());
-        for (const std::string& e : entries) EXPECT_TRUE(is_run_output(e, entries)) << e;
+        for (const std::string& e : entries)
+            if (e != "vtk") EXPECT_TRUE(is_run_output(e, entries)) << e;  // (vtk/ goes when empty)
     }
 }
 
