@@ -9,7 +9,7 @@
 #   particles  Point Gaussian spheres of their own radius (array radius, m), coloured by speed (m/s);
 #   clumps     small points at the clumps' centres of mass, hidden (the members are particles);
 #   blade and other mesh bodies  surfaces coloured by force_magnitude (N, per triangle);
-#   vessel (or walls)  a translucent grey surface;
+#   vessel (or walls; a mesh vessel too)  a translucent grey surface;
 # and sets the animation to the frames' times (seconds of simulated time).
 import os
 import sys
@@ -47,7 +47,7 @@ def main():
         elif name == "clumps":
             shown.SetRepresentationType("Points")
             shown.Visibility = 0
-        elif name in ("vessel", "walls"):
+        elif name.startswith(("vessel", "walls")):  # the walls' file, or a mesh vessel
             shown.SetRepresentationType("Surface")
             ColorBy(shown, None)
             shown.AmbientColor = [0.7, 0.7, 0.7]

@@ -73,9 +73,10 @@ def main(script, run):
             p.props.get("ScaleArray") != ["POINTS", "radius"] or colored.get(id(p)) != ("POINTS", "speed"):
         problems.append("particles are not Point Gaussian scaled by radius coloured by speed")
     for name, d in shown.items():
-        if name in ("vessel", "walls") and not d.props.get("Opacity", 1) < 1:
+        walls = name.startswith(("vessel", "walls"))
+        if walls and not d.props.get("Opacity", 1) < 1:
             problems.append(f"{name} is not translucent")
-        if name not in ("particles", "clumps", "vessel", "walls") and colored.get(id(d)) != ("CELLS", "force_magnitude"):
+        if not walls and name not in ("particles", "clumps") and colored.get(id(d)) != ("CELLS", "force_magnitude"):
             problems.append(f"{name} is not coloured by force_magnitude")
     for msg in problems:
         print("check_paraview_state:", msg)
