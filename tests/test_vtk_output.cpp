@@ -182,7 +182,9 @@ TEST(VtkWriter, ParticlesWithVertexCellsAndTheVessel) {
         // Every file is one --overwrite removes (io/run_directory.h).
         const std::vector<std::string> entries = directory_entries(dir.string());
         for (const std::string& e : entries)
-            if (e != "vtk") EXPECT_TRUE(is_run_output(e, entries)) << e;  // (vtk/ goes when empty)
+            if (e != "vtk") {  // (vtk/ itself goes when empty)
+                EXPECT_TRUE(is_run_output(e, entries)) << e;
+            }
     }
 }
 
