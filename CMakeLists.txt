@@ -91,6 +91,9 @@ target_link_libraries(rheo_study PUBLIC nlohmann_json::nlohmann_json
 rheo_layer(app PRIVATE core mesh run study EXCLUDE main.cpp)
 target_link_libraries(rheo_app PRIVATE CLI11::CLI11 fmt::fmt)
 target_compile_definitions(rheo_app PRIVATE RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The Python package's C++ side, beside app/ (python_api.cpp; module.cpp is the pybind11 module,
+# built below when pybind11 and Python 3 are found).
+rheo_layer(python PRIVATE config core run study EXCLUDE module.cpp)
 rheo_layers_cover_src()
 # The git revision (rheo_version.h) for the manifest, the checkpoint and --version.
 foreach(layer io run)
@@ -168,6 +171,65 @@ add_executable(rheodem ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
 target_link_libraries(rheodem PRIVATE rheo_app rheo_core CLI11::CLI11)
 target_include_directories(rheodem PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(rheodem rheo_version)
+install(TARGETS rheodem RUNTIME DESTINATION bin)
+
+# The Python package rheodem (docs/python.md): the extension module rheodem._rheodem (pybind11,
+# src/python/) and the pure-Python files of python/rheodem/, both in BUILD/python/rheodem/, so
+# that `PYTHONPATH=BUILD/python /usr/bin/python3 -c "import rheodem"` works after the build; the
+# install rule puts them in RHEO_PYTHON_INSTALL_DIR. Not in sanitizer or fuzzer builds (an
+# instrumented module does not load into an uninstrumented interpreter).
+option(RHEO_BUILD_PYTHON "Build the Python package rheodem when pybind11 and Python 3 are found" ON)
+set(RHEO_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where `cmake --install` puts the Python package rheodem (relative to the prefix)")
+set(RHEO_PYTHON_BUILT OFF)
+if(RHEO_BUILD_PYTHON AND (RHEO_SANITIZE OR RHEO_FUZZ))
+  message(STATUS "rheodem: Python package not built in a sanitizer or fuzzer build")
+elseif(RHEO_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, with numpy, pandas and matplotlib
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(RHEO_PYTHON_BUILT ON)
+    # The module is a shared object: the layers it links are compiled position-independent
+    # (without semantic interposition, so that GCC inlines within a file as it does without -fPIC).
+    get_property(rheo_all_layers GLOBAL PROPERTY RHEO_LAYERS)
+    foreach(layer IN LISTS rheo_all_layers)
+      get_target_property(layer_type rheo_${layer} TYPE)
+      if(NOT layer_type STREQUAL "INTERFACE_LIBRARY")
+        set_target_properties(rheo_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+        target_compile_options(rheo_${layer} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+      endif()
+    endforeach()
+    pybind11_add_module(rheo_python_module MODULE ${CMAKE_SOURCE_DIR}/src/python/module.cpp)
+    target_link_libraries(rheo_python_module PRIVATE rheo_python)
+    target_compile_definitions(rheo_python_module PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>")
+    set_target_properties(rheo_python_module PROPERTIES OUTPUT_NAME _rheodem
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/rheodem)
+    add_dependencies(rheo_python_module rheodem)  # studies run their cases with the executable
+    file(GLOB RHEO_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/rheodem/*.py)
+    set(rheo_python_copies "")
+    foreach(f IN LISTS RHEO_PYTHON_FILES)
+      get_filename_component(fname ${f} NAME)
+      set(out ${CMAKE_BINARY_DIR}/python/rheodem/${fname})
+      add_custom_command(OUTPUT ${out} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${out} DEPENDS ${f} VERBATIM)
+      list(APPEND rheo_python_copies ${out})
+    endforeach()
+    add_custom_target(rheo_python_files ALL DEPENDS ${rheo_python_copies}
+                      COMMENT "Python package rheodem in ${CMAKE_BINARY_DIR}/python")
+    add_dependencies(rheo_python_module rheo_python_files)
+    install(TARGETS rheo_python_module LIBRARY DESTINATION ${RHEO_PYTHON_INSTALL_DIR}/rheodem)
+    install(FILES ${RHEO_PYTHON_FILES} DESTINATION ${RHEO_PYTHON_INSTALL_DIR}/rheodem)
+    message(STATUS "rheodem: Python package in ${CMAKE_BINARY_DIR}/python (PYTHONPATH=${CMAKE_BINARY_DIR}/python "
+                   "${Python3_EXECUTABLE}; docs/python.md)")
+  else()
+    message(STATUS "rheodem: Python package NOT built: needs pybind11 (Debian pybind11-dev) and Python 3 with "
+                   "its headers (python3-dev); scripts/install-deps.sh installs both")
+  endif()
+endif()
 
 if(RHEO_BUILD_TESTS)
   enable_testing()
@@ -218,6 +280,17 @@ if(RHEO_BUILD_TESTS)
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 900 COST ${test_cost} ENVIRONMENT "OMP_WAIT_POLICY=passive")
   endforeach()
+
+  # The Python package's tests (tests/python/, docs/python.md), with the interpreter it was built for.
+  if(RHEO_PYTHON_BUILT)
+    foreach(py_test Case Run Readers Study FiveLines)
+      add_test(NAME Python.${py_test}
+               COMMAND ${Python3_EXECUTABLE} -m unittest -v test_rheodem.${py_test}Test
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/python)
+      set_tests_properties(Python.${py_test} PROPERTIES TIMEOUT 120
+                           ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RHEO_TEST_TMP=${CMAKE_BINARY_DIR}/python-tests;OMP_WAIT_POLICY=passive")
+    endforeach()
+  endif()
 
   # The layer check itself: a fixture project of three layers, built once clean and once with
   # each kind of violation; the build must fail on exactly that include (tests/layers/).

@@ -220,6 +220,41 @@ int validate_case(const std::string& case_path, const std::vector<std::string>& 
     }
 }
 
+json validate_report(const std::string& case_path, const std::vector<std::string>& overrides,
+                     const std::string& from_bed, std::uint64_t max_memory) {
+    const Loaded l = load_and_compile(case_path, overrides, -1, from_bed, max_memory);
+    const Model& m = l.compiled.model;
+    const ProgramConfig& p = l.config.config.program;
+    json r;
+    r["case_file"] = case_path;
+    r["particles"] = l.compiled.particles.size();
+    r["clumps"] = l.compiled.particles.clumps.size();
+    r["walls"] = m.walls.size();
+    r["materials"] = m.n_materials;
+    r["dt_s"] = m.dt;
+    r["dt_per_rayleigh_time"] = m.dt / m.rayleigh_time;
+    r["program_preset"] = p.preset;
+    if (p.preset == "none") {
+        r["steps"] = m.steps;
+    } else {
+        r["steps"] = l.plan.steps;
+        r["program"] = l.plan.program;
+        r["traverses"] = l.plan.traverses;
+    }
+    r["contact"] = {{"tangential", model_name(kTangentialNames, m.models.tangential)},
+                    {"cohesion", model_name(kCohesionNames, m.models.cohesion)},
+                    {"rolling", model_name(kRollingNames, m.models.rolling)}};
+    r["memory_bytes"] = l.memory.total();
+    r["memory"] = describe_memory(l.memory, max_memory);
+    r["clump_shapes"] = json::array();
+    for (const ClumpShape& sh : m.clump_shapes)
+        r["clump_shapes"].push_back({{"name", sh.name}, {"spheres", sh.radii.size()}, {"d0_mm", 2e3 * sh.radii[0]},
+                                     {"d_v_mm", 1e3 * sh.d_equivalent}, {"sphericity_ideal", sh.sphericity_ideal},
+                                     {"sphericity_union", sh.sphericity_union}});
+    r["warnings"] = l.compiled.warnings;
+    return r;
+}
+
 namespace {
 
 // --resume DIR: the options of the run in DIR (its manifest), its manifest and its checkpoint.

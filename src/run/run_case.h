@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/stop_flag.h"  // g_stop_requested, g_stop_cooperative (the CLI and study set them)
 
 namespace rheo {
@@ -64,5 +66,15 @@ bool has_complete_run(const RunOptions& options, double* wall_time_s = nullptr);
 int validate_case(const std::string& case_path, const std::vector<std::string>& overrides,
                   const std::string& from_bed = "", bool print_resolved = false,
                   std::uint64_t max_memory = 0);
+
+// What `rheodem validate` prints, as JSON (the Python package's Case.validate(), docs/python.md):
+// case_file, particles, clumps, walls, materials, dt_s, dt_per_rayleigh_time, steps (a plain
+// run's time steps; a program's upper bound over all its phases), program_preset ("none" for a
+// plain run), program (its steps by kind) and traverses (program runs), contact {tangential,
+// cohesion, rolling}, memory_bytes (the estimate that run checks), memory (its line),
+// clump_shapes [{name, spheres, d0_mm, d_v_mm, sphericity_ideal, sphericity_union}], warnings.
+// Throws InputError as validate_case reports it (exit 2).
+nlohmann::ordered_json validate_report(const std::string& case_path, const std::vector<std::string>& overrides,
+                                       const std::string& from_bed = "", std::uint64_t max_memory = 0);
 
 }  // namespace rheo

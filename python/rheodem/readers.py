@@ -1,0 +1,230 @@
+"""Readers of rheodem's run and study directories into pandas (docs/python.md, docs/outputs.md).
+
+They read the files as rheodem writes them now (RFC 4180 CSV with the header first, JSON
+sidecars, the unit in every name) and as older versions wrote them (leading `#` comment lines in
+traverse and bed files, a trailing `# overload` line, summary.json `program` for the preset).
+"""
+
+import glob
+import io
+import json
+import os
+import re
+
+import pandas as pd
+
+# Unit suffixes of column and key names, longest first (docs/outputs.md "Units").
+_SUFFIXES = [
+    ("_mJ_per_mm", "mJ/mm"), ("_mJ_per_g", "mJ/g"), ("_g_per_mL", "g/mL"), ("_mm_per_s", "mm/s"),
+    ("_m_per_s", "m/s"), ("_rad_per_s", "rad/s"), ("_per_s", "1/s"), ("_kg_per_m3", "kg/m^3"),
+    ("_mNm", "mN m"), ("_Nm", "N m"), ("_mJ", "mJ"), ("_mW", "mW"), ("_mm", "mm"), ("_mL", "mL"),
+    ("_deg", "deg"), ("_Pa", "Pa"), ("_kg", "kg"), ("_J", "J"), ("_W", "W"), ("_N", "N"),
+    ("_s", "s"), ("_m", "m"), ("_g", "g"),
+]
+
+# The FT4 indices of summary.json (docs/ft4.md): name -> key.
+INDEX_KEYS = {"BFE": "bfe_mJ", "SI": "si", "FRI": "fri", "SE": "se_mJ_per_g", "CBD": "cbd_g_per_mL"}
+
+
+def unit_of(name):
+    """The unit a column or key name carries in its suffix ("height_mm" -> "mm"), "" if none."""
+    for suffix, unit in _SUFFIXES:
+        if name.endswith(suffix) and len(name) > len(suffix):
+            return unit
+    return ""
+
+
+def _units(columns):
+    return {c: unit_of(c) for c in columns}
+
+
+def _read_json(path):
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def read_csv(path):
+    """A CSV file rheodem wrote, as a DataFrame.
+
+    Leading and trailing `#` lines (older traverse and bed files) are left out of the table and
+    kept in `df.attrs["comments"]`; `df.attrs["units"]` maps each column to the unit its name
+    carries ("" for a dimensionless one or one without a suffix).
+    """
+    with open(path, encoding="utf-8", newline="") as f:
+        lines = f.read().splitlines(keepends=True)
+    head = 0
+    while head < len(lines) and lines[head].startswith("#"):
+        head += 1
+    tail = len(lines)
+    while tail > head and (lines[tail - 1].startswith("#") or not lines[tail - 1].strip()):
+        tail -= 1
+    comments = [l.rstrip("\r\n") for l in lines[:head] + lines[tail:] if l.startswith("#")]
+    text = "".join(lines[head:tail])
+    df = pd.read_csv(io.StringIO(text)) if text.strip() else pd.DataFrame()
+    df.attrs["file"] = os.fspath(path)
+    df.attrs["comments"] = comments
+    df.attrs["units"] = _units(df.columns)
+    return df
+
+
+def read_bed(path):
+    """A saved bed (bed_settled.csv, bed_split.csv) as a DataFrame in SI units; `attrs` holds
+    the sidecar (bed_settled.json: spheres, clumps, units) where there is one."""
+    df = read_csv(path)
+    sidecar = os.path.splitext(os.fspath(path))[0] + ".json"
+    if os.path.exists(sidecar):
+        meta = _read_json(sidecar)
+        df.attrs.update({k: v for k, v in meta.items() if k != "units"})
+        df.attrs["units"] = {c: meta.get("units", {}).get(c, df.attrs["units"].get(c, "")) for c in df.columns}
+    else:
+        m = re.match(r"# rheodem bed: (\d+) spheres, (\d+) clumps", "\n".join(df.attrs["comments"]))
+        if m:
+            df.attrs["spheres"], df.attrs["clumps"] = int(m.group(1)), int(m.group(2))
+        si = {"x": "m", "y": "m", "z": "m", "radius": "m", "vx": "m/s", "vy": "m/s", "vz": "m/s",
+              "wx": "rad/s", "wy": "rad/s", "wz": "rad/s"}
+        df.attrs["units"] = {c: si.get(c, df.attrs["units"].get(c, "")) for c in df.columns}
+    return df
+
+
+def _read_traverse(dirpath, entry, fname):
+    df = read_csv(os.path.join(dirpath, fname))
+    meta = dict(entry or {})
+    sidecar = os.path.join(dirpath, os.path.splitext(fname)[0] + ".json")
+    if os.path.exists(sidecar):
+        meta.update(_read_json(sidecar))
+    units = dict(df.attrs["units"])
+    for col in meta.get("columns", []) or []:
+        if isinstance(col, dict) and col.get("name") in units:
+            units[col["name"]] = col.get("unit", units[col["name"]]) or ""
+    for k, v in meta.items():
+        if k not in ("units", "comments", "file"):
+            df.attrs[k] = v
+    df.attrs["file"] = os.path.join(dirpath, fname)
+    df.attrs["units"] = units
+    if not os.path.exists(sidecar) and df.attrs["comments"]:
+        # older files: the description was in the comment lines
+        df.attrs["description"] = "\n".join(c.lstrip("# ") for c in df.attrs["comments"])
+        for c in df.attrs["comments"]:
+            if "overload" in c.lower() and "overload" not in df.attrs:
+                df.attrs["overload"] = c.lstrip("# ")
+        m = re.search(r"R = ([0-9.]+) mm", df.attrs["description"])
+        if m and "tip_radius_mm" not in df.attrs:
+            df.attrs["tip_radius_mm"] = float(m.group(1))
+    return df
+
+
+class RunData:
+    """A run directory read (read_run): manifest, summary, series, traverses, indices, units.
+
+    manifest   dict: manifest.json
+    summary    dict: summary.json (None while the run is not complete)
+    series     DataFrame: series.csv (None if absent), SI units in the column names
+    traverses  list of DataFrames: traverse_NN.csv in order; each .attrs holds the traverse's
+               metadata (index, kind, test_number, direction, tip_speed_mm_per_s, ..., energy_mJ,
+               file) and "units" (column -> unit)
+    indices    dict: the FT4 indices present in the summary (BFE, SI, FRI, SE, CBD; None where
+               the summary has the key as null, e.g. after an overload)
+    units      dict: every column and summary key with a unit -> the unit
+    beds       list of the bed files' paths (read each with read_bed)
+    """
+
+    def __init__(self, path):
+        self.path = os.fspath(path)
+        mpath = os.path.join(self.path, "manifest.json")
+        if not os.path.exists(mpath):
+            from .errors import InputError
+            raise InputError(f"{mpath}: not a run directory (no manifest.json)")
+        self.manifest = _read_json(mpath)
+        spath = os.path.join(self.path, "summary.json")
+        self.summary = _read_json(spath) if os.path.exists(spath) else None
+        series = os.path.join(self.path, "series.csv")
+        self.series = read_csv(series) if os.path.exists(series) else None
+        entries = list((self.summary or {}).get("traverses", []) or [])
+        files = sorted(os.path.basename(p) for p in glob.glob(os.path.join(self.path, "traverse_*.csv")))
+        by_file = {e.get("file"): e for e in entries if isinstance(e, dict)}
+        self.traverses = [_read_traverse(self.path, by_file.get(f), f) for f in files]
+        self.beds = sorted(glob.glob(os.path.join(self.path, "bed_*.csv")))
+        s = self.summary or {}
+        self.indices = {name: s[key] for name, key in INDEX_KEYS.items() if key in s}
+        self.units = {}
+        for k in s:
+            if unit_of(k):
+                self.units[k] = unit_of(k)
+        if self.series is not None:
+            self.units.update({c: u for c, u in self.series.attrs["units"].items() if u})
+        for t in self.traverses:
+            self.units.update({c: u for c, u in t.attrs["units"].items() if u})
+
+    @property
+    def status(self):
+        """The manifest's status: "complete", "running", "failed", "interrupted"."""
+        return self.manifest.get("status")
+
+    @property
+    def program_preset(self):
+        """The FT4 program preset of the run (summary.json "program_preset"; "program" in older
+        runs), None for a plain run or an unfinished one."""
+        s = self.summary or {}
+        return s.get("program_preset", s.get("program"))
+
+    @property
+    def flow_energy_mJ(self):
+        return (self.summary or {}).get("flow_energy_mJ")
+
+    def __repr__(self):
+        return (f"RunData({self.path!r}, status={self.status!r}, traverses={len(self.traverses)}, "
+                f"indices={self.indices})")
+
+
+def read_run(path):
+    """Reads the run directory `path` (rheodem run -o DIR) into a RunData."""
+    return RunData(path)
+
+
+class StudyData:
+    """A study directory read (read_study).
+
+    study        dict: study.json (the plan: factors, cases with their overrides and seeds)
+    results      DataFrame: results.csv, one row per case (factor columns by label, responses
+                 with their units in their names, wall_time_s, status)
+    point_stats  DataFrame: analysis/point_stats.csv (None before `rheodem analyze`)
+    analysis     dict of DataFrames: every analysis/*.csv by file stem (point_stats,
+                 level_means, effects, surface, pca_variance, ...)
+    analysis_json  dict: analysis/analysis.json (None before analyze)
+    units        dict: results column -> unit
+    """
+
+    def __init__(self, path):
+        self.path = os.fspath(path)
+        spath = os.path.join(self.path, "study.json")
+        if not os.path.exists(spath):
+            from .errors import InputError
+            raise InputError(f"{spath}: not a study directory (no study.json)")
+        self.study = _read_json(spath)
+        rpath = os.path.join(self.path, "results.csv")
+        self.results = read_csv(rpath) if os.path.exists(rpath) else None
+        adir = os.path.join(self.path, "analysis")
+        self.analysis = {os.path.splitext(os.path.basename(p))[0]: read_csv(p)
+                         for p in sorted(glob.glob(os.path.join(adir, "*.csv")))}
+        self.point_stats = self.analysis.get("point_stats")
+        ajson = os.path.join(adir, "analysis.json")
+        self.analysis_json = _read_json(ajson) if os.path.exists(ajson) else None
+        self.units = dict(self.results.attrs["units"]) if self.results is not None else {}
+
+    @property
+    def cases(self):
+        """The case ids in study order."""
+        return [c.get("id") for c in self.study.get("cases", [])]
+
+    def run(self, case_id):
+        """The run directory of one case, read (RunData)."""
+        return read_run(os.path.join(self.path, "cases", case_id))
+
+    def __repr__(self):
+        n = 0 if self.results is None else len(self.results)
+        return f"StudyData({self.path!r}, cases={len(self.cases)}, results={n} rows)"
+
+
+def read_study(path):
+    """Reads the study directory `path` (rheodem study -o DIR) into a StudyData."""
+    return StudyData(path)

@@ -1,0 +1,254 @@
+"""Tests of the Python package rheodem (docs/python.md), run by ctest with /usr/bin/python3 and
+PYTHONPATH=BUILD/python (CMakeLists.txt, Python.*). The case is tiny (data/tiny.toml: 100
+spheres, about half a second per run); the study has two cases (data/study.toml)."""
+
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import threading
+import unittest
+
+import pandas as pd
+
+import rheodem
+from rheodem import _rheodem
+from rheodem.errors import raise_for
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.path.join(HERE, "data")
+TINY = os.path.join(DATA, "tiny.toml")
+TMP = os.environ.get("RHEO_TEST_TMP") or os.path.join(tempfile.gettempdir(), "rheodem-python-tests")
+
+
+def fresh(name):
+    """An empty scratch directory TMP/name (removed first)."""
+    d = os.path.join(TMP, name)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    return d
+
+
+def cli_error(*args):
+    """The message `rheodem ARGS` prints after "error: " (its exit code must be 2)."""
+    p = subprocess.run([_rheodem.build_exe, *args], capture_output=True, text=True)
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    lines = p.stderr.rstrip("\n").split("\n")
+    at = max(i for i, l in enumerate(lines) if l.startswith("error: "))
+    return "\n".join(lines[at:])[len("error: "):]
+
+
+class CaseTest(unittest.TestCase):
+    def test_validate_reports_the_case(self):
+        v = rheodem.Case(TINY).validate()
+        self.assertEqual(v["particles"], 100)
+        self.assertEqual(v["clumps"], 0)
+        self.assertEqual(v["program_preset"], "custom")
+        self.assertGreater(v["steps"], 0)
+        self.assertGreater(v["dt_s"], 0)
+        self.assertEqual(v["traverses"], 1)
+        self.assertEqual(v["contact"]["cohesion"], "sjkr")
+        self.assertGreater(v["memory_bytes"], 0)
+
+    def test_set_is_checked_at_once_and_resolved(self):
+        c = rheodem.Case(TINY)
+        self.assertIs(c.set("pairs.particle-particle.friction", 0.3), c)
+        c.set("run.seed", 7).set("contact.rolling", "epsd2")
+        self.assertEqual(c.overrides, ["pairs.particle-particle.friction=0.3", "run.seed=7",
+                                       'contact.rolling="epsd2"'])
+        r = c.resolved()
+        self.assertEqual(r["run"]["seed"], 7)
+        self.assertEqual(r["contact"]["rolling"], "epsd2")
+        self.assertIn("0.3", str(r["pairs"]))
+        with self.assertRaises(rheodem.InputError) as e:
+            c.set("pairs.particle-particle.frictoin", 0.3)
+        self.assertIn("frictoin", str(e.exception))
+        with self.assertRaises(rheodem.InputError):
+            c.set("pairs.particle-particle.friction", -1.0)
+        with self.assertRaises(rheodem.InputError):
+            c.set("pairs.particle-particle.friction", object())
+        self.assertEqual(len(c.overrides), 3)  # the failed ones were not kept
+
+    def test_errors_carry_the_command_line_message(self):
+        with self.assertRaises(rheodem.InputError) as e:
+            rheodem.Case(TINY).set("run.no_such_key", 1)
+        self.assertEqual(str(e.exception), cli_error("validate", TINY, "--set", "run.no_such_key=1"))
+        self.assertEqual(e.exception.code, 2)
+        missing = os.path.join(DATA, "no_such_case.toml")
+        with self.assertRaises(rheodem.InputError) as e:
+            rheodem.Case(missing)
+        self.assertIn(missing, str(e.exception))
+        self.assertEqual(str(e.exception), cli_error("validate", missing))
+
+    def test_exit_codes_map_to_exceptions(self):
+        for code, cls in ((2, rheodem.InputError), (3, rheodem.NumericalError), (4, rheodem.OutputError),
+                          (1, rheodem.RheodemError), (130, KeyboardInterrupt)):
+            with self.assertRaises(cls) as e:
+                raise_for(code, "message")
+            self.assertEqual(str(e.exception), "message")
+        raise_for(0, "")
+        self.assertTrue(issubclass(rheodem.InputError, rheodem.RheodemError))
+
+
+class RunTest(unittest.TestCase):
+    def test_run_reads_back(self):
+        out = os.path.join(fresh("run"), "r1")
+        seen = []
+        run = rheodem.Case(TINY).run(out, threads=1, quiet=True, progress=seen.append)
+        self.assertIsInstance(run, rheodem.RunData)
+        self.assertEqual(run.status, "complete")
+        self.assertEqual(run.program_preset, "custom")
+        self.assertEqual(len(run.traverses), 1)
+        t = run.traverses[0]
+        self.assertIn("height_mm", t.columns)
+        self.assertEqual(t.attrs["units"]["height_mm"], "mm")
+        self.assertEqual(t.attrs["units"]["energy_mJ"], "mJ")
+        self.assertEqual(t.attrs["tip_speed_mm_per_s"], 300.0)
+        self.assertEqual(t.attrs["direction"], "down")
+        self.assertAlmostEqual(t["energy_mJ"].iloc[-1], run.summary["traverses"][0]["energy_mJ"], places=3)
+        self.assertIsInstance(run.series, pd.DataFrame)
+        self.assertIn("time_s", run.series.columns)
+        self.assertEqual(run.units["time_s"], "s")
+        self.assertEqual(run.units["flow_energy_mJ"], "mJ")
+        self.assertEqual(run.flow_energy_mJ, run.summary["flow_energy_mJ"])
+        self.assertEqual(len(run.beds), 1)
+        bed = rheodem.read_bed(run.beds[0])
+        self.assertEqual(len(bed), 100)
+        self.assertEqual(bed.attrs["units"]["x"], "m")
+        # the same directory again: refused as the command line refuses it, then overwritten
+        with self.assertRaises(rheodem.InputError) as e:
+            rheodem.Case(TINY).run(out, quiet=True)
+        self.assertIn(out, str(e.exception))
+        again = rheodem.Case(TINY).run(out, quiet=True, overwrite=True)
+        self.assertEqual(again.summary["flow_energy_mJ"], run.summary["flow_energy_mJ"])  # same bits
+        if getattr(_rheodem, "has_progress", False):
+            self.assertTrue(seen)
+            self.assertTrue(all(0.0 <= p["fraction"] <= 1.0 for p in seen))
+
+    def test_ctrl_c_stops_cleanly_and_resumes(self):
+        d = fresh("interrupt")
+        c = rheodem.Case(TINY).set("program.test_tip_speed", 0.03)  # a test of a few seconds
+        timer = threading.Timer(0.8, os.kill, (os.getpid(), signal.SIGINT))
+        timer.start()
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                c.run(os.path.join(d, "cut"), quiet=True)
+        finally:
+            timer.cancel()
+        cut = rheodem.read_run(os.path.join(d, "cut"))
+        self.assertEqual(cut.status, "interrupted")
+        self.assertIsNone(cut.summary)
+        resumed = rheodem.resume(os.path.join(d, "cut"), quiet=True)
+        self.assertEqual(resumed.status, "complete")
+        whole = c.run(os.path.join(d, "whole"), quiet=True)
+        self.assertEqual(resumed.summary["flow_energy_mJ"], whole.summary["flow_energy_mJ"])
+        # Python's own SIGINT handler is back after the run
+        self.assertIs(signal.getsignal(signal.SIGINT), signal.default_int_handler)
+
+
+class ReadersTest(unittest.TestCase):
+    def test_old_traverse_files_with_comment_lines(self):
+        d = fresh("old")
+        with open(os.path.join(d, "manifest.json"), "w") as f:
+            f.write('{"program": "rheodem", "status": "complete"}\n')
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            f.write('{"program": "custom", "bfe_mJ": 12.5, "si": null, "traverses": '
+                    '[{"index": 1, "kind": "test", "file": "traverse_01.csv", "energy_mJ": 2.0}]}\n')
+        with open(os.path.join(d, "traverse_01.csv"), "w") as f:
+            f.write("# traverse 1 (test 1): down at tip speed 100 mm/s\n"
+                    "# force_N: axial force; energy_gradient_mJ_per_mm = T/(R tan|alpha|) + F (R = 11.7500 mm)\n"
+                    "height_mm,time_s,energy_mJ\n5.0,0.0,0.0\n4.0,0.01,2.0\n"
+                    "# overload: the force limit was reached at 4.0 mm\n")
+        run = rheodem.read_run(d)
+        self.assertEqual(run.program_preset, "custom")
+        t = run.traverses[0]
+        self.assertEqual(list(t.columns), ["height_mm", "time_s", "energy_mJ"])
+        self.assertEqual(len(t), 2)
+        self.assertEqual(t.attrs["index"], 1)
+        self.assertEqual(t.attrs["tip_radius_mm"], 11.75)
+        self.assertIn("overload", t.attrs)
+        self.assertEqual(run.indices, {"BFE": 12.5, "SI": None})
+
+    def test_new_format_with_sidecars_and_quoted_fields(self):
+        d = fresh("new")
+        with open(os.path.join(d, "manifest.json"), "w") as f:
+            f.write('{"software": "rheodem", "status": "complete"}\n')
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            f.write('{"program_preset": "svfr", "traverses": [{"index": 1, "file": "traverse_01.csv"}]}\n')
+        with open(os.path.join(d, "traverse_01.csv"), "w") as f:
+            f.write("height_mm,force_N,kind\n5.0,0.1,\"test, down\"\n")
+        with open(os.path.join(d, "traverse_01.json"), "w") as f:
+            f.write('{"index": 1, "tip_radius_mm": 11.75, "columns": [{"name": "force_N", "unit": "N", '
+                    '"meaning": "axial force"}]}\n')
+        with open(os.path.join(d, "bed_settled.csv"), "w") as f:
+            f.write("id,x,y,z,radius\n0,0.001,0,0.002,0.001\n")
+        with open(os.path.join(d, "bed_settled.json"), "w") as f:
+            f.write('{"format": "rheodem bed", "version": 1, "spheres": 1, "clumps": 0, '
+                    '"units": {"x": "m", "radius": "m"}}\n')
+        run = rheodem.read_run(d)
+        self.assertEqual(run.program_preset, "svfr")
+        t = run.traverses[0]
+        self.assertEqual(t["kind"].iloc[0], "test, down")
+        self.assertEqual(t.attrs["tip_radius_mm"], 11.75)
+        self.assertEqual(t.attrs["units"]["force_N"], "N")
+        bed = rheodem.read_bed(run.beds[0])
+        self.assertEqual(bed.attrs["spheres"], 1)
+        self.assertEqual(bed.attrs["units"]["radius"], "m")
+
+    def test_old_bed_file_and_units(self):
+        d = fresh("bed")
+        p = os.path.join(d, "bed_settled.csv")
+        with open(p, "w") as f:
+            f.write("# rheodem bed: 2 spheres, 0 clumps, SI units\nid,x,y,z,radius\n0,0,0,0,1e-3\n1,0,0,1,1e-3\n")
+        bed = rheodem.read_bed(p)
+        self.assertEqual(len(bed), 2)
+        self.assertEqual(bed.attrs["spheres"], 2)
+        self.assertEqual(bed.attrs["units"]["z"], "m")
+        for name, unit in (("energy_gradient_mJ_per_mm", "mJ/mm"), ("torque_mNm", "mN m"), ("blade_Tx_Nm", "N m"),
+                           ("cbd_g_per_mL", "g/mL"), ("si", ""), ("time_s", "s"), ("bed_top_m", "m")):
+            self.assertEqual(rheodem.unit_of(name), unit, name)
+
+    def test_not_a_run_directory(self):
+        with self.assertRaises(rheodem.InputError):
+            rheodem.read_run(fresh("empty"))
+        with self.assertRaises(rheodem.InputError):
+            rheodem.read_study(fresh("empty"))
+
+
+class StudyTest(unittest.TestCase):
+    def test_study_runs_and_analyzes(self):
+        out = os.path.join(fresh("study"), "s")
+        s = rheodem.Study(os.path.join(DATA, "study.toml")).run(out, jobs=2, quiet=True, analyze=True)
+        self.assertIsInstance(s, rheodem.StudyData)
+        self.assertEqual(len(s.results), 2)
+        self.assertEqual(sorted(s.results["mu_blade"]), [0.1, 0.5])
+        self.assertTrue((s.results["status"] == "complete").all())
+        self.assertEqual(s.units["flow_energy_mJ"], "mJ")
+        self.assertEqual(len(s.cases), 2)
+        one = s.run(s.cases[0])
+        self.assertEqual(one.status, "complete")
+        self.assertIsNotNone(s.point_stats)
+        self.assertIn("point_stats", s.analysis)
+        with self.assertRaises(rheodem.InputError) as e:  # the directory holds the study already
+            rheodem.Study(os.path.join(DATA, "study.toml")).run(out, quiet=True)
+        self.assertIn(out, str(e.exception))
+        with self.assertRaises(rheodem.InputError):
+            rheodem.Study(os.path.join(DATA, "no_such_study.toml"))
+
+
+class FiveLinesTest(unittest.TestCase):
+    def test_from_import_to_a_dataframe_in_five_lines(self):
+        out = os.path.join(fresh("five"), "study")
+        # the five lines of docs/python.md "A study in five lines"
+        import rheodem
+        study = rheodem.Study(os.path.join(DATA, "study.toml"))
+        study.run(out, jobs=2)
+        df = rheodem.read_study(out).results
+        self.assertIsInstance(df, pd.DataFrame)
+        self.assertEqual(len(df), 2)
+        self.assertIn("flow_energy_mJ", df.columns)
+
+
+if __name__ == "__main__":
+    unittest.main()
