@@ -93,7 +93,7 @@ target_link_libraries(rheo_app PRIVATE CLI11::CLI11 fmt::fmt)
 target_compile_definitions(rheo_app PRIVATE RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The Python package's C++ side, beside app/ (python_api.cpp; module.cpp is the pybind11 module,
 # built below when pybind11 and Python 3 are found).
-rheo_layer(python PRIVATE config core run study EXCLUDE module.cpp)
+rheo_layer(python PUBLIC run PRIVATE config core study EXCLUDE module.cpp)
 rheo_layers_cover_src()
 # The git revision (rheo_version.h) for the manifest, the checkpoint and --version.
 foreach(layer io run)
@@ -204,7 +204,7 @@ elseif(RHEO_BUILD_PYTHON)
         target_compile_options(rheo_${layer} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
       endif()
     endforeach()
-    pybind11_add_module(rheo_python_module MODULE ${CMAKE_SOURCE_DIR}/src/python/module.cpp)
+    pybind11_add_module(rheo_python_module MODULE NO_EXTRAS ${CMAKE_SOURCE_DIR}/src/python/module.cpp)
     target_link_libraries(rheo_python_module PRIVATE rheo_python)
     target_compile_definitions(rheo_python_module PRIVATE RHEODEM_EXE="$<TARGET_FILE:rheodem>")
     set_target_properties(rheo_python_module PROPERTIES OUTPUT_NAME _rheodem
@@ -288,7 +288,7 @@ if(RHEO_BUILD_TESTS)
                COMMAND ${Python3_EXECUTABLE} -m unittest -v test_rheodem.${py_test}Test
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/python)
       set_tests_properties(Python.${py_test} PROPERTIES TIMEOUT 120
-                           ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RHEO_TEST_TMP=${CMAKE_BINARY_DIR}/python-tests;OMP_WAIT_POLICY=passive")
+                           ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;RHEO_TEST_TMP=${CMAKE_BINARY_DIR}/python-tests;OMP_WAIT_POLICY=passive")
     endforeach()
   endif()
 

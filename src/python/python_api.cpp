@@ -29,7 +29,7 @@ namespace {
 // that was there before and keeps it (the message of a failed call is its last "error: " lines).
 class StderrTee {
 public:
-    StderrTee() {
+    explicit StderrTee(bool echo) : echo_(echo) {
         std::cerr.flush();
         std::fflush(stderr);
         int fds[2];
@@ -52,7 +52,7 @@ public:
                 if (n < 0 && errno == EINTR) continue;
                 if (n <= 0) break;
                 text_.append(buf, static_cast<std::size_t>(n));
-                for (ssize_t done = 0; done < n;) {
+                for (ssize_t done = 0; echo_ && done < n;) {
                     const ssize_t w = ::write(saved_, buf + done, static_cast<std::size_t>(n - done));
                     if (w < 0 && errno == EINTR) continue;
                     if (w <= 0) break;
@@ -78,6 +78,7 @@ public:
     ~StderrTee() { finish(); }
 
 private:
+    bool echo_;
     int saved_ = -1;
     std::thread reader_;
     std::string text_;
@@ -124,12 +125,12 @@ std::string error_message(const std::string& log) {
 }
 
 // Runs f (returning an exit code) as main() would: InputError 2, IoError 4, anything else 1,
-// each printed as "error: ..." on the teed stderr.
+// each printed as "error: ..." on the teed stderr (passed on to the real one with `echo`).
 template <class F>
-Outcome call(F&& f) {
+Outcome call(F&& f, bool echo = true) {
     Outcome o;
     StopOnSignal stop;
-    StderrTee tee;
+    StderrTee tee(echo);
     try {
         o.code = f(o);
     } catch (const InputError& e) {
@@ -167,7 +168,7 @@ Outcome resolved(const std::string& case_path, const std::vector<std::string>& o
         if (!from_bed.empty()) c.resolved["from_bed"] = std::filesystem::absolute(from_bed).string();
         o.json = c.resolved.dump();
         return kExitOk;
-    });
+    }, false);
 }
 
 Outcome run(const RunOptions& options, const std::string& max_memory) {

@@ -35,7 +35,8 @@ Outcome validate(const std::string& case_path, const std::vector<std::string>& o
                  const std::string& from_bed, const std::string& max_memory);
 
 // `rheodem validate --resolved`: the resolved configuration (a run's manifest "config"), read and
-// checked without compiling the case (no particles placed).
+// checked without compiling the case (no particles placed). Its stderr is kept, not passed on
+// (Case.set calls it for every override; the error is the exception's message).
 Outcome resolved(const std::string& case_path, const std::vector<std::string>& overrides,
                  const std::string& from_bed);
 
