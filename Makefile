@@ -1,6 +1,7 @@
 # rheodem top-level Makefile: the two Quick-start commands and a few conveniences.
 #   make demo   install missing Debian packages, build Release, run the bundled default case
 #   make test   install missing Debian packages, build Release, run the whole test suite
+#               (the build also makes the Python package in build/release/python, docs/python.md)
 #   make asan-fast  ASan + UBSan build of the tests; runs all but the long end-to-end ones
 #   make fuzz   build the libFuzzer targets (clang); scripts/run-fuzzers.sh runs them
 #   make validate-quick  a reduced Figure 1 study (4 points x 2 replicates, 700 spheres) and the
@@ -32,6 +33,8 @@ $(BUILD)/build.ninja: | deps
 
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
+	@if [ -d $(BUILD)/python/rheodem ]; then \
+	  echo "Python package rheodem: PYTHONPATH=$(BUILD)/python /usr/bin/python3 (docs/python.md)"; fi
 
 test: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure

@@ -136,13 +136,13 @@ def resume(run_dir, threads=None, progress=None, quiet=False, max_memory=None):
 
 
 def _exe(exe):
-    """The rheodem executable that runs a study's cases: `exe`, $RHEODEM_EXE, the one built with
-    this module, the one installed beside it (PREFIX/bin), or rheodem on PATH."""
+    """The rheodem executable that runs a study's cases: `exe`, $RHEODEM_EXE, the one installed
+    beside this package (PREFIX/bin for PREFIX/lib/python3/dist-packages/rheodem), the one built
+    with this module, or rheodem on PATH."""
     here = os.path.dirname(os.path.abspath(__file__))
-    candidates = [exe, os.environ.get("RHEODEM_EXE"), getattr(_rheodem, "build_exe", ""),
+    candidates = [exe, os.environ.get("RHEODEM_EXE"),
                   os.path.normpath(os.path.join(here, "..", "..", "..", "..", "bin", "rheodem")),
-                  os.path.normpath(os.path.join(here, "..", "..", "..", "bin", "rheodem")),
-                  shutil.which("rheodem")]
+                  getattr(_rheodem, "build_exe", ""), shutil.which("rheodem")]
     for c in candidates:
         if c and os.path.isfile(c) and os.access(c, os.X_OK):
             return c
