@@ -122,9 +122,28 @@ class RunTest(unittest.TestCase):
         self.assertIn(out, str(e.exception))
         again = rheodem.Case(TINY).run(out, quiet=True, overwrite=True)
         self.assertEqual(again.summary["flow_energy_mJ"], run.summary["flow_energy_mJ"])  # same bits
-        if getattr(_rheodem, "has_progress", False):
-            self.assertTrue(seen)
-            self.assertTrue(all(0.0 <= p["fraction"] <= 1.0 for p in seen))
+        self.assertTrue(seen)  # quiet=True: no lines, but the callback runs
+        self.assertTrue(all(0.0 <= p["fraction"] <= 1.0 for p in seen))
+        self.assertEqual({p["phase"] for p in seen if p["phase_done"]} >= {"settle", "test"}, True, seen)
+        self.assertTrue(all(isinstance(p["line"], str) and p["time_s"] >= 0 for p in seen))
+
+    def test_an_exception_in_the_callback_stops_the_run(self):
+        d = fresh("callback")
+
+        class Stop(Exception):
+            pass
+
+        def progress(p):
+            if p["phase"] == "test":
+                raise Stop(p["phase"])
+
+        c = rheodem.Case(TINY).set("program.test_tip_speed", 0.03)
+        with self.assertRaises(Stop):
+            c.run(os.path.join(d, "cut"), quiet=True, progress=progress)
+        self.assertEqual(rheodem.read_run(os.path.join(d, "cut")).status, "interrupted")
+        self.assertEqual(rheodem.resume(os.path.join(d, "cut"), quiet=True).status, "complete")
+        with self.assertRaises(rheodem.InputError):
+            c.run(os.path.join(d, "other"), progress=42)
 
     def test_ctrl_c_stops_cleanly_and_resumes(self):
         d = fresh("interrupt")
