@@ -19,7 +19,7 @@ from .readers import read_run, read_study
 
 def toml_value(value):
     """A Python value as the TOML text of a --set value: bool, int, float, str, list, dict."""
-    if isinstance(value, bool):
+    if isinstance(value, bool) or type(value).__name__ == "bool_":  # numpy.bool_ too
         return "true" if value else "false"
     if isinstance(value, numbers.Integral):
         return str(int(value))

@@ -7,7 +7,6 @@ import shutil
 import signal
 import subprocess
 import tempfile
-import threading
 import unittest
 
 import pandas as pd
@@ -127,6 +126,33 @@ class RunTest(unittest.TestCase):
         self.assertEqual({p["phase"] for p in seen if p["phase_done"]} >= {"settle", "test"}, True, seen)
         self.assertTrue(all(isinstance(p["line"], str) and p["time_s"] >= 0 for p in seen))
 
+
+class InterruptTest(unittest.TestCase):
+    # The test traverse at 0.1 m/s (a third of the case's speed): about a second of wall time, so
+    # that progress reports come during it.
+    SLOW = ("program.test_tip_speed", 0.1)
+
+    def test_ctrl_c_stops_cleanly_and_resumes(self):
+        d = fresh("interrupt")
+        c = rheodem.Case(TINY).set(*self.SLOW)
+
+        def ctrl_c_in_the_test(p):  # SIGINT to this process, as Ctrl-C sends it
+            if p["phase"] == "test" and not p["phase_done"]:
+                os.kill(os.getpid(), signal.SIGINT)
+
+        with self.assertRaises(KeyboardInterrupt) as e:
+            c.run(os.path.join(d, "cut"), quiet=True, progress=ctrl_c_in_the_test)
+        self.assertIn("rheodem run --resume", str(e.exception))
+        cut = rheodem.read_run(os.path.join(d, "cut"))
+        self.assertEqual(cut.status, "interrupted")
+        self.assertIsNone(cut.summary)
+        resumed = rheodem.resume(os.path.join(d, "cut"), quiet=True)
+        self.assertEqual(resumed.status, "complete")
+        whole = c.run(os.path.join(d, "whole"), quiet=True)
+        self.assertEqual(resumed.summary["flow_energy_mJ"], whole.summary["flow_energy_mJ"])  # same bits
+        # Python's own SIGINT handler is back after the run
+        self.assertIs(signal.getsignal(signal.SIGINT), signal.default_int_handler)
+
     def test_an_exception_in_the_callback_stops_the_run(self):
         d = fresh("callback")
 
@@ -137,33 +163,13 @@ class RunTest(unittest.TestCase):
             if p["phase"] == "test":
                 raise Stop(p["phase"])
 
-        c = rheodem.Case(TINY).set("program.test_tip_speed", 0.03)
+        c = rheodem.Case(TINY).set(*self.SLOW)
         with self.assertRaises(Stop):
             c.run(os.path.join(d, "cut"), quiet=True, progress=progress)
         self.assertEqual(rheodem.read_run(os.path.join(d, "cut")).status, "interrupted")
         self.assertEqual(rheodem.resume(os.path.join(d, "cut"), quiet=True).status, "complete")
         with self.assertRaises(rheodem.InputError):
             c.run(os.path.join(d, "other"), progress=42)
-
-    def test_ctrl_c_stops_cleanly_and_resumes(self):
-        d = fresh("interrupt")
-        c = rheodem.Case(TINY).set("program.test_tip_speed", 0.03)  # a test of a few seconds
-        timer = threading.Timer(0.8, os.kill, (os.getpid(), signal.SIGINT))
-        timer.start()
-        try:
-            with self.assertRaises(KeyboardInterrupt):
-                c.run(os.path.join(d, "cut"), quiet=True)
-        finally:
-            timer.cancel()
-        cut = rheodem.read_run(os.path.join(d, "cut"))
-        self.assertEqual(cut.status, "interrupted")
-        self.assertIsNone(cut.summary)
-        resumed = rheodem.resume(os.path.join(d, "cut"), quiet=True)
-        self.assertEqual(resumed.status, "complete")
-        whole = c.run(os.path.join(d, "whole"), quiet=True)
-        self.assertEqual(resumed.summary["flow_energy_mJ"], whole.summary["flow_energy_mJ"])
-        # Python's own SIGINT handler is back after the run
-        self.assertIs(signal.getsignal(signal.SIGINT), signal.default_int_handler)
 
 
 class ReadersTest(unittest.TestCase):
