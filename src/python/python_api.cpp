@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -126,10 +127,14 @@ std::string error_message(const std::string& log) {
 
 // Runs f (returning an exit code) as main() would: InputError 2, IoError 4, anything else 1,
 // each printed as "error: ..." on the teed stderr (passed on to the real one with `echo`).
+// `stoppable` (run, study): SIGINT/SIGTERM request the clean stop while f runs; otherwise
+// (validate, resolved, analyze: nothing to stop cleanly) Python's handlers stay, and a Ctrl-C
+// raises KeyboardInterrupt in Python when the call returns.
 template <class F>
-Outcome call(F&& f, bool echo = true) {
+Outcome call(F&& f, bool echo = true, bool stoppable = false) {
     Outcome o;
-    StopOnSignal stop;
+    std::optional<StopOnSignal> stop;
+    if (stoppable) stop.emplace();
     StderrTee tee(echo);
     try {
         o.code = f(o);
@@ -176,7 +181,7 @@ Outcome run(const RunOptions& options, const std::string& max_memory) {
         RunOptions o = options;
         if (!max_memory.empty()) o.max_memory = parse_bytes(max_memory, "max_memory");
         return run_case(o);
-    });
+    }, true, true);
 }
 
 Outcome study(const StudyCall& c) {
@@ -201,7 +206,7 @@ Outcome study(const StudyCall& c) {
                              " is out of range [1, 4096]");
         g_stop_cooperative.store(true);
         return study::run_study(st, o);
-    });
+    }, true, true);
 }
 
 Outcome analyze(const std::string& study_dir, const std::string& model) {

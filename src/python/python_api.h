@@ -8,9 +8,10 @@
 //     command line prints after "error: " (Outcome::message; "" on success);
 //   - copies what the call writes to stderr (progress lines, warnings) through to stderr as it
 //     comes and keeps it (Outcome::log);
-//   - while it runs, SIGINT and SIGTERM request a clean stop (core/stop_flag.h) instead of
-//     Python's handlers: a run stops after its current step with a checkpoint (resumable), a
-//     study stops its cases; the handlers in place before are restored at the end.
+//   - while run() or study() runs, SIGINT and SIGTERM request a clean stop (core/stop_flag.h)
+//     instead of Python's handlers: a run stops after its current step with a checkpoint
+//     (resumable), a study stops its cases; the handlers in place before are restored at the
+//     end. validate(), resolved() and analyze() leave the handlers as they are.
 // Not thread-safe: one call at a time per process (the stop flag and stderr are the process's).
 #pragma once
 
