@@ -7,6 +7,8 @@ import shutil
 import signal
 import subprocess
 import tempfile
+import threading
+import time
 import unittest
 
 import pandas as pd
@@ -260,6 +262,30 @@ class StudyTest(unittest.TestCase):
         self.assertIn(out, str(e.exception))
         with self.assertRaises(rheodem.InputError):
             rheodem.Study(os.path.join(DATA, "no_such_study.toml"))
+
+
+    def test_ctrl_c_stops_the_study_and_resume_finishes_it(self):
+        out = os.path.join(fresh("study-cut"), "s")
+        first = os.path.join(out, "cases", "p0000_r00", "manifest.json")
+        done = threading.Event()
+
+        def ctrl_c_once_a_case_runs():
+            while not done.is_set() and not os.path.exists(first):
+                time.sleep(0.005)
+            if not done.is_set():
+                os.kill(os.getpid(), signal.SIGINT)
+
+        watcher = threading.Thread(target=ctrl_c_once_a_case_runs)
+        watcher.start()
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                rheodem.Study(os.path.join(DATA, "study.toml")).run(out, jobs=1, quiet=True)
+        finally:
+            done.set()
+            watcher.join()
+        s = rheodem.Study(os.path.join(DATA, "study.toml")).run(out, resume=True, quiet=True)
+        self.assertEqual(len(s.results), 2)
+        self.assertTrue((s.results["status"] == "complete").all())
 
 
 class FiveLinesTest(unittest.TestCase):
