@@ -293,6 +293,17 @@ if(RHEO_BUILD_TESTS)
     endforeach()
   endif()
 
+  # Real ParaView, where it is installed (Debian's paraview and python3-paraview with xvfb; not
+  # a dependency and not in CI): a small program run opened with scripts/paraview_snapshot.py.
+  find_program(RHEO_PVBATCH pvbatch)
+  find_program(RHEO_XVFB_RUN xvfb-run)
+  if(RHEO_PVBATCH AND RHEO_XVFB_RUN)
+    add_test(NAME ParaView.SnapshotOfAProgramRun
+             COMMAND ${CMAKE_SOURCE_DIR}/tests/paraview_snapshot_test.sh $<TARGET_FILE:rheodem>
+                     ${CMAKE_SOURCE_DIR} ${RHEO_PVBATCH} ${RHEO_XVFB_RUN})
+    set_tests_properties(ParaView.SnapshotOfAProgramRun PROPERTIES TIMEOUT 300)
+  endif()
+
   # The layer check itself: a fixture project of three layers, built once clean and once with
   # each kind of violation; the build must fail on exactly that include (tests/layers/).
   foreach(variant none upward header_private unlinked)

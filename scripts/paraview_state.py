@@ -30,6 +30,7 @@ def main():
     if "particles" not in names:
         raise SystemExit(f"paraview_state.py: {run} has no particles.pvd (a run with output.vtk_interval > 0?)")
     view = GetActiveViewOrCreate("RenderView")
+    coloured = []  # representations whose colour range is set from the frames below
     for name in names:
         reader = PVDReader(registrationName=name, FileName=os.path.join(run, name + ".pvd"))
         shown = Show(reader, view)
@@ -37,11 +38,11 @@ def main():
             shown.SetRepresentationType("Point Gaussian")
             shown.ShaderPreset = "Sphere"
             shown.ScaleByArray = 1
-            shown.ScaleArray = ["POINTS", "radius"]
+            shown.SetScaleArray = ["POINTS", "radius"]
             shown.UseScaleFunction = 0  # the radius array as the sphere radius, in metres
             shown.GaussianRadius = 1.0
             ColorBy(shown, ("POINTS", "speed"))
-            shown.RescaleTransferFunctionToDataRange(True, False)
+            coloured.append(shown)
             shown.SetScalarBarVisibility(view, True)
             GetColorTransferFunction("speed").ApplyPreset("Viridis (matplotlib)", True)
         elif name == "clumps":
@@ -56,9 +57,19 @@ def main():
         else:  # a mesh body: the blade
             shown.SetRepresentationType("Surface")
             ColorBy(shown, ("CELLS", "force_magnitude"))
-            shown.RescaleTransferFunctionToDataRange(True, False)
+            coloured.append(shown)
             shown.SetScalarBarVisibility(view, True)
-    GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+    scene = GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    # Colour ranges over the whole run, not the first frame (at rest: all zero): from up to 21
+    # frames spread over it.
+    times = list(scene.TimeKeeper.TimestepValues)
+    if times:
+        for t in times[::max(1, len(times) // 20)] + [times[-1]]:
+            scene.AnimationTime = t
+            for shown in coloured:
+                shown.RescaleTransferFunctionToDataRange(True, False)  # extend the range
+        scene.AnimationTime = times[0]
     ResetCamera(view)
     Render(view)
 

@@ -7,7 +7,9 @@ the vessel translucent.
 
     /usr/bin/python3 tests/check_paraview_state.py SCRIPT RUN_DIR
 
-This checks the script's logic and the names it uses against the files, not ParaView itself.
+This checks the script's logic and the names it uses against the files; the property names
+themselves were checked once in ParaView 5.11 (Debian 12 python3-paraview, pvbatch under
+xvfb-run: docs/paraview.md), which this stand-in cannot do.
 """
 
 import os
@@ -33,6 +35,23 @@ class Proxy:
         return call
 
 
+class Scene:
+    """GetAnimationScene(): the frames' times and the animation time the script sets."""
+
+    def __init__(self):
+        self.TimeKeeper = types.SimpleNamespace(TimestepValues=[0.0, 0.01, 0.02])
+        self.AnimationTime = None
+        self.times_set = []
+
+    def __setattr__(self, k, v):
+        if k == "AnimationTime" and v is not None:
+            self.times_set.append(v)
+        object.__setattr__(self, k, v)
+
+    def UpdateAnimationUsingDataTimeSteps(self):
+        pass
+
+
 def main(script, run):
     readers, shown = [], {}
     colored = {}
@@ -55,7 +74,9 @@ def main(script, run):
     simple.PVDReader = PVDReader
     simple.Show = Show
     simple.ColorBy = ColorBy
-    for f in ("GetActiveViewOrCreate", "GetAnimationScene", "GetColorTransferFunction", "Render", "ResetCamera"):
+    scene = Scene()
+    simple.GetAnimationScene = lambda: scene
+    for f in ("GetActiveViewOrCreate", "GetColorTransferFunction", "Render", "ResetCamera"):
         setattr(simple, f, lambda *a, **kw: Proxy("other"))
     pkg = types.ModuleType("paraview")
     pkg.simple = simple
@@ -70,7 +91,7 @@ def main(script, run):
         problems.append(f"opened {[r.props['name'] for r in readers]}, the run has {pvds}")
     p = shown.get("particles")
     if p is None or p.props.get("Representation") != "Point Gaussian" or \
-            p.props.get("ScaleArray") != ["POINTS", "radius"] or colored.get(id(p)) != ("POINTS", "speed"):
+            p.props.get("SetScaleArray") != ["POINTS", "radius"] or colored.get(id(p)) != ("POINTS", "speed"):
         problems.append("particles are not Point Gaussian scaled by radius coloured by speed")
     for name, d in shown.items():
         walls = name.startswith(("vessel", "walls"))
@@ -78,6 +99,12 @@ def main(script, run):
             problems.append(f"{name} is not translucent")
         if not walls and name not in ("particles", "clumps") and colored.get(id(d)) != ("CELLS", "force_magnitude"):
             problems.append(f"{name} is not coloured by force_magnitude")
+    # Colour ranges from frames over the whole run (the first frame is at rest), then back to it.
+    if scene.times_set[:1] != [0.0] or 0.02 not in scene.times_set or scene.AnimationTime != 0.0:
+        problems.append(f"colour ranges not taken over the run's frames (times set: {scene.times_set})")
+    rescaled = [d for d in shown.values() if any(c[0] == "RescaleTransferFunctionToDataRange" for c in d.calls)]
+    if p is not None and p not in rescaled:
+        problems.append("the particles' colour range is never set")
     for msg in problems:
         print("check_paraview_state:", msg)
     print(f"check_paraview_state: {len(readers)} series opened, {len(problems)} problems")
