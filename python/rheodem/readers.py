@@ -43,6 +43,20 @@ def _read_json(path):
         return json.load(f)
 
 
+def _directory_json(directory, name, what):
+    """DIR/NAME read as JSON; InputError naming the file when DIR is not a WHAT directory."""
+    path = os.path.join(directory, name)
+    if not os.path.exists(path):
+        from .errors import InputError
+        raise InputError(f"{path}: not a {what} directory (no {name})")
+    return _read_json(path)
+
+
+def _optional_csv(directory, name):
+    path = os.path.join(directory, name)
+    return read_csv(path) if os.path.exists(path) else None
+
+
 def read_csv(path):
     """A CSV file rheodem wrote, as a DataFrame.
 
@@ -130,15 +144,10 @@ class RunData:
 
     def __init__(self, path):
         self.path = os.fspath(path)
-        mpath = os.path.join(self.path, "manifest.json")
-        if not os.path.exists(mpath):
-            from .errors import InputError
-            raise InputError(f"{mpath}: not a run directory (no manifest.json)")
-        self.manifest = _read_json(mpath)
+        self.manifest = _directory_json(self.path, "manifest.json", "run")
         spath = os.path.join(self.path, "summary.json")
         self.summary = _read_json(spath) if os.path.exists(spath) else None
-        series = os.path.join(self.path, "series.csv")
-        self.series = read_csv(series) if os.path.exists(series) else None
+        self.series = _optional_csv(self.path, "series.csv")
         entries = list((self.summary or {}).get("traverses", []) or [])
         files = sorted(os.path.basename(p) for p in glob.glob(os.path.join(self.path, "traverse_*.csv")))
         by_file = {e.get("file"): e for e in entries if isinstance(e, dict)}
@@ -196,13 +205,8 @@ class StudyData:
 
     def __init__(self, path):
         self.path = os.fspath(path)
-        spath = os.path.join(self.path, "study.json")
-        if not os.path.exists(spath):
-            from .errors import InputError
-            raise InputError(f"{spath}: not a study directory (no study.json)")
-        self.study = _read_json(spath)
-        rpath = os.path.join(self.path, "results.csv")
-        self.results = read_csv(rpath) if os.path.exists(rpath) else None
+        self.study = _directory_json(self.path, "study.json", "study")
+        self.results = _optional_csv(self.path, "results.csv")
         adir = os.path.join(self.path, "analysis")
         self.analysis = {os.path.splitext(os.path.basename(p))[0]: read_csv(p)
                          for p in sorted(glob.glob(os.path.join(adir, "*.csv")))}
