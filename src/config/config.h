@@ -72,6 +72,17 @@ struct MotionSegmentConfig {
     bool has_to_height = false;
 };
 
+// A load-controlled mesh body ([meshes.servo], docs/config.md, docs/mesh.md "Servo bodies").
+struct ServoConfig {
+    bool enabled = false;
+    double stress = 0;             // [Pa] target normal stress
+    double area = 0;               // [m^2]; 0: pi R^2, R the body's largest radius about its axis
+    double max_speed = 0.01;       // [m/s]
+    double gain = 1.0;             // [-]
+    double ramp_time = 0;          // [s]
+    double omega = 0;              // [rad/s]
+};
+
 // A triangle-mesh body: the FT4 blade, a vessel given as a mesh, or any STL.
 struct MeshConfig {
     std::string name;
@@ -88,6 +99,7 @@ struct MeshConfig {
     Vec3 axis{0, 0, 1};            // rotation axis through the origin (world)
     bool two_sided = false;        // contacts from both sides of each triangle (open sheets)
     std::vector<MotionSegmentConfig> motion;
+    ServoConfig servo;             // [meshes.servo]: load-controlled instead of `motion`
 };
 
 struct SphereConfig {  // one explicitly listed particle

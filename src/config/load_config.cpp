@@ -302,6 +302,22 @@ void read_motion(const Section& m, MotionSegmentConfig& seg) {
     }
 }
 
+// [meshes.servo]: a load-controlled body (docs/mesh.md "Servo bodies").
+void read_servo(const Section& body, MeshConfig& mc) {
+    const Section s = body.section("servo");
+    if (!s.present()) return;
+    ServoConfig& c = mc.servo;
+    c.enabled = true;
+    c.stress = s.required_number("stress", Range::open_closed(0.0, 1e8), "target normal stress in Pa");
+    c.area = s.number("area", 0.0, Range::closed(0.0, 100.0), "loaded area in m^2 (0: pi R^2 of the body)");
+    c.max_speed = s.number("max_speed", 0.01, Range::open_closed(0.0, 10.0), "largest axial speed in m/s");
+    c.gain = s.number("gain", 1.0, Range::open_closed(0.0, 1e3), "proportional gain");
+    c.ramp_time = s.number("ramp_time", 0.0, Range::closed(0.0, 1e5), "s");
+    c.omega = s.number("omega", 0.0, plausible::wall_spin(), "rad/s");
+    if (!mc.motion.empty())
+        s.fail("stress", "a servo body has no [[meshes.motion]] segments (the servo alone moves it)");
+}
+
 void read_meshes(const Section& root, std::vector<MeshConfig>& meshes) {
     int index = 0;
     for (const Section& s : root.array_of_tables("meshes")) {
@@ -327,6 +343,7 @@ void read_meshes(const Section& root, std::vector<MeshConfig>& meshes) {
             read_motion(m, seg);
             mc.motion.push_back(seg);
         }
+        read_servo(s, mc);
         meshes.push_back(mc);
     }
 }

@@ -175,8 +175,14 @@ void check_shape(const Model& m, const State& s, const std::string& where) {
                  g.t0 >= end && g.t1 >= g.t0;
             end = g.t1;
         }
+        const ServoDrive& v = d.servo;
+        if (v.active)
+            ok = ok && std::isfinite(v.origin.x + v.origin.y + v.origin.z + v.theta + v.speed + v.time + v.omega +
+                                     v.measured + v.target + v.gain + v.ramp_time) &&
+                 v.stress > 0 && v.area > 0 && v.max_speed > 0 && std::fabs(norm(v.axis) - 1.0) < 1e-9 &&
+                 d.segments.empty();
         if (!ok) c.bad(fmt::format("checkpoint drive of mesh body {} has a non-finite pose or velocity, or "
-                                   "segments out of order", b));
+                                   "segments out of order, or an invalid servo", b));
     }
     if (s.step < 0) c.bad("checkpoint step count is negative");
 }

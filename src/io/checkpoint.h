@@ -28,8 +28,9 @@
 namespace rheo {
 
 // 2: nbr.result records; 3: boundary_max_overlap; 4: pair_sum, wall_near; 5: the mesh bodies' drives
-// (State::drives) in the state, the run loop's counters in the driver records
-inline constexpr std::uint32_t kCheckpointFormat = 5;
+// (State::drives) in the state, the run loop's counters in the driver records; 6: the drives' servo
+// records (model/motion.h ServoDrive)
+inline constexpr std::uint32_t kCheckpointFormat = 6;
 
 struct Checkpoint {
     std::string rheodem_version;

@@ -22,6 +22,7 @@ public:
     // resume_offset >= 0: continue the file of an interrupted run (then load() the sums).
     SeriesWriter(const std::string& path, const Model& m, long long resume_offset = -1)
         : out_(path, resume_offset), walls_(m.walls.size()), bodies_(m.meshes.size()) {
+        for (const MeshBody& b : m.meshes) servo_.push_back(b.motion.servo.active);
         sum_.assign(walls_, Vec3{});
         body_sum_.assign(bodies_, BodySum{});
         if (resume_offset >= 0) return;
@@ -35,6 +36,10 @@ public:
             for (const char* q : {"height_m", "Fx_N", "Fy_N", "Fz_N", "Tx_Nm", "Ty_Nm", "Tz_Nm", "F_axial_N",
                                   "T_resist_Nm", "power_W", "work_J", "ft4_energy_J", "contacts"})
                 os << ',' << csv_field(b.name + "_" + q);
+        // A servo body's measured and target stress of the last step (docs/mesh.md "Servo bodies").
+        for (const MeshBody& b : m.meshes)
+            if (b.motion.servo.active)
+                for (const char* q : {"stress_Pa", "target_stress_Pa"}) os << ',' << csv_field(b.name + "_" + q);
         os << "\n";
     }
     void accumulate(const State& s) {
@@ -70,6 +75,8 @@ public:
                               a.torque.z * inv, a.f_axial * inv, a.t_resist * inv, a.power * inv,
                               bs.work, bs.ft4_energy, bs.contacts);
         }
+        for (std::size_t b = 0; b < bodies_; ++b)
+            if (servo_[b]) os << fmt::format(",{:.9g},{:.9g}", s.drives[b].servo.measured, s.drives[b].servo.target);
         os << "\n";
         out_.check();  // a failed write (disk full) stops the run here, with its reason
         sum_.assign(walls_, Vec3{});
@@ -125,6 +132,7 @@ private:
     std::size_t walls_, bodies_;
     std::vector<Vec3> sum_, tmp_;
     std::vector<BodySum> body_sum_;
+    std::vector<char> servo_;  // per body: a servo (its stress columns)
     std::int64_t count_ = 0;
     double time_offset_ = 0;
 };

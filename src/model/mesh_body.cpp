@@ -106,6 +106,22 @@ MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& 
     b.tip_radius = radius_about_axis(b.mesh, normalized(mc.axis));
     b.axis = normalized(mc.axis);
     b.motion = compile_motion(mc, b.tip_radius, case_name);
+    if (mc.servo.enabled) {
+        ServoDrive& sv = b.motion.servo;
+        sv.active = true;
+        sv.axis = b.axis;
+        sv.stress = mc.servo.stress;
+        sv.area = mc.servo.area > 0 ? mc.servo.area : M_PI * b.tip_radius * b.tip_radius;
+        if (!(sv.area > 0))
+            throw InputError(fmt::format("{}: meshes '{}' servo: the body has no extent about its axis; give "
+                                         "area (m^2, > 0)", case_name, mc.name));
+        sv.max_speed = mc.servo.max_speed;
+        sv.gain = mc.servo.gain;
+        sv.ramp_time = mc.servo.ramp_time;
+        sv.omega = mc.servo.omega;
+        sv.origin = mc.position;
+        b.moving = true;
+    }
     b.profile = RadialProfile(b.mesh, b.axis, 5e-4);
     for (const auto& s : b.motion.segments)
         if (norm(s.velocity) > 0 || s.omega != 0) b.moving = true;

@@ -6,6 +6,11 @@
 namespace rheo {
 
 void Motion::pose(double t, Vec3& origin, double& theta) const {
+    if (servo.active) {
+        origin = servo.origin;
+        theta = servo.theta;
+        return;
+    }
     origin = origin0;
     theta = theta0;
     for (const MotionSegment& s : segments) {
@@ -23,6 +28,11 @@ int Motion::segment_at(double t) const {
 }
 
 void Motion::velocity(double t, Vec3& v, double& omega) const {
+    if (servo.active) {
+        v = -servo.speed * servo.axis;
+        omega = servo.omega;
+        return;
+    }
     const int k = segment_at(t);
     v = k >= 0 ? segments[k].velocity : Vec3{};
     omega = k >= 0 ? segments[k].omega : 0.0;

@@ -32,6 +32,32 @@ struct MotionSegment {
     bool down = true;            // helix only
 };
 
+// A load-controlled drive (docs/mesh.md "Servo bodies"): the body moves along its axis a to hold a
+// target normal stress on its face, and turns at a constant omega. Each step (dynamics/servo_drive.h)
+// the axial load of the previous step F = F_particles.a (the particles push the body along +a) gives
+//   sigma = F / area,   sigma_t(t) = stress * min(1, t / ramp_time)   (stress at once if ramp_time = 0),
+//   u = clamp(gain * (sigma_t - sigma) / stress * max_speed, -max_speed, max_speed),
+// and the body's velocity is -u a (it advances along -a while under-loaded, backs off when
+// over-loaded); origin += -u a dt, theta += omega dt. The pose is integrated, not closed form, and
+// is part of the drive (saved in checkpoints).
+struct ServoDrive {
+    bool active = false;
+    Vec3 axis{0, 0, 1};          // unit, the body's axis (world)
+    double stress = 0;           // [Pa] target normal stress after the ramp
+    double area = 0;             // [m^2] loaded area (force / area = stress)
+    double max_speed = 0;        // [m/s] largest axial speed
+    double gain = 1;             // [-] proportional gain
+    double ramp_time = 0;        // [s] the target rises linearly from 0 over this time
+    double omega = 0;            // [rad/s] constant rotation about the axis
+    // Integrated state:
+    double time = 0;             // [s] since the drive started
+    Vec3 origin;                 // [m] body origin
+    double theta = 0;            // [rad]
+    double speed = 0;            // [m/s] u of the last update (velocity -u a)
+    double measured = 0;         // [Pa] sigma of the last update
+    double target = 0;           // [Pa] sigma_t of the last update
+};
+
 // The timeline of one body about its fixed axis (MeshBody::axis). The case's is compiled into
 // MeshBody::motion; the one a run follows is the body's drive in the State (State::drives), which
 // a program replaces between steps (run/program_run.cpp) while the Model stays as compiled.
@@ -39,10 +65,11 @@ struct Motion {
     Vec3 origin0;                // [m] origin before the first segment
     double theta0 = 0;           // [rad] angle before the first segment
     std::vector<MotionSegment> segments;  // sorted, contiguous from t = 0
+    ServoDrive servo;            // when active, it alone moves the body (no segments)
 
-    // Pose at time t: origin and angle.
+    // Pose at time t: origin and angle (a servo: its integrated pose, whatever t).
     void pose(double t, Vec3& origin, double& theta) const;
-    // Velocity at time t (the segment containing t; zero outside every segment).
+    // Velocity at time t (the segment containing t; zero outside every segment; a servo: its own).
     void velocity(double t, Vec3& v, double& omega) const;
     // Index of the segment containing t, or -1.
     int segment_at(double t) const;

@@ -52,12 +52,26 @@ void for_each_segment_field(G& g, F&& f) {
     f("down", g.down);
 }
 
-// The fields of one body's drive: the start pose, then the segments (a record of their own).
+// The fields of one body's drive: the start pose, the segments (a record of their own), the servo.
 template <class D, class F>
 void for_each_drive_field(D& d, F&& f) {
     f("origin0", d.origin0);
     f("theta0", d.theta0);
     f("segments", d.segments);
+    f("servo.active", d.servo.active);
+    f("servo.axis", d.servo.axis);
+    f("servo.stress", d.servo.stress);
+    f("servo.area", d.servo.area);
+    f("servo.max_speed", d.servo.max_speed);
+    f("servo.gain", d.servo.gain);
+    f("servo.ramp_time", d.servo.ramp_time);
+    f("servo.omega", d.servo.omega);
+    f("servo.time", d.servo.time);
+    f("servo.origin", d.servo.origin);
+    f("servo.theta", d.servo.theta);
+    f("servo.speed", d.servo.speed);
+    f("servo.measured", d.servo.measured);
+    f("servo.target", d.servo.target);
 }
 
 template <class S, class F>

@@ -7,6 +7,7 @@
 #include "dynamics/contact_forces.h"
 #include "dynamics/integrate.h"
 #include "dynamics/mesh_forces.h"
+#include "dynamics/servo_drive.h"
 #include "dynamics/rigid_body.h"
 #include "step/step_context.h"
 
@@ -135,9 +136,11 @@ void compute_forces(const Model& m, State& s) {
 void step(const Model& m, State& s) {
     const StepClock::time_point t0 = StepClock::now();
     StepContext c(m, s);
-    // The mesh bodies at the new time (their motion is prescribed: nothing below changes it).
+    // The mesh bodies at the new time (their motion is prescribed, or a servo's step from the
+    // loads of the last step: nothing below changes it).
     // The forces are for the new positions and time; the body loads' power is integrated with
     // the time of the new state, so the step's segment is the one containing t_{n+1}.
+    advance_servos(m, s);
     update_kinematics(m, s, s.time + m.dt);
     s.time += m.dt;
     c.sort = spatial_sort_due(m, s);
