@@ -205,7 +205,7 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
                                                 RHEO_VERSION, kCheckpointFormat)),
               std::string::npos)
         << message(version);
-    EXPECT_EQ(kCheckpointFormat, 5u);
+    EXPECT_EQ(kCheckpointFormat, 6u);
     // A checkpoint of another case: the particle count does not match.
     Simulation other = make_simulation_from_toml("[run]\ndt = 1e-5\nsteps = 10\n[[particles.spheres]]\n"
                                                  "position = [0, 0, 0.01]\nradius = 0.001\n");
