@@ -40,6 +40,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Boost.Math, Boost.Random (stats/)
+find_package(NLopt REQUIRED)  # BOBYQA for the Gaussian-process hyperparameters (stats/gaussian_process.cpp)
 
 # Version and git revision for manifest.json: written at configure time and again at every build
 # (cmake/git_version.cmake), so the binary names the commit it was built from.
@@ -84,7 +85,7 @@ rheo_layer(run PUBLIC config core io model state
                PRIVATE contact dynamics ft4 measure mesh particles step)
 target_link_libraries(rheo_run PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 rheo_layer(stats PRIVATE core)
-target_link_libraries(rheo_stats PUBLIC Eigen3::Eigen PRIVATE fmt::fmt Boost::headers)
+target_link_libraries(rheo_stats PUBLIC Eigen3::Eigen PRIVATE fmt::fmt Boost::headers NLopt::nlopt)
 rheo_layer(study PUBLIC io stats PRIVATE config core run)
 target_link_libraries(rheo_study PUBLIC nlohmann_json::nlohmann_json
                                  PRIVATE tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)

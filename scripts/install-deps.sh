@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(cmake ninja-build g++ make libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
       libeigen3-dev libboost-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy openmpi-bin
-      libopenmpi-dev clang libclang-rt-14-dev pybind11-dev python3-dev python3-pandas)
+      libopenmpi-dev clang libclang-rt-14-dev pybind11-dev python3-dev python3-pandas libnlopt-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
