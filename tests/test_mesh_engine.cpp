@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "support/ball_plate_materials.h"
 #include "support/files.h"
 #include "support/settling_case.h"
 #include "support/state_bytes.h"
@@ -66,22 +67,7 @@ TriangleMesh box_mesh(const Vec3& lo, const Vec3& hi) {
     return m;
 }
 
-const char* kMaterials = R"(
-[materials.ball]
-youngs_modulus = 1e7
-poisson_ratio = 0.25
-density = 2500
-[materials.plate]
-youngs_modulus = 1e8
-poisson_ratio = 0.3
-density = 7800
-[pairs.ball-plate]
-restitution = 0.6
-friction = 0.4
-[pairs.ball-ball]
-restitution = 0.6
-friction = 0.4
-)";
+const char* const kMaterials = rheo::test::kBallPlateMaterials;
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "support/ball_plate_materials.h"
 #include "support/files.h"
 #include "support/input_error.h"
 #include "support/scenarios.h"
@@ -61,21 +62,7 @@ std::string case_text(const std::string& servo, const std::string& extra = "") {
 dt = {}
 steps = 1
 gravity = [0, 0, -9.81]
-[materials.ball]
-youngs_modulus = 1e7
-poisson_ratio = 0.25
-density = 2500
-[materials.plate]
-youngs_modulus = 1e8
-poisson_ratio = 0.3
-density = 7800
-[pairs.ball-plate]
-restitution = 0.6
-friction = 0.4
-[pairs.ball-ball]
-restitution = 0.6
-friction = 0.4
-[[walls]]
+{}[[walls]]
 kind = "plane"
 point = [0, 0, 0]
 normal = [0, 0, 1]
@@ -88,7 +75,7 @@ position = [0, 0, {}]
 {}
 [meshes.servo]
 {}
-)", scenarios::num(kDt), disc_stl().string(), scenarios::num(4 * kRadius + 1e-4), extra, servo);
+)", scenarios::num(kDt), test::kBallPlateMaterials, disc_stl().string(), scenarios::num(4 * kRadius + 1e-4), extra, servo);
     for (int i = -1; i <= 1; ++i)
         for (int j = -1; j <= 1; ++j)
             for (int k = 0; k < 2; ++k)
