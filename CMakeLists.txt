@@ -173,6 +173,9 @@ target_link_libraries(rheodem PRIVATE rheo_app rheo_core CLI11::CLI11)
 target_include_directories(rheodem PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(rheodem rheo_version)
 install(TARGETS rheodem RUNTIME DESTINATION bin)
+# The scripts that `rheodem report` (app/cmd_report.cpp: <exe>/../share/rheodem/report.py when the
+# source tree is gone) and docs/paraview.md use, beside the installed executable.
+install(FILES scripts/report.py scripts/paraview_state.py scripts/paraview_snapshot.py DESTINATION share/rheodem)
 
 # The Python package rheodem (docs/python.md): the extension module rheodem._rheodem (pybind11,
 # src/python/) and the pure-Python files of python/rheodem/, both in BUILD/python/rheodem/, so
