@@ -1,6 +1,7 @@
 // yield_locus.cpp: see yield_locus.h.
 #include "ft4/yield_locus.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -64,7 +65,12 @@ YieldLocus yield_locus(ShearPoint pre_shear, const std::vector<ShearPoint>& fail
                                             "no Mohr circles", failure.size(), failure.front().normal_stress * 1e-3));
         return y;
     }
-    const double m = fit.slope, c = fit.intercept;
+    const double m = fit.slope;
+    // An intercept within rounding of zero (1e-12 of the largest failure shear stress) is 0: a
+    // locus through the origin must give sigma_c = 0 and ffc = inf, not a sign of rounding noise.
+    double tau_max = 0;
+    for (const auto& p : failure) tau_max = std::max(tau_max, std::abs(p.shear_stress));
+    const double c = std::abs(fit.intercept) <= 1e-12 * tau_max ? 0.0 : fit.intercept;
     y.slope = m;
     y.cohesion = c;
     y.r_squared = fit.r_squared;
@@ -95,6 +101,9 @@ YieldLocus yield_locus(ShearPoint pre_shear, const std::vector<ShearPoint>& fail
     // Major principal stress: the circle through the pre-shear point tangent to the locus.
     // Centre sigma_m, radius r = sigma_m s + c k; (sigma_pre - sigma_m)^2 + tau_pre^2 = r^2 is
     // k^2 sigma_m^2 - 2 (sigma_pre + s c k) sigma_m + (sigma_pre^2 + tau_pre^2 - c^2 k^2) = 0.
+    // Of its two roots the smaller is taken: that circle touches the locus at
+    // sigma_t = sigma_m - r s <= sigma_pre, on the measured locus, which ends at the pre-shear
+    // point (Jenike, Schulze); the larger circle touches the extrapolated locus beyond it.
     const double sp = pre_shear.normal_stress, tp = pre_shear.shear_stress;
     const double locus_at_pre = c + m * sp;
     if (std::abs(tp) > locus_at_pre) {
@@ -106,15 +115,10 @@ YieldLocus yield_locus(ShearPoint pre_shear, const std::vector<ShearPoint>& fail
         return y;
     }
     const double b = sp + s * c * k;
-    const double disc = b * b - k * k * (sp * sp + tp * tp - c * c * k * k);
-    const double sm = disc >= 0 ? (b + std::sqrt(disc)) / (k * k) : kNaN;
+    double disc = b * b - k * k * (sp * sp + tp * tp - c * c * k * k);
+    if (disc < 0 && disc > -1e-12 * b * b) disc = 0;  // a point on the locus: a double root, rounded
+    const double sm = disc >= 0 ? (b - std::sqrt(disc)) / (k * k) : kNaN;
     const double r = sm * s + c * k;
-    if (!(disc >= 0) || !(sm > 0) || !(r > 0)) {
-        y.notes.push_back(fmt::format(
-            "no circle through the pre-shear point ({:.6g} kPa, {:.6g} kPa) is tangent to the locus with a positive "
-            "centre and radius: major principal stress, ffc and effective angle are null", sp * 1e-3, tp * 1e-3));
-        return y;
-    }
     y.mps_circle_centre = sm;
     y.mps_circle_radius = r;
     y.major_principal_stress = sm + r;

@@ -3,14 +3,18 @@
 //   linear fit through the failure points (not the pre-shear point):  tau = c + sigma tan(phi)
 //   unconfined yield strength (circle through the origin tangent to the locus):
 //       sigma_c = 2 c (1 + sin phi) / cos phi
-//   major principal stress (circle through the pre-shear point tangent to the locus, the larger
-//   of the two): centre sigma_m, radius r = sigma_m sin phi + c cos phi, sigma_1 = sigma_m + r
+//   major principal stress (circle through the pre-shear point tangent to the locus): centre
+//   sigma_m, radius r = sigma_m sin phi + c cos phi, sigma_1 = sigma_m + r. Of the two such
+//   circles, the one that touches the locus at sigma_t = sigma_m - r sin phi <= sigma_pre (the
+//   smaller root): the measured locus ends at the pre-shear point; the other circle touches its
+//   extrapolation beyond it (docs/ft4-modules.md explains the choice).
 //   ffc = sigma_1 / sigma_c, effective angle of internal friction phi_e = asin(r / sigma_m)
 // Edge cases (each leaves a sentence in `notes`; the JSON writes NaN and inf as null):
 //   - fewer than 2 failure points, or all at one normal stress: no fit; every locus value NaN.
 //   - c < 0: kept as fitted, `negative_cohesion` set and noted; the locus meets tau = 0 at a
 //     positive sigma, no circle through the origin touches it: sigma_c = 0, ffc = +inf.
-//   - c = 0: sigma_c = 0, ffc = +inf (noted: free flowing without bound).
+//   - c = 0 (or within 1e-12 of the largest failure shear stress, taken as rounding and set to
+//     0): sigma_c = 0, ffc = +inf (noted).
 //   - slope <= 0 (phi <= 0): no Mohr construction; sigma_c, sigma_1, ffc, phi_e NaN.
 //   - the pre-shear point above the locus (the locus steeper than the pre-shear point allows):
 //     no circle through it is tangent to the locus; sigma_1, ffc and phi_e NaN.
