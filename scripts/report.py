@@ -10,6 +10,12 @@ run (FT4 program):  report.pdf / report.png, one page like the FT4 software's re
        block, indices table, energy per test with tip speeds, energy gradient against height,
        warnings) and report.json (the values printed on it); run_curves (F, T and dE/dH against
        blade height for each test traverse) and energy_per_test.
+run (FT4 module: summary.json has "compressibility", "shear_cell" or "wall_friction"):
+       report.pdf / report.png, one page with a figure and a table per module (compressibility
+       % and bulk density against normal stress; the yield locus with its points, fit, Mohr
+       circles and indices; the wall yield locus with the angle per point) and warnings,
+       report.json (those numbers); compressibility, yield_locus, wall_friction, shear_trace
+       and wall_friction_trace (tau against time) as separate figures (docs/ft4-modules.md).
 run (plain, no program): report.pdf / report.png (title block and series.csv panels) and
        series (kinetic and rotational energy, contacts, wall and body loads against time).
 study: the test traverse of every case overlaid (coloured by design point), the response
@@ -197,10 +203,17 @@ RESPONSE_NAMES = {
     "cbd_g_per_mL": ("conditioned bulk density CBD", "g/mL"),
     "bed_height_mm": ("bed height", "mm"),
     "bed_mass_g": ("bed mass", "g"),
+    "cohesion_kPa": ("cohesion c", "kPa"),
+    "ffc": ("flow function coefficient ffc", "–"),
+    "unconfined_yield_strength_kPa": ("unconfined yield strength σc", "kPa"),
+    "major_principal_stress_kPa": ("major principal stress σ1", "kPa"),
+    "angle_internal_friction_deg": ("angle of internal friction φ", "deg"),
+    "wall_friction_angle_deg": ("wall friction angle φw", "deg"),
 }
 UNIT_SUFFIXES = (("_mJ_per_mm", "mJ/mm"), ("_mJ_per_g", "mJ/g"), ("_g_per_mL", "g/mL"), ("_mJ", "mJ"),
                  ("_mm", "mm"), ("_mNm", "mN m"), ("_Nm", "N m"), ("_N", "N"), ("_J", "J"), ("_g", "g"),
-                 ("_mL", "mL"), ("_s", "s"), ("_m", "m"), ("_W", "W"), ("_Pa", "Pa"))
+                 ("_mL", "mL"), ("_s", "s"), ("_m", "m"), ("_W", "W"), ("_kPa", "kPa"), ("_Pa", "Pa"),
+                 ("_kg_per_m3", "kg/m³"), ("_pct", "%"), ("_deg", "deg"))
 
 
 def response_name(key):
@@ -538,6 +551,324 @@ def write_report_json(out, j):
     print("  report.json")
 
 
+# ---------------------------------------------------------------------------------------------
+# FT4 module runs: compressibility, shear cell, wall friction (docs/ft4-modules.md "Report")
+
+MODULE_KEYS = ("compressibility", "shear_cell", "wall_friction")
+
+
+def is_module_run(s):
+    return isinstance(s, dict) and any(isinstance(s.get(k), dict) for k in MODULE_KEYS)
+
+
+def num(v):
+    """A JSON number as float; NaN for null, a missing key or a text."""
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else float("nan")
+
+
+def ffc_text(sc):
+    """ffc as printed: the number, "∞" where summary.json says ffc_infinite, n/a otherwise."""
+    if sc.get("ffc_infinite"):
+        return "∞"
+    return fmt_value(sc.get("ffc"))
+
+
+def flow_class(sc):
+    """Jenike's classes of ffc (docs/ft4-modules.md): < 1 not flowing, 1-2 very cohesive, 2-4
+    cohesive, 4-10 easy-flowing, > 10 free-flowing; None without an ffc."""
+    if sc.get("ffc_infinite"):
+        return "free-flowing"
+    f = num(sc.get("ffc"))
+    if f != f:
+        return None
+    for top, name in ((1, "not flowing"), (2, "very cohesive"), (4, "cohesive"), (10, "easy-flowing")):
+        if f < top:
+            return name
+    return "free-flowing"
+
+
+def mohr_circles(sc):
+    """(centre, radius) [kPa] of the unconfined yield strength circle and of the major principal
+    stress circle, None where there is none. The MPS circle is summary.json's
+    mps_circle_centre_kPa / mps_circle_radius_kPa; a summary without them gets it computed as
+    src/ft4/yield_locus.cpp does (the circle through the pre-shear point tangent to the locus at
+    or left of it)."""
+    uys = num(sc.get("unconfined_yield_strength_kPa"))
+    c1 = (uys / 2, uys / 2) if uys == uys and uys > 0 else None
+    sm, r = num(sc.get("mps_circle_centre_kPa")), num(sc.get("mps_circle_radius_kPa"))
+    if "mps_circle_centre_kPa" not in sc:
+        m, c = num(sc.get("slope")), num(sc.get("cohesion_kPa"))
+        sp, tp = num(sc.get("pre_shear_normal_stress_kPa")), num(sc.get("pre_shear_shear_stress_kPa"))
+        sm = r = float("nan")
+        if m > 0 and abs(tp) <= c + m * sp:
+            phi = np.arctan(m)
+            s, k = np.sin(phi), np.cos(phi)
+            b = sp + s * c * k
+            disc = max(b * b - k * k * (sp * sp + tp * tp - c * c * k * k), 0.0)
+            sm = (b - np.sqrt(disc)) / (k * k)
+            r = sm * s + c * k
+    c2 = (sm, r) if sm == sm and r == r and r > 0 else None
+    return c1, c2
+
+
+def circle(ax, centre, radius, **kw):
+    t = np.linspace(0, np.pi, 181)
+    ax.plot(centre + radius * np.cos(t), radius * np.sin(t), **kw)
+
+
+def compressibility_plot(ax, c):
+    """Compressibility % against normal stress as the FT4 software plots it, bulk density on the
+    right axis; steps whose hold ended before the bed was steady drawn hollow."""
+    steps = c.get("steps") or []
+    x = np.array([num(p.get("normal_stress_kPa")) for p in steps])
+    y = np.array([num(p.get("compressibility_pct")) for p in steps])
+    rho = np.array([num(p.get("bulk_density_kg_per_m3")) for p in steps])
+    steady = np.array([p.get("steady", True) is not False for p in steps], dtype=bool)
+    ax.plot(x, y, "-", color="C0", lw=1.2)
+    ax.plot(x[steady], y[steady], "o", color="C0", label="compressibility")
+    if (~steady).any():
+        ax.plot(x[~steady], y[~steady], "o", mfc="white", color="C0", label="hold ended before steady")
+    ax.set_xlabel("applied normal stress [kPa]")
+    ax.set_ylabel("compressibility [%]")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    a2 = ax.twinx()
+    a2.plot(x, rho, "s--", color="C1", ms=4, lw=0.8, label="bulk density")
+    a2.set_ylabel("bulk density [kg/m³]", color="C1")
+    a2.tick_params(axis="y", colors="C1")
+    ax.set_zorder(a2.get_zorder() + 1)  # the compressibility points over the density curve
+    ax.patch.set_visible(False)
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = a2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower right")
+
+
+def yield_locus_plot(ax, sc):
+    """The failure points, the pre-shear point, the fitted locus, the two Mohr circles and the
+    effective yield locus; equal scales on both axes, so that the circles are circles."""
+    pts = sc.get("points") or []
+    sx = [num(p.get("normal_stress_kPa")) for p in pts]
+    tx = [num(p.get("shear_stress_kPa")) for p in pts]
+    sp, tp = num(sc.get("pre_shear_normal_stress_kPa")), num(sc.get("pre_shear_shear_stress_kPa"))
+    c1, c2 = mohr_circles(sc)
+    right = max([v for v in sx + [sp] if v == v] + [1e-9])
+    if c2:
+        right = max(right, c2[0] + c2[1])
+    right *= 1.05
+    m, c = num(sc.get("slope")), num(sc.get("cohesion_kPa"))
+    if m == m and c == c:
+        xs = np.array([0.0, right])
+        ax.plot(xs, c + m * xs, "-", color="C0", lw=1.2, label="yield locus τ = c + σ tan φ")
+    if c1:
+        circle(ax, c1[0], c1[1], color="C2", lw=1.0, label="σc circle")
+    if c2:
+        circle(ax, c2[0], c2[1], color="C3", lw=1.0, label="σ1 circle")
+        pe = num(sc.get("effective_angle_deg"))
+        if pe == pe:
+            ax.plot([0, right], [0, right * np.tan(np.radians(pe))], ":", color="0.4", lw=0.9,
+                    label="effective yield locus")
+    ax.plot(sx, tx, "o", color="C0", label="failure points")
+    ax.plot([sp], [tp], "D", color="C3", ms=6, label="pre-shear (mean)")
+    ax.set_xlim(0, right)
+    ax.set_ylim(bottom=0)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("normal stress σ [kPa]")
+    ax.set_ylabel("shear stress τ [kPa]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6, loc="upper left")
+
+
+def wall_friction_plot(ax, wf):
+    """Wall shear stress against normal stress, the wall yield locus and the angle per point."""
+    pts = wf.get("points") or []
+    sx = np.array([num(p.get("normal_stress_kPa")) for p in pts])
+    tx = np.array([num(p.get("shear_stress_kPa")) for p in pts])
+    slope = num(wf.get("locus_slope"))
+    if slope != slope:
+        slope = np.tan(np.radians(num(wf.get("locus_angle_deg"))))
+    adh = num(wf.get("adhesion_kPa"))
+    right = 1.08 * max([v for v in sx if v == v] + [1e-9])
+    if slope == slope and adh == adh:
+        xs = np.array([0.0, right])
+        ax.plot(xs, adh + slope * xs, "-", color="C0", lw=1.2,
+                label="wall yield locus, φw = %s°" % fmt_value(wf.get("locus_angle_deg"), 3))
+    ax.plot(sx, tx, "o", color="C0", label="steady sliding")
+    for p, x, y in zip(pts, sx, tx):
+        if p.get("wall_friction_angle_deg") is not None and x == x and y == y:
+            ax.annotate("%.1f°" % p["wall_friction_angle_deg"], (x, y), textcoords="offset points", xytext=(4, -10),
+                        fontsize=6)
+    ax.set_xlim(0, right)
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel("normal stress σw [kPa]")
+    ax.set_ylabel("wall shear stress τw [kPa]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left")
+
+
+def module_rows(name, m):
+    """(quantity, value text, unit) rows of one module's table."""
+    if name == "compressibility":
+        steps = m.get("steps") or []
+        rows = [("split height", fmt_value(m.get("initial_height_mm")), "mm"),
+                ("initial bulk density", fmt_value(m.get("initial_bulk_density_kg_per_m3")), "kg/m³"),
+                ("steps", str(len(steps)), "–"),
+                ("steps not steady", str(sum(1 for p in steps if p.get("steady") is False)), "–")]
+        if steps:
+            last = steps[-1]
+            at = fmt_value(last.get("normal_stress_kPa"))
+            rows += [("compressibility at %s kPa" % at, fmt_value(last.get("compressibility_pct")), "%"),
+                     ("bulk density at %s kPa" % at, fmt_value(last.get("bulk_density_kg_per_m3")), "kg/m³")]
+        return rows
+    if name == "shear_cell":
+        cls = flow_class(m)
+        return [("pre-shear σ, τ", "%s, %s" % (fmt_value(m.get("pre_shear_normal_stress_kPa")),
+                                              fmt_value(m.get("pre_shear_shear_stress_kPa"))), "kPa"),
+                ("failure points", str(len(m.get("points") or [])), "–"),
+                ("cohesion c", fmt_value(m.get("cohesion_kPa")) + (" (negative)" if m.get("negative_cohesion") else ""),
+                 "kPa"),
+                ("angle of internal friction φ", fmt_value(m.get("angle_internal_friction_deg")), "deg"),
+                ("unconfined yield strength σc", fmt_value(m.get("unconfined_yield_strength_kPa")), "kPa"),
+                ("major principal stress σ1", fmt_value(m.get("major_principal_stress_kPa")), "kPa"),
+                ("ffc = σ1/σc", ffc_text(m), "–"),
+                ("flow class (Jenike)", cls or "n/a", ""),
+                ("effective angle φe", fmt_value(m.get("effective_angle_deg")), "deg"),
+                ("r² of the fit", fmt_value(m.get("r_squared")), "–")]
+    rows = [("wall material", str(m.get("wall_material", "?")), ""),
+            ("wall friction angle φw (locus)", fmt_value(m.get("locus_angle_deg")), "deg"),
+            ("adhesion", fmt_value(m.get("adhesion_kPa")), "kPa"),
+            ("r² of the fit", fmt_value(m.get("r_squared")), "–")]
+    for p in (m.get("points") or [])[:6]:
+        rows.append(("φw at %s kPa" % fmt_value(p.get("normal_stress_kPa")), fmt_value(p.get("wall_friction_angle_deg")),
+                     "deg"))
+    return rows
+
+
+def draw_module_table(ax, title, rows):
+    ax.axis("off")
+    tb = ax.table(cellText=[list(r) for r in rows], colLabels=["quantity", "value", "unit"], loc="upper center",
+                  cellLoc="left", colLoc="left", colWidths=[0.55, 0.3, 0.15])
+    tb.auto_set_font_size(False)
+    tb.set_fontsize(7)
+    tb.scale(1, 1.2)
+    for (r, _), cell in tb.get_celld().items():
+        if r == 0:
+            cell.set_text_props(weight="bold")
+            cell.set_facecolor("0.9")
+    ax.set_title(title, fontsize=9, weight="bold", loc="left")
+
+
+def trace_plot(ax, rows):
+    """Shear stress against time, a colour per step, solid for shear / wall sliding, dashed for
+    the pre-shear of that step."""
+    t = np.array([fnum(r.get("time_s")) for r in rows])
+    tau = np.array([fnum(r.get("shear_stress_Pa")) for r in rows]) * 1e-3
+    step = [r.get("step", "") for r in rows]
+    phase = [r.get("phase", "") for r in rows]
+    steps = list(dict.fromkeys(step))
+    cols = dict(zip(steps, colours(len(steps))))
+    segs = []
+    for i in range(len(rows)):
+        if not segs or (step[i], phase[i]) != segs[-1][0]:
+            segs.append(((step[i], phase[i]), [i]))
+        else:
+            segs[-1][1].append(i)
+    done = set()
+    for (st, ph), idx in segs:
+        lab = "step %s" % st if st not in done else None
+        done.add(st)
+        ax.plot(t[idx], tau[idx], "--" if ph == "pre-shear" else "-", color=cols[st], lw=0.9, label=lab)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("shear stress τ [kPa]")
+    ax.grid(alpha=0.3)
+    if len(steps) <= 12:
+        ax.legend(fontsize=6, ncol=2)
+
+
+MODULE_TITLES = {"compressibility": "Compressibility", "shear_cell": "Shear cell: yield locus and Mohr circles",
+                 "wall_friction": "Wall friction"}
+MODULE_PLOTS = {"compressibility": compressibility_plot, "shear_cell": yield_locus_plot,
+                "wall_friction": wall_friction_plot}
+MODULE_FIGURES = {"compressibility": "compressibility", "shear_cell": "yield_locus", "wall_friction": "wall_friction"}
+MODULE_TRACES = {"shear_cell": "shear_trace", "wall_friction": "wall_friction_trace"}
+
+
+def module_report_json(name, m):
+    """The numbers of one module as report.json holds them (those printed and plotted)."""
+    if name == "compressibility":
+        return {"initial_height_mm": m.get("initial_height_mm"),
+                "initial_bulk_density_kg_per_m3": m.get("initial_bulk_density_kg_per_m3"),
+                "steps": [{k: p.get(k) for k in ("normal_stress_kPa", "compressibility_pct", "bulk_density_kg_per_m3",
+                                                 "steady")} for p in m.get("steps") or []]}
+    if name == "shear_cell":
+        c1, c2 = mohr_circles(m)
+        j = {k: m.get(k) for k in ("pre_shear_normal_stress_kPa", "pre_shear_shear_stress_kPa", "cohesion_kPa",
+                                   "angle_internal_friction_deg", "unconfined_yield_strength_kPa",
+                                   "major_principal_stress_kPa", "ffc", "effective_angle_deg", "r_squared")}
+        j.update({"ffc_infinite": bool(m.get("ffc_infinite")), "flow_class": flow_class(m),
+                  "points": len(m.get("points") or []),
+                  "uys_circle_kPa": list(c1) if c1 else None, "mps_circle_kPa": list(c2) if c2 else None})
+        return j
+    return {"wall_material": m.get("wall_material"), "locus_angle_deg": m.get("locus_angle_deg"),
+            "adhesion_kPa": m.get("adhesion_kPa"), "r_squared": m.get("r_squared"),
+            "points": [{k: p.get(k) for k in ("normal_stress_kPa", "shear_stress_kPa", "wall_friction_angle_deg")}
+                       for p in m.get("points") or []]}
+
+
+def report_module_run(d, out, man, s):
+    """The report of a compressibility, shear cell or wall friction run: one page (title block, a
+    figure and a table per module, warnings) and a figure per module, a figure per trace."""
+    mods = [k for k in MODULE_KEYS if isinstance(s.get(k), dict)]
+    head, conf = title_lines(d, man, s), config_summary(man.get("config"))
+    preset = dict(head).get("preset")
+    notes = []
+    for k in mods:
+        notes += ["%s: %s" % (k.replace("_", " "), n) for n in (s[k].get("notes") or [])]
+    unsteady = [p for p in (s.get("compressibility") or {}).get("steps") or [] if p.get("steady") is False]
+    if unsteady:
+        notes.append("compressibility: the hold at %s kPa ended (maximum hold time) before the bed height was steady"
+                     % ", ".join(fmt_value(p.get("normal_stress_kPa")) for p in unsteady))
+    fig = plt.figure(figsize=(8.27, 11.69))
+    gs = fig.add_gridspec(1 + len(mods) + 1, 2, height_ratios=[title_height(head, conf)] + [1.7] * len(mods) + [0.7],
+                          hspace=0.42, wspace=0.3, left=0.08, right=0.96, top=0.965, bottom=0.03)
+    draw_title_block(fig.add_subplot(gs[0, :]), "rheodem FT4 report: %s" % os.path.basename(os.path.abspath(d)),
+                     head, conf)
+    for i, k in enumerate(mods):
+        ax = fig.add_subplot(gs[1 + i, 0])
+        MODULE_PLOTS[k](ax, s[k])
+        ax.set_title(MODULE_TITLES[k], fontsize=9, loc="left")
+        draw_module_table(fig.add_subplot(gs[1 + i, 1]), "Results", module_rows(k, s[k]))
+    warns = draw_warnings(fig.add_subplot(gs[1 + len(mods), :]), s, notes)
+    fig.savefig(os.path.join(out, "report.pdf"), metadata={"Title": "rheodem FT4 report", "Creator": "rheodem report"})
+    fig.savefig(os.path.join(out, "report.png"), dpi=110)
+    plt.close(fig)
+    print("  report.pdf, report.png")
+
+    figures = []
+    name = os.path.basename(os.path.abspath(d))
+    for k in mods:
+        fig, ax = plt.subplots(figsize=(6.5, 4.6))
+        MODULE_PLOTS[k](ax, s[k])
+        ax.set_title("%s: %s" % (name, MODULE_TITLES[k].lower()), fontsize=10, loc="left")
+        save(fig, out, MODULE_FIGURES[k])
+        figures.append(MODULE_FIGURES[k])
+        trace = MODULE_TRACES.get(k)
+        rows = read_csv(os.path.join(d, trace + ".csv")) if trace else []
+        if rows:
+            fig, ax = plt.subplots(figsize=(8, 4))
+            trace_plot(ax, rows)
+            ax.set_title("%s: %s.csv (dashed: pre-shear)" % (name, trace), fontsize=10, loc="left")
+            save(fig, out, trace)
+            figures.append(trace)
+    j = {"kind": "module run", "run": os.path.abspath(d), "preset": preset}
+    for k in mods:
+        j[k] = module_report_json(k, s[k])
+    j["figures"] = figures
+    j["warnings"] = warns
+    write_report_json(out, j)
+    return 0
+
+
 def series_panels(axs, rows, cols):
     """Energies, contacts and wall / body loads of series.csv against time on three axes."""
     t = np.array([fnum(r["time_s"]) for r in rows])
@@ -620,6 +951,8 @@ def report_run(d, out):
     man = read_json(os.path.join(d, "manifest.json"))
     spath = os.path.join(d, "summary.json")
     s = read_json(spath) if os.path.exists(spath) else None
+    if is_module_run(s):
+        return report_module_run(d, out, man, s)
     if is_program_run(man, s):
         if s is None:
             raise ReportError("%s: missing: the FT4 program run has not finished (manifest status: %s)" % (

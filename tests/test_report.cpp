@@ -2,7 +2,9 @@
 // one-page FT4 report of a tiny SVFR run (150 spheres, fast traverses, about 3 s) carries
 // summary.json's indices and tip speeds, in the output formats before and after session 14
 // (CSV comment lines, key names); a plain run's report; a study with a log-scaled factor; bad
-// directories and a failing script give a non-zero exit and a message.
+// directories and a failing script give a non-zero exit and a message; the FT4 module report
+// (compressibility, yield locus, wall friction) of a synthetic run directory written by the
+// src/ft4/ writers (support/ft4_module_run.h), its figures and report.json numbers.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +17,7 @@
 
 #include "support/files.h"
 #include "support/ft4_case.h"
+#include "support/ft4_module_run.h"
 #include "support/study_case.h"
 
 namespace fs = std::filesystem;
@@ -218,6 +221,97 @@ TEST(Report, StudyWithALogFactorGetsNamedLogAxes) {
     EXPECT_EQ(r["factors"][0]["axis"], "particle–particle cohesion energy density k [J/m³] (k_coh)");
     EXPECT_FALSE(r["factors"][1]["log"].get<bool>());
     EXPECT_EQ(r["factors"][1]["axis"], "particle–blade sliding friction μ_s [–] (mu_blade)");
+}
+
+// The module report of the synthetic run (support/ft4_module_run.h): the page, a figure per
+// module and per trace, and report.json holding summary.json's numbers (the same doubles).
+TEST(Report, Ft4ModuleRunPlotsCompressibilityYieldLocusAndWallFriction) {
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    const fs::path run = root() / "modules";
+    fs::remove_all(run);
+    const rheo::test::ModuleRun m = rheo::test::write_module_run(run);
+    std::string log;
+    ASSERT_EQ(sh(exe() + " report " + run.string(), &log), 0) << log;
+    const json s = read_json(run / "summary.json");
+    const json r = read_json(run / "report" / "report.json");
+    EXPECT_EQ(r["kind"], "module run");
+    EXPECT_EQ(r["preset"], "custom");
+    // compressibility: every step's stress, % and density
+    ASSERT_EQ(r["compressibility"]["steps"].size(), 9u);
+    for (std::size_t i = 0; i < 9; ++i)
+        for (const char* k : {"normal_stress_kPa", "compressibility_pct", "bulk_density_kg_per_m3", "steady"})
+            EXPECT_EQ(r["compressibility"]["steps"][i][k], s["compressibility"]["steps"][i][k]) << i << " " << k;
+    EXPECT_EQ(r["compressibility"]["steps"][8]["steady"], false);
+    EXPECT_NEAR(r["compressibility"]["steps"][8]["compressibility_pct"].get<double>(), 8.1, 1e-9);
+    // shear cell: the indices and the two circles
+    const json& sc = r["shear_cell"];
+    for (const char* k : {"cohesion_kPa", "angle_internal_friction_deg", "unconfined_yield_strength_kPa",
+                          "major_principal_stress_kPa", "ffc", "effective_angle_deg", "r_squared"}) {
+        ASSERT_TRUE(sc[k].is_number()) << k;
+        EXPECT_EQ(sc[k].get<double>(), s["shear_cell"][k].get<double>()) << k;
+    }
+    EXPECT_EQ(sc["cohesion_kPa"].get<double>(), s["cohesion_kPa"].get<double>());
+    EXPECT_EQ(sc["ffc"].get<double>(), s["ffc"].get<double>());
+    EXPECT_NEAR(sc["uys_circle_kPa"][1].get<double>(), m.locus.unconfined_yield_strength * 0.5e-3, 1e-12);
+    EXPECT_NEAR(sc["mps_circle_kPa"][0].get<double>(), m.locus.mps_circle_centre * 1e-3, 1e-12);
+    EXPECT_NEAR(sc["mps_circle_kPa"][1].get<double>(), m.locus.mps_circle_radius * 1e-3, 1e-12);
+    EXPECT_EQ(sc["points"], 5);
+    EXPECT_EQ(sc["flow_class"], m.locus.ffc < 4 ? "cohesive" : m.locus.ffc < 10 ? "easy-flowing" : "free-flowing");
+    // wall friction: the locus angle and each point's angle
+    EXPECT_EQ(r["wall_friction"]["wall_material"], "steel-304");
+    EXPECT_EQ(r["wall_friction"]["locus_angle_deg"].get<double>(), s["wall_friction_angle_deg"].get<double>());
+    EXPECT_NEAR(r["wall_friction"]["locus_angle_deg"].get<double>(), 18, 1e-9);
+    ASSERT_EQ(r["wall_friction"]["points"].size(), 5u);
+    EXPECT_EQ(r["wall_friction"]["points"][4]["wall_friction_angle_deg"].get<double>(),
+              s["wall_friction_angle_deg_at_3kPa"].get<double>());
+    EXPECT_EQ(r["figures"], json({"compressibility", "yield_locus", "shear_trace", "wall_friction",
+                                  "wall_friction_trace"}));
+    const std::string pdf = slurp(run / "report" / "report.pdf");
+    EXPECT_TRUE(starts_with(pdf, "%PDF-")) << pdf.substr(0, 16);
+    EXPECT_GT(fs::file_size(run / "report" / "report.png"), 10000u);
+    for (const char* f : {"compressibility", "yield_locus", "shear_trace", "wall_friction", "wall_friction_trace"})
+        for (const char* ext : {".png", ".svg"})
+            EXPECT_GT(fs::file_size(run / "report" / (std::string(f) + ext)), 1000u) << f << ext;
+}
+
+// The edge cases reach the page: a cohesionless locus (ffc infinite, printed as such, in
+// report.json ffc null with ffc_infinite) and one whose pre-shear point lies above it (no
+// major principal stress circle, ffc null): both reports are drawn, the notes are warnings.
+TEST(Report, Ft4ModuleRunWithoutCirclesIsStillReported) {
+    if (!have_matplotlib()) GTEST_SKIP() << "no matplotlib";
+    rheo::test::ModuleRunInput in;
+    in.cohesion = 0;
+    in.scatter = {1, 1, 1, 1, 1};
+    const fs::path run = root() / "modules_cohesionless";
+    fs::remove_all(run);
+    rheo::test::write_module_run(run, in);
+    std::string log;
+    ASSERT_EQ(sh(exe() + " report " + run.string(), &log), 0) << log;
+    json r = read_json(run / "report" / "report.json");
+    EXPECT_TRUE(r["shear_cell"]["ffc"].is_null());
+    EXPECT_EQ(r["shear_cell"]["ffc_infinite"], true);
+    EXPECT_EQ(r["shear_cell"]["flow_class"], "free-flowing");
+    EXPECT_TRUE(r["shear_cell"]["uys_circle_kPa"].is_null());
+    EXPECT_FALSE(r["shear_cell"]["mps_circle_kPa"].is_null());
+    bool noted = false;
+    for (const auto& w : r["warnings"]) noted = noted || w.get<std::string>().find("ffc is infinite") != std::string::npos;
+    EXPECT_TRUE(noted) << r["warnings"].dump();
+
+    // A pre-shear point above the locus: take the cohesive run and raise tau_pre by hand.
+    const fs::path above = root() / "modules_above";
+    fs::remove_all(above);
+    const rheo::test::ModuleRun m = rheo::test::write_module_run(above);
+    const rheo::YieldLocus y = rheo::yield_locus({m.locus.pre_shear.normal_stress, 1.3 * m.locus.pre_shear.shear_stress},
+                                                 m.locus.points);
+    json s = read_json(above / "summary.json");
+    s["shear_cell"] = json::parse(rheo::shear_cell_json(y, m.pre_shear_tau).dump());
+    write_json(above / "summary.json", s);
+    ASSERT_EQ(sh(exe() + " report " + above.string(), &log), 0) << log;
+    r = read_json(above / "report" / "report.json");
+    EXPECT_TRUE(r["shear_cell"]["major_principal_stress_kPa"].is_null());
+    EXPECT_TRUE(r["shear_cell"]["mps_circle_kPa"].is_null());
+    EXPECT_FALSE(r["shear_cell"]["uys_circle_kPa"].is_null());
+    EXPECT_EQ(r["shear_cell"]["flow_class"], nullptr);
 }
 
 TEST(Report, BadDirectoriesAndAFailingScriptAreErrors) {
