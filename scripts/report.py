@@ -38,6 +38,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import sys
 import textwrap
 
@@ -219,10 +220,14 @@ UNIT_SUFFIXES = (("_mJ_per_mm", "mJ/mm"), ("_mJ_per_g", "mJ/g"), ("_g_per_mL", "
 def response_name(key):
     if key in RESPONSE_NAMES:
         return "%s [%s]" % RESPONSE_NAMES[key]
+    at = ""
+    m = re.search(r"_at_([0-9p]+)kPa$", key)  # compressibility_pct_at_0p5kPa: the unit is before it
+    if m:
+        at, key = " at %s kPa" % m.group(1).replace("p", "."), key[: m.start()]
     for suf, unit in UNIT_SUFFIXES:
         if key.endswith(suf) and len(key) > len(suf):
-            return "%s [%s]" % (key[: -len(suf)].replace("_", " "), unit)
-    return key
+            return "%s%s [%s]" % (key[: -len(suf)].replace("_", " "), at, unit)
+    return key + at
 
 
 def colours(n, cmap="viridis"):

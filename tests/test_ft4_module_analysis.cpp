@@ -5,7 +5,8 @@
 // through the pre-shear point and touches the locus (checked by sampling the circle), and ffc;
 // c = 0 gives sigma_c = 0 and ffc = inf; the edge cases leave their notes; compressibility of
 // given heights; the wall friction angle of tau = sigma tan 20 deg; tau = 3T/(2 pi R^3) against
-// the integral of tau r dA; the JSON keys and CSV columns h-press writes; argument errors.
+// the integral of tau r dA; the JSON keys and CSV columns h-press writes; argument errors; the
+// Python tests' synthetic run directory is what the writers write today.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/files.h"
+#include "support/ft4_module_run.h"
 
 #include "ft4/compressibility.h"
 #include "ft4/compressibility_output.h"
@@ -382,4 +384,48 @@ TEST(Ft4ModuleAnalysis, BadArgumentsThrow) {
     EXPECT_THROW(compressibility_csv(r, {true}, {}), std::invalid_argument);
     const YieldLocus y = yield_locus({9000, 4000}, {{3000, 2000}, {6000, 3500}});
     EXPECT_THROW(shear_cell_json(y, {1.0}), std::invalid_argument);
+}
+
+namespace {
+
+// a and b equal, numbers to 1e-12 relative (the last digit of a libm function may differ).
+void expect_json_near(const nlohmann::json& a, const nlohmann::json& b, const std::string& where) {
+    if (a.is_number() && b.is_number()) {
+        const double x = a.get<double>(), y = b.get<double>();
+        EXPECT_NEAR(x, y, 1e-12 * std::max(std::abs(x), std::abs(y))) << where;
+    } else if (a.is_object() && b.is_object()) {
+        EXPECT_EQ(a.size(), b.size()) << where;
+        for (auto it = a.begin(); it != a.end(); ++it) {
+            if (!b.contains(it.key())) {
+                ADD_FAILURE() << where << "." << it.key() << " missing";
+                continue;
+            }
+            expect_json_near(it.value(), b[it.key()], where + "." + it.key());
+        }
+    } else if (a.is_array() && b.is_array()) {
+        ASSERT_EQ(a.size(), b.size()) << where;
+        for (std::size_t i = 0; i < a.size(); ++i) expect_json_near(a[i], b[i], where + "[" + std::to_string(i) + "]");
+    } else {
+        EXPECT_EQ(a, b) << where;
+    }
+}
+
+}  // namespace
+
+// tests/python/data/ft4_modules_run/ (read by the Python test ReadersTest) is the directory
+// support/ft4_module_run.h writes: after a change of the writers, copy the directory this test
+// names over it.
+TEST(Ft4ModuleAnalysis, PythonTestRunDirectoryIsWhatTheWritersWrite) {
+    const auto dir = test::temp_dir("ft4_module_analysis_fixture") / "ft4_modules_run";
+    test::write_module_run(dir);
+    const std::filesystem::path fixture = std::filesystem::path(RHEO_SOURCE_DIR) / "tests/python/data/ft4_modules_run";
+    const std::string hint = "regenerate: cp " + (dir / "*").string() + " " + fixture.string() + "/";
+    for (const char* f : {"manifest.json", "summary.json"}) {
+        ASSERT_TRUE(std::filesystem::exists(fixture / f)) << (fixture / f) << " missing (" << hint << ")";
+        expect_json_near(nlohmann::json::parse(test::slurp(dir / f)), nlohmann::json::parse(test::slurp(fixture / f)),
+                         std::string(f) + " (" + hint + ")");
+    }
+    for (const char* f : {"compressibility.csv", "shear_cell.csv", "shear_trace.csv", "wall_friction.csv",
+                          "wall_friction_trace.csv"})
+        EXPECT_EQ(test::slurp(dir / f), test::slurp(fixture / f)) << f << " (" << hint << ")";
 }

@@ -18,16 +18,34 @@ _SUFFIXES = [
     ("_mJ_per_mm", "mJ/mm"), ("_mJ_per_g", "mJ/g"), ("_g_per_mL", "g/mL"), ("_mm_per_s", "mm/s"),
     ("_m_per_s", "m/s"), ("_rad_per_s", "rad/s"), ("_per_s", "1/s"), ("_kg_per_m3", "kg/m^3"),
     ("_mNm", "mN m"), ("_Nm", "N m"), ("_mJ", "mJ"), ("_mW", "mW"), ("_mm", "mm"), ("_mL", "mL"),
-    ("_deg", "deg"), ("_Pa", "Pa"), ("_kg", "kg"), ("_J", "J"), ("_W", "W"), ("_N", "N"),
+    ("_pct", "%"), ("_deg", "deg"), ("_kPa", "kPa"), ("_Pa", "Pa"), ("_kg", "kg"), ("_J", "J"), ("_W", "W"), ("_N", "N"),
     ("_s", "s"), ("_m", "m"), ("_g", "g"),
 ]
 
 # The FT4 indices of summary.json (docs/ft4.md): name -> key.
 INDEX_KEYS = {"BFE": "bfe_mJ", "SI": "si", "FRI": "fri", "SE": "se_mJ_per_g", "CBD": "cbd_g_per_mL"}
 
+# The FT4 modules' tables (docs/ft4-modules.md): attribute -> (CSV file, summary.json object,
+# the object's list the table is made of when the CSV is absent).
+MODULE_TABLES = {
+    "compressibility": ("compressibility.csv", "compressibility", "steps"),
+    "shear_cell": ("shear_cell.csv", "shear_cell", "points"),
+    "shear_trace": ("shear_trace.csv", None, None),
+    "wall_friction": ("wall_friction.csv", "wall_friction", "points"),
+    "wall_friction_trace": ("wall_friction_trace.csv", None, None),
+}
+
+
+# A per-step response key of the FT4 modules ends in the step's stress after the unit:
+# compressibility_pct_at_0p5kPa, wall_friction_angle_deg_at_15kPa (docs/ft4-modules.md).
+_AT_STRESS = re.compile(r"_at_[0-9p]+kPa$")
+
 
 def unit_of(name):
-    """The unit a column or key name carries in its suffix ("height_mm" -> "mm"), "" if none."""
+    """The unit a column or key name carries in its suffix ("height_mm" -> "mm"), "" if none;
+    a trailing "_at_<X>kPa" of a per-step key is not the unit ("compressibility_pct_at_15kPa"
+    -> "%")."""
+    name = _AT_STRESS.sub("", name)
     for suffix, unit in _SUFFIXES:
         if name.endswith(suffix) and len(name) > len(suffix):
             return unit
@@ -127,6 +145,29 @@ def _read_traverse(dirpath, entry, fname):
     return df
 
 
+def _module_table(directory, summary, fname, key, rows_key):
+    """One FT4 module table: its CSV, else the summary object's list of rows; None if neither.
+    `.attrs` holds the summary object's other entries (the indices, notes, ...) and "units"."""
+    obj = (summary or {}).get(key) if key else None
+    obj = obj if isinstance(obj, dict) else None
+    df = _optional_csv(directory, fname)
+    if df is None and obj is not None and isinstance(obj.get(rows_key), list):
+        df = pd.DataFrame(obj[rows_key])
+        if rows_key == "points":
+            df.insert(0, "point", range(1, len(df) + 1))
+        df.attrs["file"] = None
+        df.attrs["comments"] = []
+        df.attrs["units"] = _units(df.columns)
+    if df is None:
+        return None
+    for k, v in (obj or {}).items():
+        if k != rows_key:
+            df.attrs[k] = v
+    df.attrs["units"] = dict(df.attrs.get("units", {}))
+    df.attrs["units"].update({k: unit_of(k) for k in (obj or {}) if k != rows_key})
+    return df
+
+
 class RunData:
     """A run directory read (read_run): manifest, summary, series, traverses, indices, units.
 
@@ -140,6 +181,14 @@ class RunData:
                the summary has the key as null, e.g. after an overload)
     units      dict: every column and summary key with a unit -> the unit
     beds       list of the bed files' paths (read each with read_bed)
+    compressibility, shear_cell, shear_trace, wall_friction, wall_friction_trace
+               DataFrames of the FT4 module tables (docs/ft4-modules.md), None where the run
+               has none: compressibility.csv (one row per normal stress step), shear_cell.csv
+               (one row per failure point), shear_trace.csv, wall_friction.csv,
+               wall_friction_trace.csv; a table whose CSV is missing is made from its
+               summary.json object. `.attrs` of compressibility / shear_cell / wall_friction
+               holds the rest of that object (e.g. cohesion_kPa, ffc, ffc_infinite, notes,
+               locus_angle_deg, wall_material) and "units"
     """
 
     def __init__(self, path):
@@ -153,6 +202,8 @@ class RunData:
         by_file = {e.get("file"): e for e in entries if isinstance(e, dict)}
         self.traverses = [_read_traverse(self.path, by_file.get(f), f) for f in files]
         self.beds = sorted(glob.glob(os.path.join(self.path, "bed_*.csv")))
+        for attr, (fname, key, rows_key) in MODULE_TABLES.items():
+            setattr(self, attr, _module_table(self.path, self.summary, fname, key, rows_key))
         s = self.summary or {}
         self.indices = {name: s[key] for name, key in INDEX_KEYS.items() if key in s}
         self.units = {}
@@ -163,6 +214,10 @@ class RunData:
             self.units.update({c: u for c, u in self.series.attrs["units"].items() if u})
         for t in self.traverses:
             self.units.update({c: u for c, u in t.attrs["units"].items() if u})
+        for attr in MODULE_TABLES:
+            t = getattr(self, attr)
+            if t is not None:
+                self.units.update({c: u for c, u in t.attrs["units"].items() if u})
 
     @property
     def status(self):

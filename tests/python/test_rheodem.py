@@ -223,6 +223,69 @@ class ReadersTest(unittest.TestCase):
         self.assertEqual(bed.attrs["spheres"], 1)
         self.assertEqual(bed.attrs["units"]["radius"], "m")
 
+    def test_ft4_module_tables(self):
+        # data/ft4_modules_run: a synthetic run of the three modules written by the C++ writers
+        # (tests/support/ft4_module_run.h; Ft4ModuleAnalysis.PythonTestRunDirectoryIsWhatTheWritersWrite
+        # keeps it equal to what they write).
+        run = rheodem.read_run(os.path.join(DATA, "ft4_modules_run"))
+        c = run.compressibility
+        self.assertEqual(list(c.columns), ["normal_stress_kPa", "height_mm", "compressibility_pct",
+                                           "bulk_density_kg_per_m3", "hold_time_s", "steady"])
+        self.assertEqual(len(c), 9)
+        self.assertEqual(c["normal_stress_kPa"].iloc[0], 0.5)
+        self.assertAlmostEqual(c["compressibility_pct"].iloc[-1], 8.1, places=6)
+        self.assertEqual(c["steady"].dtype, bool)
+        self.assertEqual(list(c["steady"]), [True] * 8 + [False])
+        self.assertEqual(c.attrs["units"]["compressibility_pct"], "%")
+        self.assertEqual(c.attrs["units"]["bulk_density_kg_per_m3"], "kg/m^3")
+        self.assertAlmostEqual(c.attrs["initial_height_mm"], 20.37, places=9)
+        sc = run.shear_cell
+        self.assertEqual(list(sc.columns), ["point", "normal_stress_kPa", "shear_stress_kPa",
+                                            "pre_shear_shear_stress_kPa"])
+        self.assertEqual(list(sc["normal_stress_kPa"]), [7, 6, 5, 4, 3])
+        self.assertEqual(sc.attrs["units"]["shear_stress_kPa"], "kPa")
+        for key in ("cohesion_kPa", "ffc", "unconfined_yield_strength_kPa", "major_principal_stress_kPa",
+                    "angle_internal_friction_deg"):
+            self.assertEqual(sc.attrs[key], run.summary[key], key)
+        self.assertEqual(sc.attrs["units"]["cohesion_kPa"], "kPa")
+        self.assertEqual(sc.attrs["notes"], [])
+        tr = run.shear_trace
+        self.assertEqual(list(tr.columns), ["time_s", "phase", "step", "normal_stress_Pa", "shear_stress_Pa",
+                                            "head_height_mm", "head_angle_deg"])
+        self.assertEqual(set(tr["phase"]), {"pre-shear", "shear"})
+        self.assertEqual(tr.attrs["units"]["head_angle_deg"], "deg")
+        self.assertEqual(tr.attrs["units"]["shear_stress_Pa"], "Pa")
+        w = run.wall_friction
+        self.assertEqual(list(w["normal_stress_kPa"]), [15, 12, 9, 6, 3])
+        self.assertEqual(w.attrs["wall_material"], "steel-304")
+        self.assertAlmostEqual(w.attrs["locus_angle_deg"], 18, places=9)
+        self.assertAlmostEqual(w["wall_friction_angle_deg"].iloc[-1], run.summary["wall_friction_angle_deg_at_3kPa"],
+                               places=6)
+        self.assertEqual(len(run.wall_friction_trace), 100)
+        self.assertEqual(run.units["compressibility_pct_at_15kPa"], "%")
+        self.assertEqual(run.units["wall_friction_angle_deg_at_3kPa"], "deg")
+        self.assertEqual(run.units["bulk_density_at_15kPa_kg_per_m3"], "kg/m^3")
+        self.assertEqual(run.units["cohesion_kPa"], "kPa")
+        # Without the CSVs the tables come from summary.json; a run without the modules has none.
+        d = fresh("modules_summary_only")
+        for f in ("manifest.json", "summary.json"):
+            shutil.copy(os.path.join(DATA, "ft4_modules_run", f), d)
+        run2 = rheodem.read_run(d)
+        self.assertEqual(list(run2.shear_cell["point"]), [1, 2, 3, 4, 5])
+        self.assertEqual(list(run2.shear_cell["shear_stress_kPa"].round(6)), list(sc["shear_stress_kPa"].round(6)))
+        self.assertEqual(list(run2.compressibility["steady"]), list(c["steady"]))
+        self.assertIsNone(run2.shear_trace)
+        self.assertIsNone(run2.wall_friction_trace)
+        self.assertEqual(run2.wall_friction.attrs["units"]["wall_friction_angle_deg"], "deg")
+        d = fresh("modules_none")
+        with open(os.path.join(d, "manifest.json"), "w") as f:
+            f.write('{"software": "rheodem", "status": "complete"}\n')
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            f.write('{"program_preset": "svfr", "traverses": []}\n')
+        run3 = rheodem.read_run(d)
+        for attr in ("compressibility", "shear_cell", "shear_trace", "wall_friction", "wall_friction_trace"):
+            self.assertIsNone(getattr(run3, attr), attr)
+
     def test_old_bed_file_and_units(self):
         d = fresh("bed")
         p = os.path.join(d, "bed_settled.csv")
