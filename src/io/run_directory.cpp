@@ -26,7 +26,8 @@ namespace {
 const char* const kRunFileNames[] = {
     "manifest.json", "summary.json", "series.csv", "checkpoint.ckpt", "checkpoint.json",
     "failure_snapshot.vtp", "failure_state.ckpt", "particles.pvd", "clumps.pvd", "bed_settled.csv",
-    "bed_settled.json", "bed_split.csv", "bed_split.json"};
+    "bed_settled.json", "bed_split.csv", "bed_split.json", "compressibility.csv", "shear_cell.csv",
+    "shear_trace.csv", "wall_friction.csv", "wall_friction_trace.csv"};
 
 // "<name>.tmp" (AtomicOutput, checkpoints) or "<name>.tmp.<pid>" (write_file_atomic) -> "<name>".
 std::string without_temp_suffix(const std::string& rel) {
