@@ -194,6 +194,22 @@ TEST(Ft4ModuleAnalysis, PreShearPointAboveTheLocusHasNoMajorPrincipalStress) {
     EXPECT_EQ(j["notes"].size(), y.notes.size());
 }
 
+TEST(Ft4ModuleAnalysis, PreShearPointNearTheOriginGivesNoOrAPartialCircle) {
+    const auto pts = locus_points(1000, 30, {3000, 5000, 7000});
+    // (0.1 kPa, 0.01 kPa): the tangent circle through it has its centre at sigma < 0.
+    const YieldLocus y = yield_locus({100, 10}, pts);
+    EXPECT_TRUE(std::isfinite(y.unconfined_yield_strength));
+    EXPECT_TRUE(std::isnan(y.major_principal_stress) && std::isnan(y.ffc) && std::isnan(y.mps_circle_centre));
+    EXPECT_TRUE(has_note(y.notes, "positive centre and radius"));
+    // (0.2 kPa, 0.9 kPa): centre 83 Pa, radius 908 Pa: sigma_1 and ffc, but no effective angle.
+    const YieldLocus z = yield_locus({200, 900}, pts);
+    EXPECT_NEAR(z.mps_circle_centre, 83.0759, 1e-3);
+    EXPECT_NEAR(z.major_principal_stress, 83.0759 + 907.5634, 1e-3);
+    EXPECT_TRUE(std::isfinite(z.ffc));
+    EXPECT_TRUE(std::isnan(z.effective_angle_deg));
+    EXPECT_TRUE(has_note(z.notes, "no effective angle"));
+}
+
 TEST(Ft4ModuleAnalysis, TooFewOrDegenerateFailurePointsGiveNoLocus) {
     for (const auto& pts : {std::vector<ShearPoint>{}, std::vector<ShearPoint>{{3000, 2000}},
                             std::vector<ShearPoint>{{3000, 2000}, {3000, 2100}}}) {

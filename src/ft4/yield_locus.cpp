@@ -119,6 +119,12 @@ YieldLocus yield_locus(ShearPoint pre_shear, const std::vector<ShearPoint>& fail
     if (disc < 0 && disc > -1e-12 * b * b) disc = 0;  // a point on the locus: a double root, rounded
     const double sm = disc >= 0 ? (b - std::sqrt(disc)) / (k * k) : kNaN;
     const double r = sm * s + c * k;
+    if (!(disc >= 0) || !(sm > 0) || !(r > 0)) {
+        y.notes.push_back(fmt::format(
+            "no circle through the pre-shear point ({:.6g} kPa, {:.6g} kPa) is tangent to the locus with a positive "
+            "centre and radius: major principal stress, ffc and effective angle are null", sp * 1e-3, tp * 1e-3));
+        return y;
+    }
     y.mps_circle_centre = sm;
     y.mps_circle_radius = r;
     y.major_principal_stress = sm + r;
