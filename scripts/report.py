@@ -675,13 +675,19 @@ def yield_locus_plot(ax, sc):
                     label="effective yield locus")
     ax.plot(sx, tx, "o", color="C0", label="failure points")
     ax.plot([sp], [tp], "D", color="C3", ms=6, label="pre-shear (mean)")
+    top = max([v for v in tx + [tp] if v == v] + [c2[1] if c2 else 0.0, c1[1] if c1 else 0.0, 1e-9]) * 1.25
     ax.set_xlim(0, right)
-    ax.set_ylim(bottom=0)
-    ax.set_aspect("equal", adjustable="box")
+    ax.set_ylim(0, top)
     ax.set_xlabel("normal stress σ [kPa]")
-    ax.set_ylabel("shear stress τ [kPa]")
+    # Equal scales draw the circles round; a flat locus (tau range under a third of sigma's)
+    # would leave a sliver of a plot, so it gets free scales and says so.
+    if top >= right / 3:
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_ylabel("shear stress τ [kPa]")
+    else:
+        ax.set_ylabel("shear stress τ [kPa]\n(not to the σ scale)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=6, loc="upper left")
+    ax.legend(fontsize=6, loc="best", framealpha=0.7)
 
 
 def wall_friction_plot(ax, wf):
@@ -763,9 +769,12 @@ def draw_module_table(ax, title, rows):
     ax.set_title(title, fontsize=9, weight="bold", loc="left")
 
 
+TRACE_STYLES = {"pre-shear": "--", "shear": "-", "wall-shear": "-"}  # other phases (load, relax): dotted
+
+
 def trace_plot(ax, rows):
-    """Shear stress against time, a colour per step, solid for shear / wall sliding, dashed for
-    the pre-shear of that step."""
+    """Shear stress against time, a colour per step: solid for shear to failure and wall
+    sliding, dashed for the pre-shear, dotted for the other phases (loading, relaxing)."""
     t = np.array([fnum(r.get("time_s")) for r in rows])
     tau = np.array([fnum(r.get("shear_stress_Pa")) for r in rows]) * 1e-3
     step = [r.get("step", "") for r in rows]
@@ -778,16 +787,14 @@ def trace_plot(ax, rows):
             segs.append(((step[i], phase[i]), [i]))
         else:
             segs[-1][1].append(i)
-    done = set()
     for (st, ph), idx in segs:
-        lab = "step %s" % st if st not in done else None
-        done.add(st)
-        ax.plot(t[idx], tau[idx], "--" if ph == "pre-shear" else "-", color=cols[st], lw=0.9, label=lab)
+        ax.plot(t[idx], tau[idx], TRACE_STYLES.get(ph, ":"), color=cols[st], lw=0.9)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("shear stress τ [kPa]")
     ax.grid(alpha=0.3)
-    if len(steps) <= 12:
-        ax.legend(fontsize=6, ncol=2)
+    if len(steps) <= 12:  # one solid line per step, whatever phase it began with
+        ax.legend([matplotlib.lines.Line2D([], [], color=cols[st]) for st in steps],
+                  ["step %s" % st for st in steps], fontsize=6, ncol=2)
 
 
 MODULE_TITLES = {"compressibility": "Compressibility", "shear_cell": "Shear cell: yield locus and Mohr circles",
@@ -796,6 +803,7 @@ MODULE_PLOTS = {"compressibility": compressibility_plot, "shear_cell": yield_loc
                 "wall_friction": wall_friction_plot}
 MODULE_FIGURES = {"compressibility": "compressibility", "shear_cell": "yield_locus", "wall_friction": "wall_friction"}
 MODULE_TRACES = {"shear_cell": "shear_trace", "wall_friction": "wall_friction_trace"}
+TRACE_KEYS = {"shear_trace": "dashed: pre-shear, dotted: load, relax", "wall_friction_trace": "dotted: load"}
 
 
 def module_report_json(name, m):
@@ -833,9 +841,16 @@ def report_module_run(d, out, man, s):
     if unsteady:
         notes.append("compressibility: the hold at %s kPa ended (maximum hold time) before the bed height was steady"
                      % ", ".join(fmt_value(p.get("normal_stress_kPa")) for p in unsteady))
+    # A run of one module (every real run) also gets its trace on the page, full width.
+    traces = {}
+    for k in mods:
+        name = MODULE_TRACES.get(k)
+        traces[k] = read_csv(os.path.join(d, name + ".csv")) if name else []
+    page_trace = traces[mods[0]] if len(mods) == 1 else []
     fig = plt.figure(figsize=(8.27, 11.69))
-    gs = fig.add_gridspec(1 + len(mods) + 1, 2, height_ratios=[title_height(head, conf)] + [1.7] * len(mods) + [0.7],
-                          hspace=0.42, wspace=0.3, left=0.08, right=0.96, top=0.965, bottom=0.03)
+    ratios = [title_height(head, conf)] + [1.7] * len(mods) + ([1.2] if page_trace else []) + [0.7]
+    gs = fig.add_gridspec(len(ratios), 2, height_ratios=ratios, hspace=0.42, wspace=0.3, left=0.08, right=0.96,
+                          top=0.965, bottom=0.03)
     draw_title_block(fig.add_subplot(gs[0, :]), "rheodem FT4 report: %s" % os.path.basename(os.path.abspath(d)),
                      head, conf)
     for i, k in enumerate(mods):
@@ -843,7 +858,12 @@ def report_module_run(d, out, man, s):
         MODULE_PLOTS[k](ax, s[k])
         ax.set_title(MODULE_TITLES[k], fontsize=9, loc="left")
         draw_module_table(fig.add_subplot(gs[1 + i, 1]), "Results", module_rows(k, s[k]))
-    warns = draw_warnings(fig.add_subplot(gs[1 + len(mods), :]), s, notes)
+    if page_trace:
+        ax = fig.add_subplot(gs[1 + len(mods), :])
+        trace_plot(ax, page_trace)
+        tn = MODULE_TRACES[mods[0]]
+        ax.set_title("%s.csv: shear stress against time (%s)" % (tn, TRACE_KEYS[tn]), fontsize=9, loc="left")
+    warns = draw_warnings(fig.add_subplot(gs[len(ratios) - 1, :]), s, notes)
     fig.savefig(os.path.join(out, "report.pdf"), metadata={"Title": "rheodem FT4 report", "Creator": "rheodem report"})
     fig.savefig(os.path.join(out, "report.png"), dpi=110)
     plt.close(fig)
@@ -858,11 +878,11 @@ def report_module_run(d, out, man, s):
         save(fig, out, MODULE_FIGURES[k])
         figures.append(MODULE_FIGURES[k])
         trace = MODULE_TRACES.get(k)
-        rows = read_csv(os.path.join(d, trace + ".csv")) if trace else []
+        rows = traces[k]
         if rows:
             fig, ax = plt.subplots(figsize=(8, 4))
             trace_plot(ax, rows)
-            ax.set_title("%s: %s.csv (dashed: pre-shear)" % (name, trace), fontsize=10, loc="left")
+            ax.set_title("%s: %s.csv (%s)" % (name, trace, TRACE_KEYS[trace]), fontsize=10, loc="left")
             save(fig, out, trace)
             figures.append(trace)
     j = {"kind": "module run", "run": os.path.abspath(d), "preset": preset}
