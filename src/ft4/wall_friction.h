@@ -5,7 +5,8 @@
 //   locus angle = atan(slope)
 // Edge cases (a sentence in `notes` each; NaN is null in the JSON): fewer than 2 points or all
 // at one normal stress: no locus (slope, adhesion, angle, r_squared NaN); a point with
-// sigma_w <= 0: its angle NaN.
+// sigma_w <= 0: its angle NaN. tau_w comes from the head torque by shear_stress_of_torque()
+// (declared in yield_locus.h, included here: both shear tests use it).
 #pragma once
 
 #include <string>

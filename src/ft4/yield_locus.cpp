@@ -77,8 +77,9 @@ YieldLocus yield_locus(ShearPoint pre_shear, const std::vector<ShearPoint>& fail
     y.angle_internal_friction_deg = std::atan(m) * kDeg;
     if (c < 0) {
         y.negative_cohesion = true;
-        y.notes.push_back(fmt::format("the fitted cohesion is negative ({:.6g} kPa), kept as fitted: the locus "
-                                      "meets tau = 0 at sigma = {:.6g} kPa > 0", c * 1e-3, -c / m * 1e-3));
+        y.notes.push_back(m > 0 ? fmt::format("the fitted cohesion is negative ({:.6g} kPa), kept as fitted: the "
+                                              "locus meets tau = 0 at sigma = {:.6g} kPa > 0", c * 1e-3, -c / m * 1e-3)
+                                : fmt::format("the fitted cohesion is negative ({:.6g} kPa), kept as fitted", c * 1e-3));
     }
     if (!(m > 0)) {
         y.notes.push_back(fmt::format("the locus slope is {:.6g} (angle of internal friction <= 0): no Mohr circle "
