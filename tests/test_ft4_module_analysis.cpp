@@ -6,9 +6,11 @@
 // c = 0 gives sigma_c = 0 and ffc = inf; the edge cases leave their notes; compressibility of
 // given heights; the wall friction angle of tau = sigma tan 20 deg; tau = 3T/(2 pi R^3) against
 // the integral of tau r dA; the JSON keys and CSV columns h-press writes; argument errors; the
-// Python tests' synthetic run directory is what the writers write today.
+// Python tests' synthetic run directory is what the writers write today; a study takes the
+// modules' headline values as responses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "support/files.h"
@@ -31,6 +34,8 @@
 #include "ft4/wall_friction.h"
 #include "ft4/wall_friction_output.h"
 #include "ft4/yield_locus.h"
+#include "study/results.h"
+#include "study/study_dir.h"
 
 using namespace rheo;
 using ojson = nlohmann::ordered_json;
@@ -444,4 +449,45 @@ TEST(Ft4ModuleAnalysis, PythonTestRunDirectoryIsWhatTheWritersWrite) {
     for (const char* f : {"compressibility.csv", "shear_cell.csv", "shear_trace.csv", "wall_friction.csv",
                           "wall_friction_trace.csv"})
         EXPECT_EQ(test::slurp(dir / f), test::slurp(fixture / f)) << f << " (" << hint << ")";
+}
+
+// A study of two complete cases whose summaries are the synthetic module run (one with a
+// cohesionless locus: ffc null) has the modules' headline keys as responses.
+TEST(Ft4ModuleAnalysis, StudyResponsesIncludeTheModuleIndices) {
+    const auto dir = test::temp_dir("ft4_module_analysis_study");
+    study::Study st;
+    st.name = "modules";
+    test::ModuleRunInput cohesionless;
+    cohesionless.cohesion = 0;
+    cohesionless.scatter = {1, 1, 1, 1, 1};
+    std::vector<test::ModuleRun> runs;
+    for (int i = 0; i < 2; ++i) {
+        study::Case c;
+        c.index = c.point = i;
+        c.id = fmt::format("p{:04d}_r00", i);
+        st.cases.push_back(c);
+        runs.push_back(test::write_module_run(study::case_dir(dir.string(), c), i ? cohesionless : test::ModuleRunInput{}));
+        study::CaseStatus cs;
+        cs.status = "complete";
+        cs.exit_code = 0;
+        study::write_case_status(dir.string(), c, cs);
+    }
+    const study::Results r = study::gather_results(st, dir.string());
+    const std::vector<std::string> want = {"compressibility_pct_at_15kPa", "bulk_density_at_15kPa_kg_per_m3",
+                                           "cohesion_kPa", "ffc", "unconfined_yield_strength_kPa",
+                                           "major_principal_stress_kPa", "angle_internal_friction_deg",
+                                           "wall_friction_angle_deg"};
+    for (const auto& name : want)
+        EXPECT_NE(std::find(r.response_names.begin(), r.response_names.end(), name), r.response_names.end()) << name;
+    ASSERT_EQ(r.rows.size(), 2u);
+    auto value = [&](int row, const std::string& name) {
+        const auto at = std::find(r.response_names.begin(), r.response_names.end(), name) - r.response_names.begin();
+        return r.rows[static_cast<std::size_t>(row)].responses[static_cast<std::size_t>(at)];
+    };
+    EXPECT_NEAR(value(0, "ffc"), runs[0].locus.ffc, 1e-12 * runs[0].locus.ffc);
+    EXPECT_NEAR(value(0, "cohesion_kPa"), runs[0].locus.cohesion * 1e-3, 1e-12);
+    EXPECT_NEAR(value(0, "compressibility_pct_at_15kPa"), 8.1, 1e-9);
+    EXPECT_NEAR(value(0, "wall_friction_angle_deg"), 18, 1e-9);
+    EXPECT_TRUE(std::isnan(value(1, "ffc")));  // infinite: null in summary.json, an empty cell
+    EXPECT_EQ(value(1, "cohesion_kPa"), 0.0);
 }

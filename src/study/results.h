@@ -13,9 +13,13 @@
 
 namespace rheo::study {
 
-// summary.json keys taken as responses, in column order.
+// summary.json keys taken as responses, in column order: the dynamic test's, then the FT4
+// modules' headline values (docs/ft4-modules.md; the other per-step keys are not responses).
 inline const std::vector<std::string> kResponseKeys = {
-    "flow_energy_mJ", "bfe_mJ", "si", "fri", "se_mJ_per_g", "cbd_g_per_mL", "bed_height_mm", "bed_mass_g"};
+    "flow_energy_mJ", "bfe_mJ", "si", "fri", "se_mJ_per_g", "cbd_g_per_mL", "bed_height_mm", "bed_mass_g",
+    "compressibility_pct_at_15kPa", "bulk_density_at_15kPa_kg_per_m3", "cohesion_kPa", "ffc",
+    "unconfined_yield_strength_kPa", "major_principal_stress_kPa", "angle_internal_friction_deg",
+    "wall_friction_angle_deg"};
 
 struct ResultRow {
     std::string id;
