@@ -85,4 +85,23 @@ RHEO_SIMD_INLINE V4 select(M4 m, const V4& a, const V4& b) noexcept {
     return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 
+// Four lanes read at once: lane l = a[idx[l]] (four scalar loads combined in registers, no gather
+// instruction), and the three columns of a structure-of-arrays 3-vector the same way. Building
+// the whole value instead of setting it lane by lane (set_lane) lets the compiler keep it in
+// registers: in the pair batches that was 30 % of the four-lane loading's instructions
+// (docs/performance.md, 2026-12-25).
+RHEO_SIMD_INLINE D4 gather4(const double* a, const int idx[kLanes]) noexcept {
+    return D4{a[idx[0]], a[idx[1]], a[idx[2]], a[idx[3]]};
+}
+RHEO_SIMD_INLINE V4 gather4(const double* x, const double* y, const double* z, const int idx[kLanes]) noexcept {
+    return {gather4(x, idx), gather4(y, idx), gather4(z, idx)};
+}
+// Lane l = (row[l][first], row[l][first + 1], row[l][first + 2]): a 3-vector per lane from
+// per-lane records (a contact's history slots).
+RHEO_SIMD_INLINE V4 gather_rows(const double* const row[kLanes], int first) noexcept {
+    return {D4{row[0][first], row[1][first], row[2][first], row[3][first]},
+            D4{row[0][first + 1], row[1][first + 1], row[2][first + 1], row[3][first + 1]},
+            D4{row[0][first + 2], row[1][first + 2], row[2][first + 2], row[3][first + 2]}};
+}
+
 }  // namespace rheo

@@ -283,12 +283,7 @@ struct ParamsCache {
     }
 };
 
-// A lane's tangential and rolling history, in and out.
-RHEO_SIMD_INLINE void load_history(const double* h, int l, V4& hist_t, V4& hist_r) {
-    set_lane(hist_t, l, h[0], h[1], h[2]);
-    set_lane(hist_r, l, h[3], h[4], h[5]);
-}
-
+// A lane's tangential and rolling history out (in: gather_rows of the four lanes' slots).
 RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, double* h) {
     get_lane(hist_t, l, h);
     get_lane(hist_r, l, h + 3);
@@ -296,10 +291,27 @@ RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, d
 
 RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], v.z[l]}; }
 
+// A field of the four lanes' candidates as one value (lane l = c[l]->*field).
+template <class C>
+RHEO_SIMD_INLINE D4 field4(const C* const c[kLanes], double C::*field) {
+    return D4{c[0]->*field, c[1]->*field, c[2]->*field, c[3]->*field};
+}
+template <class C>
+RHEO_SIMD_INLINE V4 field4(const C* const c[kLanes], Vec3 C::*field) {
+    return {D4{(c[0]->*field).x, (c[1]->*field).x, (c[2]->*field).x, (c[3]->*field).x},
+            D4{(c[0]->*field).y, (c[1]->*field).y, (c[2]->*field).y, (c[3]->*field).y},
+            D4{(c[0]->*field).z, (c[1]->*field).z, (c[2]->*field).z, (c[3]->*field).z}};
+}
+template <class C>
+RHEO_SIMD_INLINE void indices4(const C* const c[kLanes], int C::*field, int idx[kLanes]) {
+    for (int l = 0; l < kLanes; ++l) idx[l] = c[l]->*field;
+}
+
 // The four-lane evaluator (contact/pair_law_x4.h): the in-reach candidates are queued across
 // rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
-// not stored). Lanes says what a candidate is: load(c, l, in) fills lane l of the kernel's input,
-// history(c) and touch(c) are its history and touching flag, pair(c) its material pair,
+// not stored). Lanes says what a candidate is: load(c, in) fills the kernel's input from the four
+// lanes' candidates c[0..3] at once (whole D4 values: gather4, field4), history(c) and touch(c)
+// are a candidate's history and touching flag, pair(c) its material pair,
 // evaluate(params, in, hist_t, hist_r, out) is the kernel and store(c, l, in, out) keeps the
 // results of a touching lane. Forced inline into the AVX2 entry points below (on plain SSE2 the
 // four lanes are slower than the scalar kernel).
@@ -321,20 +333,22 @@ struct LaneQueue {
         if (queued > 0) evaluate(queued);
     }
     RHEO_SIMD_INLINE void evaluate(int count) {
-        typename Lanes::Input in;
+        const typename Lanes::Candidate* c[kLanes];
+        double* hist[kLanes];
         const PairParams* pp[kLanes];
-        V4 hist_t, hist_r;
         for (int l = 0; l < kLanes; ++l) {
-            const auto& c = queue[l < count ? l : 0];
-            lanes.load(c, l, in);
-            load_history(lanes.history(c), l, hist_t, hist_r);
-            pp[l] = &lanes.pair(c);
+            c[l] = &queue[l < count ? l : 0];
+            hist[l] = lanes.history(*c[l]);
+            pp[l] = &lanes.pair(*c[l]);
         }
+        typename Lanes::Input in;
+        lanes.load(c, in);
+        V4 hist_t = gather_rows(hist, 0), hist_r = gather_rows(hist, 3);
         PairOutputX4 out;
         lanes.evaluate(params.lanes(pp), in, hist_t, hist_r, out);
         for (int l = 0; l < count; ++l) {
             const auto& c = queue[l];
-            store_history(hist_t, hist_r, l, lanes.history(c));
+            store_history(hist_t, hist_r, l, hist[l]);
             const bool touching = out.touching[l] != 0;
             lanes.touch(c) = touching ? 1 : 0;
             if (touching) lanes.store(c, l, in, out);
@@ -351,17 +365,20 @@ struct PairLanes {
     const Model& m;
     State& s;
 
-    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& in) const {
-        const int i = c.i, j = c.j;
-        set_lane(in.d, l, c.dx, c.dy, c.dz);
-        in.r2[l] = c.r2;
-        in.r_i[l] = s.radius[i];
-        in.r_j[l] = s.radius[j];
-        in.m_i[l] = s.mass[i];
-        in.m_j[l] = s.mass[j];
-        set_lane(in.v_rel, l, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]);
-        set_lane(in.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-        set_lane(in.w_j, l, s.wx[j], s.wy[j], s.wz[j]);
+    RHEO_SIMD_INLINE void load(const Candidate* const c[kLanes], Input& in) const {
+        int i[kLanes], j[kLanes];
+        indices4(c, &Candidate::i, i);
+        indices4(c, &Candidate::j, j);
+        in.d = V4{field4(c, &Candidate::dx), field4(c, &Candidate::dy), field4(c, &Candidate::dz)};
+        in.r2 = field4(c, &Candidate::r2);
+        in.r_i = gather4(s.radius.data(), i);
+        in.r_j = gather4(s.radius.data(), j);
+        in.m_i = gather4(s.mass.data(), i);
+        in.m_j = gather4(s.mass.data(), j);
+        // Lane by lane the scalar kernels' v_i - v_j.
+        in.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), i) - gather4(s.vx.data(), s.vy.data(), s.vz.data(), j);
+        in.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), i);
+        in.w_j = gather4(s.wx.data(), s.wy.data(), s.wz.data(), j);
     }
     RHEO_SIMD_INLINE double* history(const Candidate& c) const {
         return s.nbr.hist.data() + c.k * Law::kHistorySlots;
@@ -389,17 +406,19 @@ struct WallLanes {
     const Model& m;
     State& s;
 
-    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& g) const {
-        const int i = c.i;
-        set_lane(g.n, l, c.n.x, c.n.y, c.n.z);
-        g.overlap[l] = c.overlap;
-        g.r_i[l] = s.radius[i];
-        g.r_j[l] = 0.0;
-        g.r_eff[l] = s.radius[i];
-        g.m_eff[l] = s.mass[i];
-        set_lane(g.v_rel, l, s.vx[i] - c.v_wall.x, s.vy[i] - c.v_wall.y, s.vz[i] - c.v_wall.z);
-        set_lane(g.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-        set_lane(g.w_j, l, 0.0, 0.0, 0.0);
+    RHEO_SIMD_INLINE void load(const Candidate* const c[kLanes], Input& g) const {
+        int i[kLanes];
+        indices4(c, &Candidate::i, i);
+        g.n = field4(c, &Candidate::n);
+        g.overlap = field4(c, &Candidate::overlap);
+        g.r_i = gather4(s.radius.data(), i);
+        g.r_j = splat(0.0);
+        g.r_eff = g.r_i;
+        g.m_eff = gather4(s.mass.data(), i);
+        // Lane by lane the scalar wall stage's v_i - v_wall.
+        g.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), i) - field4(c, &Candidate::v_wall);
+        g.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), i);
+        g.w_j = V4{splat(0.0), splat(0.0), splat(0.0)};
     }
     RHEO_SIMD_INLINE double* history(const Candidate& c) const {
         return s.wall_hist.data() + c.slot * Law::kHistorySlots;
