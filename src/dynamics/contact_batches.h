@@ -291,67 +291,52 @@ RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, d
 
 RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], v.z[l]}; }
 
-// A field of the four lanes' candidates as one value (lane l = c[l]->*field).
-template <class C>
-RHEO_SIMD_INLINE D4 field4(const C* const c[kLanes], double C::*field) {
-    return D4{c[0]->*field, c[1]->*field, c[2]->*field, c[3]->*field};
-}
-template <class C>
-RHEO_SIMD_INLINE V4 field4(const C* const c[kLanes], Vec3 C::*field) {
-    return {D4{(c[0]->*field).x, (c[1]->*field).x, (c[2]->*field).x, (c[3]->*field).x},
-            D4{(c[0]->*field).y, (c[1]->*field).y, (c[2]->*field).y, (c[3]->*field).y},
-            D4{(c[0]->*field).z, (c[1]->*field).z, (c[2]->*field).z, (c[3]->*field).z}};
-}
-template <class C>
-RHEO_SIMD_INLINE void indices4(const C* const c[kLanes], int C::*field, int idx[kLanes]) {
-    for (int l = 0; l < kLanes; ++l) idx[l] = c[l]->*field;
-}
-
 // The four-lane evaluator (contact/pair_law_x4.h): the in-reach candidates are queued across
 // rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
-// not stored). Lanes says what a candidate is: load(c, in) fills the kernel's input from the four
-// lanes' candidates c[0..3] at once (whole D4 values: gather4, field4), history(c) and touch(c)
-// are a candidate's history and touching flag, pair(c) its material pair,
-// evaluate(params, in, hist_t, hist_r, out) is the kernel and store(c, l, in, out) keeps the
+// not stored). Lanes says what a candidate is: its Queue holds four candidates as a structure of
+// arrays (put(l, c) and get(l) write and read lane l), so that the kernel's inputs are read as
+// whole D4 values (load(q, in), with gather4 for the particles' columns); history(q, l) and
+// touch(q, l) are lane l's history and touching flag, pair(q, l) its material pair,
+// evaluate(params, in, hist_t, hist_r, out) is the kernel and store(q, l, in, out) keeps the
 // results of a touching lane. Forced inline into the AVX2 entry points below (on plain SSE2 the
 // four lanes are slower than the scalar kernel).
 template <class Lanes>
 struct LaneQueue {
     Lanes lanes;
     ParamsCache params{};
-    typename Lanes::Candidate queue[kLanes]{};
+    typename Lanes::Queue queue{};
     int queued = 0;
 
     RHEO_SIMD_INLINE void add(const typename Lanes::Candidate& c) {
-        queue[queued] = c;
+        queue.put(queued, c);
         if (++queued == kLanes) {
             evaluate(kLanes);
             queued = 0;
         }
     }
     RHEO_SIMD_INLINE void finish() {
-        if (queued > 0) evaluate(queued);
+        if (queued == 0) return;
+        const auto first = queue.get(0);
+        for (int l = queued; l < kLanes; ++l) queue.put(l, first);
+        evaluate(queued);
     }
     RHEO_SIMD_INLINE void evaluate(int count) {
-        const typename Lanes::Candidate* c[kLanes];
         double* hist[kLanes];
         const PairParams* pp[kLanes];
         for (int l = 0; l < kLanes; ++l) {
-            c[l] = &queue[l < count ? l : 0];
-            hist[l] = lanes.history(*c[l]);
-            pp[l] = &lanes.pair(*c[l]);
+            hist[l] = lanes.history(queue, l);
+            pp[l] = &lanes.pair(queue, l);
         }
         typename Lanes::Input in;
-        lanes.load(c, in);
+        lanes.load(queue, in);
         V4 hist_t = gather_rows(hist, 0), hist_r = gather_rows(hist, 3);
         PairOutputX4 out;
         lanes.evaluate(params.lanes(pp), in, hist_t, hist_r, out);
         for (int l = 0; l < count; ++l) {
-            const auto& c = queue[l];
             store_history(hist_t, hist_r, l, hist[l]);
             const bool touching = out.touching[l] != 0;
-            lanes.touch(c) = touching ? 1 : 0;
-            if (touching) lanes.store(c, l, in, out);
+            lanes.touch(queue, l) = touching ? 1 : 0;
+            if (touching) lanes.store(queue, l, in, out);
         }
     }
 };
@@ -365,36 +350,51 @@ struct PairLanes {
     const Model& m;
     State& s;
 
-    RHEO_SIMD_INLINE void load(const Candidate* const c[kLanes], Input& in) const {
+    struct Queue {
+        std::int64_t k[kLanes];
         int i[kLanes], j[kLanes];
-        indices4(c, &Candidate::i, i);
-        indices4(c, &Candidate::j, j);
-        in.d = V4{field4(c, &Candidate::dx), field4(c, &Candidate::dy), field4(c, &Candidate::dz)};
-        in.r2 = field4(c, &Candidate::r2);
-        in.r_i = gather4(s.radius.data(), i);
-        in.r_j = gather4(s.radius.data(), j);
-        in.m_i = gather4(s.mass.data(), i);
-        in.m_j = gather4(s.mass.data(), j);
+        D4 dx, dy, dz, r2;
+
+        RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
+            k[l] = c.k;
+            i[l] = c.i;
+            j[l] = c.j;
+            dx[l] = c.dx;
+            dy[l] = c.dy;
+            dz[l] = c.dz;
+            r2[l] = c.r2;
+        }
+        RHEO_SIMD_INLINE Candidate get(int l) const { return {k[l], i[l], j[l], dx[l], dy[l], dz[l], r2[l]}; }
+    };
+
+    RHEO_SIMD_INLINE void load(const Queue& q, Input& in) const {
+        in.d = V4{q.dx, q.dy, q.dz};
+        in.r2 = q.r2;
+        in.r_i = gather4(s.radius.data(), q.i);
+        in.r_j = gather4(s.radius.data(), q.j);
+        in.m_i = gather4(s.mass.data(), q.i);
+        in.m_j = gather4(s.mass.data(), q.j);
         // Lane by lane the scalar kernels' v_i - v_j.
-        in.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), i) - gather4(s.vx.data(), s.vy.data(), s.vz.data(), j);
-        in.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), i);
-        in.w_j = gather4(s.wx.data(), s.wy.data(), s.wz.data(), j);
+        in.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.i) - gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.j);
+        in.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.i);
+        in.w_j = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.j);
     }
-    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
-        return s.nbr.hist.data() + c.k * Law::kHistorySlots;
+    RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
+        return s.nbr.hist.data() + q.k[l] * Law::kHistorySlots;
     }
-    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.nbr.touching[c.k]; }
-    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
-        return m.pair(s.material[c.i], s.material[c.j]);
+    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.nbr.touching[q.k[l]]; }
+    RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
+        return m.pair(s.material[q.i[l]], s.material[q.j[l]]);
     }
     RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& in, V4& hist_t, V4& hist_r,
                                    PairOutputX4& out) const {
         X4::evaluate(p, in, m.dt, hist_t, hist_r, out);
     }
-    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& in, const PairOutputX4& out) const {
+    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& in, const PairOutputX4& out) const {
+        const int i = q.i[l];
         const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
-        s.row_max_overlap[c.i] = std::max(s.row_max_overlap[c.i], worst);
-        store_pair_result(s, c.k, c.i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
+        s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
+        store_pair_result(s, q.k[l], i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
     }
 };
 
@@ -406,34 +406,52 @@ struct WallLanes {
     const Model& m;
     State& s;
 
-    RHEO_SIMD_INLINE void load(const Candidate* const c[kLanes], Input& g) const {
-        int i[kLanes];
-        indices4(c, &Candidate::i, i);
-        g.n = field4(c, &Candidate::n);
-        g.overlap = field4(c, &Candidate::overlap);
-        g.r_i = gather4(s.radius.data(), i);
+    struct Queue {
+        std::int64_t slot[kLanes];
+        int i[kLanes], w[kLanes];
+        V4 n, v_wall;
+        D4 overlap;
+
+        RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
+            slot[l] = c.slot;
+            i[l] = c.i;
+            w[l] = c.w;
+            set_lane(n, l, c.n.x, c.n.y, c.n.z);
+            set_lane(v_wall, l, c.v_wall.x, c.v_wall.y, c.v_wall.z);
+            overlap[l] = c.overlap;
+        }
+        RHEO_SIMD_INLINE Candidate get(int l) const {
+            return {slot[l], i[l], w[l], lane_of(n, l), lane_of(v_wall, l), overlap[l]};
+        }
+    };
+
+    RHEO_SIMD_INLINE void load(const Queue& q, Input& g) const {
+        g.n = q.n;
+        g.overlap = q.overlap;
+        g.r_i = gather4(s.radius.data(), q.i);
         g.r_j = splat(0.0);
         g.r_eff = g.r_i;
-        g.m_eff = gather4(s.mass.data(), i);
+        g.m_eff = gather4(s.mass.data(), q.i);
         // Lane by lane the scalar wall stage's v_i - v_wall.
-        g.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), i) - field4(c, &Candidate::v_wall);
-        g.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), i);
+        g.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.i) - q.v_wall;
+        g.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.i);
         g.w_j = V4{splat(0.0), splat(0.0), splat(0.0)};
     }
-    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
-        return s.wall_hist.data() + c.slot * Law::kHistorySlots;
+    RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
+        return s.wall_hist.data() + q.slot[l] * Law::kHistorySlots;
     }
-    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.wall_touch[c.slot]; }
-    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
-        return m.pair(s.material[c.i], m.walls[c.w].material);
+    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.wall_touch[q.slot[l]]; }
+    RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
+        return m.pair(s.material[q.i[l]], m.walls[q.w[l]].material);
     }
     RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& g, V4& hist_t, V4& hist_r,
                                    PairOutputX4& out) const {
         X4::evaluate_wall(p, g, m.dt, hist_t, hist_r, out);
     }
-    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& g, const PairOutputX4& out) const {
-        s.boundary_max_overlap[c.i] = std::max(s.boundary_max_overlap[c.i], out.overlap[l] / g.r_i[l]);
-        store_wall_result(s, c.slot, lane_of(out.force, l), lane_of(out.torque_i, l));
+    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& g, const PairOutputX4& out) const {
+        const int i = q.i[l];
+        s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], out.overlap[l] / g.r_i[l]);
+        store_wall_result(s, q.slot[l], lane_of(out.force, l), lane_of(out.torque_i, l));
     }
 };
 
