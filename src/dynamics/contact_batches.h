@@ -350,10 +350,11 @@ struct PairLanes {
     const Model& m;
     State& s;
 
+    // (The vectors first: GCC then addresses the index arrays without extra arithmetic.)
     struct Queue {
+        D4 dx, dy, dz, r2;
         std::int64_t k[kLanes];
         int i[kLanes], j[kLanes];
-        D4 dx, dy, dz, r2;
 
         RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
             k[l] = c.k;
@@ -407,10 +408,10 @@ struct WallLanes {
     State& s;
 
     struct Queue {
-        std::int64_t slot[kLanes];
-        int i[kLanes], w[kLanes];
         V4 n, v_wall;
         D4 overlap;
+        std::int64_t slot[kLanes];
+        int i[kLanes], w[kLanes];
 
         RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
             slot[l] = c.slot;
