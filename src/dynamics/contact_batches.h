@@ -109,11 +109,20 @@ struct PairSource {
     const Model& m;
     State& s;
     const int stride;
-    const double range = m.interaction_range;  // a local: the stores of a row cannot change it
+    // Locals, not loads through s: the char stores of clear() may alias any memory, so the
+    // columns' addresses would be read again after each of them.
+    const double range = m.interaction_range;
+    const double* const x = s.x.data();
+    const double* const y = s.y.data();
+    const double* const z = s.z.data();
+    const double* const radius = s.radius.data();
+    const int* const partner = s.nbr.j.data();
+    double* const hist = s.nbr.hist.data();
+    char* const touching = s.nbr.touching.data();
     double xi = 0, yi = 0, zi = 0, ri = 0;
 
     RHEO_SIMD_INLINE bool start_row(int i) {
-        xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
+        xi = x[i], yi = y[i], zi = z[i], ri = radius[i];
         s.row_max_overlap[i] = 0.0;
         start_row_sum(m, s, i);
         return true;
@@ -121,18 +130,18 @@ struct PairSource {
     RHEO_SIMD_INLINE std::int64_t first(int i) const { return s.nbr.start[i]; }
     RHEO_SIMD_INLINE std::int64_t last(int i) const { return s.nbr.start[i + 1]; }
     RHEO_SIMD_INLINE bool reach(int i, std::int64_t k, Candidate& c) const {
-        const int j = s.nbr.j[k];
-        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+        const int j = partner[k];
+        const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        const double reach = ri + s.radius[j] + range;
+        const double reach = ri + radius[j] + range;
         if (!(r2 < reach * reach && r2 > 0.0)) return false;
         c = Candidate{k, i, j, dx, dy, dz, r2};
         return true;
     }
     RHEO_SIMD_INLINE void clear(int, std::int64_t k) const {
-        double* hist = s.nbr.hist.data() + k * stride;
-        for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-        s.nbr.touching[k] = 0;
+        double* h = hist + k * stride;
+        for (int q = 0; q < stride; ++q) h[q] = 0.0;
+        touching[k] = 0;
     }
 };
 
@@ -298,8 +307,12 @@ RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], 
 // whole D4 values (load(q, in), with gather4 for the particles' columns); history(q, l) and
 // touch(q, l) are lane l's history and touching flag, pair(q, l) its material pair,
 // evaluate(params, in, hist_t, hist_r, out) is the kernel and store(q, l, in, out) keeps the
-// results of a touching lane. Forced inline into the AVX2 entry points below (on plain SSE2 the
-// four lanes are slower than the scalar kernel).
+// results of a touching lane. add and finish are forced inline into the AVX2 entry points below
+// (on plain SSE2 the four lanes are slower than the scalar kernel); evaluate, the kernel and its
+// loads and stores, is one direct call per group of four, itself compiled for AVX2 (LaneQueue is
+// only used there): inline, the kernel's use of every vector register pushed the row walk's own
+// values (the row's centre and radius, the columns' addresses) to the stack, reloaded at every
+// entry of the row (docs/performance.md, 2026-12-25: -8 % instructions in the pair batch).
 template <class Lanes>
 struct LaneQueue {
     Lanes lanes;
@@ -320,7 +333,7 @@ struct LaneQueue {
         for (int l = queued; l < kLanes; ++l) queue.put(l, first);
         evaluate(queued);
     }
-    RHEO_SIMD_INLINE void evaluate(int count) {
+    __attribute__((noinline, target("avx2"))) void evaluate(int count) {  // see above
         double* hist[kLanes];
         const PairParams* pp[kLanes];
         for (int l = 0; l < kLanes; ++l) {
