@@ -354,6 +354,21 @@ struct LaneQueue {
     }
 };
 
+// The indices of four queued candidates, lane by lane: the particle, what it meets (a particle or
+// a wall) and the list entry or wall slot. The last member of each lane type's Queue, after the
+// vectors: with the indices first GCC spent two more address computations per queued candidate
+// (the layout decides; docs/performance.md).
+struct LaneIds {
+    int i[kLanes], other[kLanes];
+    std::int64_t slot[kLanes];
+
+    RHEO_SIMD_INLINE void put(int l, std::int64_t slot_l, int i_l, int other_l) {
+        slot[l] = slot_l;
+        i[l] = i_l;
+        other[l] = other_l;
+    }
+};
+
 template <class Law>
 struct PairLanes {
     using X4 = PairLawX4<Law>;
@@ -363,52 +378,50 @@ struct PairLanes {
     const Model& m;
     State& s;
 
-    // (The vectors first: GCC then addresses the index arrays without extra arithmetic.)
     struct Queue {
         D4 dx, dy, dz, r2;
-        std::int64_t k[kLanes];
-        int i[kLanes], j[kLanes];
+        LaneIds ids;  // entry k, particles i and j
 
         RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
-            k[l] = c.k;
-            i[l] = c.i;
-            j[l] = c.j;
             dx[l] = c.dx;
             dy[l] = c.dy;
             dz[l] = c.dz;
             r2[l] = c.r2;
+            ids.put(l, c.k, c.i, c.j);
         }
-        RHEO_SIMD_INLINE Candidate get(int l) const { return {k[l], i[l], j[l], dx[l], dy[l], dz[l], r2[l]}; }
+        RHEO_SIMD_INLINE Candidate get(int l) const {
+            return {ids.slot[l], ids.i[l], ids.other[l], dx[l], dy[l], dz[l], r2[l]};
+        }
     };
 
     RHEO_SIMD_INLINE void load(const Queue& q, Input& in) const {
         in.d = V4{q.dx, q.dy, q.dz};
         in.r2 = q.r2;
-        in.r_i = gather4(s.radius.data(), q.i);
-        in.r_j = gather4(s.radius.data(), q.j);
-        in.m_i = gather4(s.mass.data(), q.i);
-        in.m_j = gather4(s.mass.data(), q.j);
+        in.r_i = gather4(s.radius.data(), q.ids.i);
+        in.r_j = gather4(s.radius.data(), q.ids.other);
+        in.m_i = gather4(s.mass.data(), q.ids.i);
+        in.m_j = gather4(s.mass.data(), q.ids.other);
         // Lane by lane the scalar kernels' v_i - v_j.
-        in.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.i) - gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.j);
-        in.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.i);
-        in.w_j = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.j);
+        in.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) - gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.other);
+        in.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
+        in.w_j = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.other);
     }
     RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
-        return s.nbr.hist.data() + q.k[l] * Law::kHistorySlots;
+        return s.nbr.hist.data() + q.ids.slot[l] * Law::kHistorySlots;
     }
-    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.nbr.touching[q.k[l]]; }
+    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.nbr.touching[q.ids.slot[l]]; }
     RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
-        return m.pair(s.material[q.i[l]], s.material[q.j[l]]);
+        return m.pair(s.material[q.ids.i[l]], s.material[q.ids.other[l]]);
     }
     RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& in, V4& hist_t, V4& hist_r,
                                    PairOutputX4& out) const {
         X4::evaluate(p, in, m.dt, hist_t, hist_r, out);
     }
     RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& in, const PairOutputX4& out) const {
-        const int i = q.i[l];
+        const int i = q.ids.i[l];
         const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
         s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
-        store_pair_result(s, q.k[l], i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
+        store_pair_result(s, q.ids.slot[l], i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
     }
 };
 
@@ -423,49 +436,46 @@ struct WallLanes {
     struct Queue {
         V4 n, v_wall;
         D4 overlap;
-        std::int64_t slot[kLanes];
-        int i[kLanes], w[kLanes];
+        LaneIds ids;  // slot, particle i, wall w
 
         RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
-            slot[l] = c.slot;
-            i[l] = c.i;
-            w[l] = c.w;
+            ids.put(l, c.slot, c.i, c.w);
             set_lane(n, l, c.n.x, c.n.y, c.n.z);
             set_lane(v_wall, l, c.v_wall.x, c.v_wall.y, c.v_wall.z);
             overlap[l] = c.overlap;
         }
         RHEO_SIMD_INLINE Candidate get(int l) const {
-            return {slot[l], i[l], w[l], lane_of(n, l), lane_of(v_wall, l), overlap[l]};
+            return {ids.slot[l], ids.i[l], ids.other[l], lane_of(n, l), lane_of(v_wall, l), overlap[l]};
         }
     };
 
     RHEO_SIMD_INLINE void load(const Queue& q, Input& g) const {
         g.n = q.n;
         g.overlap = q.overlap;
-        g.r_i = gather4(s.radius.data(), q.i);
+        g.r_i = gather4(s.radius.data(), q.ids.i);
         g.r_j = splat(0.0);
         g.r_eff = g.r_i;
-        g.m_eff = gather4(s.mass.data(), q.i);
+        g.m_eff = gather4(s.mass.data(), q.ids.i);
         // Lane by lane the scalar wall stage's v_i - v_wall.
-        g.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.i) - q.v_wall;
-        g.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.i);
+        g.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) - q.v_wall;
+        g.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
         g.w_j = V4{splat(0.0), splat(0.0), splat(0.0)};
     }
     RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
-        return s.wall_hist.data() + q.slot[l] * Law::kHistorySlots;
+        return s.wall_hist.data() + q.ids.slot[l] * Law::kHistorySlots;
     }
-    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.wall_touch[q.slot[l]]; }
+    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.wall_touch[q.ids.slot[l]]; }
     RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
-        return m.pair(s.material[q.i[l]], m.walls[q.w[l]].material);
+        return m.pair(s.material[q.ids.i[l]], m.walls[q.ids.other[l]].material);
     }
     RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& g, V4& hist_t, V4& hist_r,
                                    PairOutputX4& out) const {
         X4::evaluate_wall(p, g, m.dt, hist_t, hist_r, out);
     }
     RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& g, const PairOutputX4& out) const {
-        const int i = q.i[l];
+        const int i = q.ids.i[l];
         s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], out.overlap[l] / g.r_i[l]);
-        store_wall_result(s, q.slot[l], lane_of(out.force, l), lane_of(out.torque_i, l));
+        store_wall_result(s, q.ids.slot[l], lane_of(out.force, l), lane_of(out.torque_i, l));
     }
 };
 
