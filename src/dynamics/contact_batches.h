@@ -109,11 +109,20 @@ struct PairSource {
     const Model& m;
     State& s;
     const int stride;
-    const double range = m.interaction_range;  // a local: the stores of a row cannot change it
+    // Locals, not loads through s: the char stores of clear() may alias any memory, so the
+    // columns' addresses would be read again after each of them.
+    const double range = m.interaction_range;
+    const double* const x = s.x.data();
+    const double* const y = s.y.data();
+    const double* const z = s.z.data();
+    const double* const radius = s.radius.data();
+    const int* const partner = s.nbr.j.data();
+    double* const hist = s.nbr.hist.data();
+    char* const touching = s.nbr.touching.data();
     double xi = 0, yi = 0, zi = 0, ri = 0;
 
     RHEO_SIMD_INLINE bool start_row(int i) {
-        xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius[i];
+        xi = x[i], yi = y[i], zi = z[i], ri = radius[i];
         s.row_max_overlap[i] = 0.0;
         start_row_sum(m, s, i);
         return true;
@@ -121,18 +130,18 @@ struct PairSource {
     RHEO_SIMD_INLINE std::int64_t first(int i) const { return s.nbr.start[i]; }
     RHEO_SIMD_INLINE std::int64_t last(int i) const { return s.nbr.start[i + 1]; }
     RHEO_SIMD_INLINE bool reach(int i, std::int64_t k, Candidate& c) const {
-        const int j = s.nbr.j[k];
-        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+        const int j = partner[k];
+        const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        const double reach = ri + s.radius[j] + range;
+        const double reach = ri + radius[j] + range;
         if (!(r2 < reach * reach && r2 > 0.0)) return false;
         c = Candidate{k, i, j, dx, dy, dz, r2};
         return true;
     }
     RHEO_SIMD_INLINE void clear(int, std::int64_t k) const {
-        double* hist = s.nbr.hist.data() + k * stride;
-        for (int h = 0; h < stride; ++h) hist[h] = 0.0;
-        s.nbr.touching[k] = 0;
+        double* h = hist + k * stride;
+        for (int q = 0; q < stride; ++q) h[q] = 0.0;
+        touching[k] = 0;
     }
 };
 
@@ -283,12 +292,7 @@ struct ParamsCache {
     }
 };
 
-// A lane's tangential and rolling history, in and out.
-RHEO_SIMD_INLINE void load_history(const double* h, int l, V4& hist_t, V4& hist_r) {
-    set_lane(hist_t, l, h[0], h[1], h[2]);
-    set_lane(hist_r, l, h[3], h[4], h[5]);
-}
-
+// A lane's tangential and rolling history out (in: gather_rows of the four lanes' slots).
 RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, double* h) {
     get_lane(hist_t, l, h);
     get_lane(hist_r, l, h + 3);
@@ -298,47 +302,70 @@ RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], 
 
 // The four-lane evaluator (contact/pair_law_x4.h): the in-reach candidates are queued across
 // rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
-// not stored). Lanes says what a candidate is: load(c, l, in) fills lane l of the kernel's input,
-// history(c) and touch(c) are its history and touching flag, pair(c) its material pair,
-// evaluate(params, in, hist_t, hist_r, out) is the kernel and store(c, l, in, out) keeps the
-// results of a touching lane. Forced inline into the AVX2 entry points below (on plain SSE2 the
-// four lanes are slower than the scalar kernel).
+// not stored). Lanes says what a candidate is: its Queue holds four candidates as a structure of
+// arrays (put(l, c) and get(l) write and read lane l), so that the kernel's inputs are read as
+// whole D4 values (load(q, in), with gather4 for the particles' columns); history(q, l) and
+// touch(q, l) are lane l's history and touching flag, pair(q, l) its material pair,
+// evaluate(params, in, hist_t, hist_r, out) is the kernel and store(q, l, in, out) keeps the
+// results of a touching lane. add and finish are forced inline into the AVX2 entry points below
+// (on plain SSE2 the four lanes are slower than the scalar kernel); evaluate, the kernel and its
+// loads and stores, is one direct call per group of four, itself compiled for AVX2 (LaneQueue is
+// only used there): inline, the kernel's use of every vector register pushed the row walk's own
+// values (the row's centre and radius, the columns' addresses) to the stack, reloaded at every
+// entry of the row (docs/performance.md, 2026-12-25: -8 % instructions in the pair batch).
 template <class Lanes>
 struct LaneQueue {
     Lanes lanes;
     ParamsCache params{};
-    typename Lanes::Candidate queue[kLanes]{};
+    typename Lanes::Queue queue{};
     int queued = 0;
 
     RHEO_SIMD_INLINE void add(const typename Lanes::Candidate& c) {
-        queue[queued] = c;
+        queue.put(queued, c);
         if (++queued == kLanes) {
             evaluate(kLanes);
             queued = 0;
         }
     }
     RHEO_SIMD_INLINE void finish() {
-        if (queued > 0) evaluate(queued);
+        if (queued == 0) return;
+        const auto first = queue.get(0);
+        for (int l = queued; l < kLanes; ++l) queue.put(l, first);
+        evaluate(queued);
     }
-    RHEO_SIMD_INLINE void evaluate(int count) {
-        typename Lanes::Input in;
+    __attribute__((noinline, target("avx2"))) void evaluate(int count) {  // see above
+        double* hist[kLanes];
         const PairParams* pp[kLanes];
-        V4 hist_t, hist_r;
         for (int l = 0; l < kLanes; ++l) {
-            const auto& c = queue[l < count ? l : 0];
-            lanes.load(c, l, in);
-            load_history(lanes.history(c), l, hist_t, hist_r);
-            pp[l] = &lanes.pair(c);
+            hist[l] = lanes.history(queue, l);
+            pp[l] = &lanes.pair(queue, l);
         }
+        typename Lanes::Input in;
+        lanes.load(queue, in);
+        V4 hist_t = gather_rows(hist, 0), hist_r = gather_rows(hist, 3);
         PairOutputX4 out;
         lanes.evaluate(params.lanes(pp), in, hist_t, hist_r, out);
         for (int l = 0; l < count; ++l) {
-            const auto& c = queue[l];
-            store_history(hist_t, hist_r, l, lanes.history(c));
+            store_history(hist_t, hist_r, l, hist[l]);
             const bool touching = out.touching[l] != 0;
-            lanes.touch(c) = touching ? 1 : 0;
-            if (touching) lanes.store(c, l, in, out);
+            lanes.touch(queue, l) = touching ? 1 : 0;
+            if (touching) lanes.store(queue, l, in, out);
         }
+    }
+};
+
+// The indices of four queued candidates, lane by lane: the particle, what it meets (a particle or
+// a wall) and the list entry or wall slot. The last member of each lane type's Queue, after the
+// vectors: with the indices first GCC spent two more address computations per queued candidate
+// (the layout decides; docs/performance.md).
+struct LaneIds {
+    int i[kLanes], other[kLanes];
+    std::int64_t slot[kLanes];
+
+    RHEO_SIMD_INLINE void put(int l, std::int64_t slot_l, int i_l, int other_l) {
+        slot[l] = slot_l;
+        i[l] = i_l;
+        other[l] = other_l;
     }
 };
 
@@ -351,33 +378,50 @@ struct PairLanes {
     const Model& m;
     State& s;
 
-    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& in) const {
-        const int i = c.i, j = c.j;
-        set_lane(in.d, l, c.dx, c.dy, c.dz);
-        in.r2[l] = c.r2;
-        in.r_i[l] = s.radius[i];
-        in.r_j[l] = s.radius[j];
-        in.m_i[l] = s.mass[i];
-        in.m_j[l] = s.mass[j];
-        set_lane(in.v_rel, l, s.vx[i] - s.vx[j], s.vy[i] - s.vy[j], s.vz[i] - s.vz[j]);
-        set_lane(in.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-        set_lane(in.w_j, l, s.wx[j], s.wy[j], s.wz[j]);
+    struct Queue {
+        D4 dx, dy, dz, r2;
+        LaneIds ids;  // entry k, particles i and j
+
+        RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
+            dx[l] = c.dx;
+            dy[l] = c.dy;
+            dz[l] = c.dz;
+            r2[l] = c.r2;
+            ids.put(l, c.k, c.i, c.j);
+        }
+        RHEO_SIMD_INLINE Candidate get(int l) const {
+            return {ids.slot[l], ids.i[l], ids.other[l], dx[l], dy[l], dz[l], r2[l]};
+        }
+    };
+
+    RHEO_SIMD_INLINE void load(const Queue& q, Input& in) const {
+        in.d = V4{q.dx, q.dy, q.dz};
+        in.r2 = q.r2;
+        in.r_i = gather4(s.radius.data(), q.ids.i);
+        in.r_j = gather4(s.radius.data(), q.ids.other);
+        in.m_i = gather4(s.mass.data(), q.ids.i);
+        in.m_j = gather4(s.mass.data(), q.ids.other);
+        // Lane by lane the scalar kernels' v_i - v_j.
+        in.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) - gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.other);
+        in.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
+        in.w_j = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.other);
     }
-    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
-        return s.nbr.hist.data() + c.k * Law::kHistorySlots;
+    RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
+        return s.nbr.hist.data() + q.ids.slot[l] * Law::kHistorySlots;
     }
-    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.nbr.touching[c.k]; }
-    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
-        return m.pair(s.material[c.i], s.material[c.j]);
+    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.nbr.touching[q.ids.slot[l]]; }
+    RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
+        return m.pair(s.material[q.ids.i[l]], s.material[q.ids.other[l]]);
     }
     RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& in, V4& hist_t, V4& hist_r,
                                    PairOutputX4& out) const {
         X4::evaluate(p, in, m.dt, hist_t, hist_r, out);
     }
-    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& in, const PairOutputX4& out) const {
+    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& in, const PairOutputX4& out) const {
+        const int i = q.ids.i[l];
         const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
-        s.row_max_overlap[c.i] = std::max(s.row_max_overlap[c.i], worst);
-        store_pair_result(s, c.k, c.i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
+        s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
+        store_pair_result(s, q.ids.slot[l], i, lane_of(out.force, l), lane_of(out.torque_i, l), lane_of(out.torque_j, l));
     }
 };
 
@@ -389,32 +433,49 @@ struct WallLanes {
     const Model& m;
     State& s;
 
-    RHEO_SIMD_INLINE void load(const Candidate& c, int l, Input& g) const {
-        const int i = c.i;
-        set_lane(g.n, l, c.n.x, c.n.y, c.n.z);
-        g.overlap[l] = c.overlap;
-        g.r_i[l] = s.radius[i];
-        g.r_j[l] = 0.0;
-        g.r_eff[l] = s.radius[i];
-        g.m_eff[l] = s.mass[i];
-        set_lane(g.v_rel, l, s.vx[i] - c.v_wall.x, s.vy[i] - c.v_wall.y, s.vz[i] - c.v_wall.z);
-        set_lane(g.w_i, l, s.wx[i], s.wy[i], s.wz[i]);
-        set_lane(g.w_j, l, 0.0, 0.0, 0.0);
+    struct Queue {
+        V4 n, v_wall;
+        D4 overlap;
+        LaneIds ids;  // slot, particle i, wall w
+
+        RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
+            ids.put(l, c.slot, c.i, c.w);
+            set_lane(n, l, c.n.x, c.n.y, c.n.z);
+            set_lane(v_wall, l, c.v_wall.x, c.v_wall.y, c.v_wall.z);
+            overlap[l] = c.overlap;
+        }
+        RHEO_SIMD_INLINE Candidate get(int l) const {
+            return {ids.slot[l], ids.i[l], ids.other[l], lane_of(n, l), lane_of(v_wall, l), overlap[l]};
+        }
+    };
+
+    RHEO_SIMD_INLINE void load(const Queue& q, Input& g) const {
+        g.n = q.n;
+        g.overlap = q.overlap;
+        g.r_i = gather4(s.radius.data(), q.ids.i);
+        g.r_j = splat(0.0);
+        g.r_eff = g.r_i;
+        g.m_eff = gather4(s.mass.data(), q.ids.i);
+        // Lane by lane the scalar wall stage's v_i - v_wall.
+        g.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) - q.v_wall;
+        g.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
+        g.w_j = V4{splat(0.0), splat(0.0), splat(0.0)};
     }
-    RHEO_SIMD_INLINE double* history(const Candidate& c) const {
-        return s.wall_hist.data() + c.slot * Law::kHistorySlots;
+    RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
+        return s.wall_hist.data() + q.ids.slot[l] * Law::kHistorySlots;
     }
-    RHEO_SIMD_INLINE auto& touch(const Candidate& c) const { return s.wall_touch[c.slot]; }
-    RHEO_SIMD_INLINE const PairParams& pair(const Candidate& c) const {
-        return m.pair(s.material[c.i], m.walls[c.w].material);
+    RHEO_SIMD_INLINE auto& touch(const Queue& q, int l) const { return s.wall_touch[q.ids.slot[l]]; }
+    RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
+        return m.pair(s.material[q.ids.i[l]], m.walls[q.ids.other[l]].material);
     }
     RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& g, V4& hist_t, V4& hist_r,
                                    PairOutputX4& out) const {
         X4::evaluate_wall(p, g, m.dt, hist_t, hist_r, out);
     }
-    RHEO_SIMD_INLINE void store(const Candidate& c, int l, const Input& g, const PairOutputX4& out) const {
-        s.boundary_max_overlap[c.i] = std::max(s.boundary_max_overlap[c.i], out.overlap[l] / g.r_i[l]);
-        store_wall_result(s, c.slot, lane_of(out.force, l), lane_of(out.torque_i, l));
+    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& g, const PairOutputX4& out) const {
+        const int i = q.ids.i[l];
+        s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], out.overlap[l] / g.r_i[l]);
+        store_wall_result(s, q.ids.slot[l], lane_of(out.force, l), lane_of(out.torque_i, l));
     }
 };
 
