@@ -89,7 +89,11 @@ target_link_libraries(rheo_stats PUBLIC Eigen3::Eigen PRIVATE fmt::fmt Boost::he
 rheo_layer(study PUBLIC io stats PRIVATE config core run)
 target_link_libraries(rheo_study PUBLIC nlohmann_json::nlohmann_json
                                  PRIVATE tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)
-rheo_layer(app PRIVATE core mesh run study EXCLUDE main.cpp)
+# Calibration (docs/calibration.md): surrogates, MCMC and the sequential loop over the study runner.
+rheo_layer(calibrate PUBLIC io stats PRIVATE config core study)
+target_link_libraries(rheo_calibrate PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                                     PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+rheo_layer(app PRIVATE calibrate core mesh run study EXCLUDE main.cpp)
 target_link_libraries(rheo_app PRIVATE CLI11::CLI11 fmt::fmt)
 target_compile_definitions(rheo_app PRIVATE RHEO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The Python package's C++ side, beside app/ (python_api.cpp; module.cpp is the pybind11 module,

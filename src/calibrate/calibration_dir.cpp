@@ -1,0 +1,135 @@
+// calibration_dir.cpp: see calibration_dir.h.
+#include "calibrate/calibration_dir.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/input_file.h"
+#include "io/atomic_file.h"
+
+namespace rheo::calibrate {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+ojson plan_json(const CalibrationSpec& spec) {
+    ojson j;
+    j["calibration"] = spec.name;
+    j["base_case"] = spec.base_case;
+    j["base_case_text"] = spec.base_case.empty() ? std::string() : read_whole_file(spec.base_case).value_or("");
+    j["set"] = spec.overrides;
+    j["budget"] = spec.budget;
+    j["initial"] = spec.initial;
+    j["replicates"] = spec.replicates;
+    j["seed"] = spec.seed;
+    j["batch"] = spec.batch;
+    j["tolerance"] = spec.tolerance;
+    j["patience"] = spec.patience;
+    j["verify"] = spec.verify;
+    j["design"] = spec.design;
+    j["candidates"] = spec.candidates;
+    j["parameters"] = ojson::array();
+    for (const auto& p : spec.parameters)
+        j["parameters"].push_back({{"key", p.key}, {"label", p.label}, {"low", p.low}, {"high", p.high},
+                                   {"scale", p.log_scale ? "log" : "linear"}});
+    j["targets"] = ojson::array();
+    for (const auto& t : spec.targets)
+        j["targets"].push_back({{"response", t.response}, {"value", t.value}, {"sd", t.sd}});
+    return j;
+}
+
+DirectoryLock prepare_calibration_dir(const CalibrationSpec& spec, const std::string& dir, bool resume) {
+    std::error_code ec;
+    const fs::path plan = fs::path(dir) / "plan.json";
+    const bool had_entries = !directory_entries(dir).empty();
+    if (!resume && had_entries)
+        throw InputError(fmt::format("{}: the calibration directory is not empty{}; give --resume to continue the "
+                                     "calibration in it, or another -o DIR",
+                                     dir, fs::exists(plan) ? " (it holds a calibration)" : ""));
+    if (resume && had_entries && !fs::exists(plan))
+        throw InputError(fmt::format("{}: --resume: no plan.json: not a calibration directory", dir));
+    fs::create_directories(fs::path(dir) / "rounds", ec);
+    if (ec) throw InputError(fmt::format("cannot create the calibration directory {}: {}", dir, ec.message()));
+    DirectoryLock lock(dir, DirectoryLock::Mode::exclusive, "calibration directory");
+    const std::string text = plan_json(spec).dump(2) + "\n";
+    if (fs::exists(plan)) {
+        const std::string old = read_whole_file(plan.string()).value_or("");
+        if (old != text)
+            throw InputError(fmt::format("{}: --resume: the directory holds a calibration with another plan (the "
+                                         "calibration file or its base case changed since; plan.json)", dir));
+    } else {
+        write_file_atomic(plan.string(), text);
+    }
+    return lock;
+}
+
+std::string round_file(const std::string& dir, int index) {
+    return (fs::path(dir) / "rounds" / fmt::format("r{:03d}.json", index)).string();
+}
+
+std::string round_dir(const std::string& dir, int index) {
+    return (fs::path(dir) / "rounds" / fmt::format("r{:03d}", index)).string();
+}
+
+namespace {
+
+ojson number_or_null(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+}  // namespace
+
+void write_round(const std::string& dir, const Round& r) {
+    ojson j;
+    j["round"] = r.index;
+    j["kind"] = r.kind;
+    j["points"] = ojson::array();
+    for (Eigen::Index i = 0; i < r.u.rows(); ++i) {
+        ojson p;
+        p["u"] = ojson::array();
+        for (Eigen::Index k = 0; k < r.u.cols(); ++k) p["u"].push_back(r.u(i, k));
+        p["params"] = r.params[static_cast<std::size_t>(i)];
+        ojson resp = ojson::object();
+        for (const auto& [name, vals] : r.runs[static_cast<std::size_t>(i)]) {
+            ojson a = ojson::array();
+            for (double v : vals) a.push_back(number_or_null(v));
+            resp[name] = a;
+        }
+        p["responses"] = resp;
+        j["points"].push_back(p);
+    }
+    write_file_atomic(round_file(dir, r.index), j.dump(1) + "\n");
+}
+
+std::optional<Round> read_round(const std::string& dir, int index) {
+    const std::string path = round_file(dir, index);
+    if (!fs::exists(path)) return std::nullopt;
+    try {
+        const auto j = nlohmann::json::parse(read_whole_file(path).value_or(""));
+        Round r;
+        r.index = j.at("round").get<int>();
+        r.kind = j.at("kind").get<std::string>();
+        const auto& pts = j.at("points");
+        const Eigen::Index n = static_cast<Eigen::Index>(pts.size());
+        const Eigen::Index d = n > 0 ? static_cast<Eigen::Index>(pts[0].at("u").size()) : 0;
+        r.u.resize(n, d);
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const auto& p = pts[static_cast<std::size_t>(i)];
+            for (Eigen::Index k = 0; k < d; ++k) r.u(i, k) = p.at("u").at(static_cast<std::size_t>(k)).get<double>();
+            r.params.push_back(p.at("params").get<std::vector<double>>());
+            PointRuns runs;
+            for (const auto& [name, vals] : p.at("responses").items())
+                for (const auto& v : vals)
+                    runs[name].push_back(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN());
+            r.runs.push_back(std::move(runs));
+        }
+        return r;
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(fmt::format("{}: unreadable round file ({}); remove it to simulate the round again", path,
+                                     e.what()));
+    }
+}
+
+}  // namespace rheo::calibrate
