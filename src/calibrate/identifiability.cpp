@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -21,14 +22,18 @@ std::vector<Direction> posterior_directions(const PosteriorSummary& post, const 
         Eigen::Index big = 0;
         dir.vector.cwiseAbs().maxCoeff(&big);
         if (dir.vector(big) < 0) dir.vector = -dir.vector;
-        int large = 0;
+        std::vector<int> large;
         for (int j = 0; j < d; ++j) {
-            if (std::abs(dir.vector(j)) >= 0.3) ++large;
+            if (std::abs(dir.vector(j)) >= 0.3) large.push_back(j);
             if (std::abs(dir.vector(j)) >= 0.1)
                 dir.text += fmt::format("{}{:+.2f} {}", dir.text.empty() ? "" : " ", dir.vector(j),
                                         parameters[static_cast<std::size_t>(j)].label);
         }
-        dir.kind = dir.sd_ratio >= kFlatRatio ? "flat" : large >= 2 ? "correlated" : "constrained";
+        double corr = 0;  // the strongest correlation among the direction's large components
+        for (std::size_t a = 0; a < large.size(); ++a)
+            for (std::size_t b = a + 1; b < large.size(); ++b)
+                corr = std::max(corr, std::abs(post.correlation(large[a], large[b])));
+        dir.kind = dir.sd_ratio >= kFlatRatio ? "flat" : corr >= kCorrelated ? "correlated" : "constrained";
         out.push_back(dir);
     }
     return out;

@@ -4,8 +4,9 @@
 // Directions: the eigenvectors of the posterior covariance of u (mapped space), largest first,
 // each with its SD over the prior's SD (1/sqrt(12) for the uniform prior on [0,1]): a direction
 // with ratio >= kFlatRatio is "flat" (the targets hardly constrain it), one whose eigenvector
-// has two or more components of magnitude >= 0.3 is "correlated" (a combination is pinned, not
-// the parameters one by one), else "constrained".
+// has two or more components of magnitude >= 0.3 of parameters correlated by |r| >= kCorrelated
+// is "correlated" (a combination is pinned more tightly than the parameters one by one), else
+// "constrained".
 // Next measurement: for each response the surrogates predict but no target measures, the
 // posterior after measuring it too, linearised at the posterior median u_m: with g the gradient
 // of its surrogate mean, s^2 its replicate variance plus surrogate variance at u_m and C the
@@ -26,6 +27,7 @@
 namespace rheo::calibrate {
 
 inline constexpr double kFlatRatio = 0.6;
+inline constexpr double kCorrelated = 0.5;
 
 struct Direction {
     double sd = 0;           // posterior SD along it (mapped units)
