@@ -17,6 +17,7 @@ Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_blade_command(CLI::App& app);
 Command add_study_command(CLI::App& app);
+Command add_calibrate_command(CLI::App& app);
 Command add_analyze_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     commands.push_back(rheo::app::add_validate_command(app));
     commands.push_back(rheo::app::add_blade_command(app));
     commands.push_back(rheo::app::add_study_command(app));
+    commands.push_back(rheo::app::add_calibrate_command(app));
     commands.push_back(rheo::app::add_analyze_command(app));
     commands.push_back(rheo::app::add_report_command(app));
     commands.push_back(rheo::app::add_bench_command(app));
