@@ -292,7 +292,7 @@ if(RHEO_BUILD_TESTS)
 
   # The Python package's tests (tests/python/, docs/python.md), with the interpreter it was built for.
   if(RHEO_PYTHON_BUILT)
-    foreach(py_test Case Run Interrupt Readers Study FiveLines)
+    foreach(py_test Case Run Interrupt Readers Study FiveLines Calibrate)
       add_test(NAME Python.${py_test}
                COMMAND ${Python3_EXECUTABLE} -m unittest -v test_rheodem.${py_test}Test
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/python)

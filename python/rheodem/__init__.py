@@ -10,6 +10,9 @@
     s = rheodem.Study("study.toml").run("out/study1", jobs=2)
     s.results                       # pandas DataFrame, one row per case
 
+    c = rheodem.calibrate("cal.toml", "out/cal1", jobs=2)
+    c.parameters[["q05", "q50", "q95"]]   # credible intervals; c.posterior: the samples
+
 The simulation is the C++ core (the extension module rheodem._rheodem over the functions the
 command line calls); the readers are pure Python on pandas.
 """
@@ -17,9 +20,10 @@ command line calls); the readers are pure Python on pandas.
 from .errors import InputError, NumericalError, OutputError, RheodemError
 from .readers import RunData, StudyData, read_bed, read_csv, read_run, read_study, unit_of
 from .runner import Case, Study, analyze, resume, run_study
+from .calibration import CalibrationData, calibrate, read_calibration
 
 __all__ = [
-    "Case", "Study", "resume", "run_study", "analyze",
+    "Case", "Study", "resume", "run_study", "analyze", "calibrate", "read_calibration", "CalibrationData",
     "read_run", "read_study", "read_csv", "read_bed", "unit_of", "RunData", "StudyData",
     "RheodemError", "InputError", "NumericalError", "OutputError",
 ]

@@ -303,3 +303,33 @@ class FiveLinesTest(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class CalibrateTest(unittest.TestCase):
+    def test_calibrate_returns_the_posterior(self):
+        out = os.path.join(fresh("calibrate"), "c")
+        c = rheodem.calibrate(os.path.join(DATA, "calibration.toml"), out, jobs=2)
+        self.assertIsInstance(c, rheodem.CalibrationData)
+        self.assertEqual(c.json["simulations"], 6)
+        self.assertEqual(list(c.parameters.index), ["mu_blade"])
+        p = c.parameters.loc["mu_blade"]
+        self.assertTrue(0.1 <= p["q05"] <= p["q50"] <= p["q95"] <= 0.6)
+        self.assertEqual(list(c.posterior.columns), ["chain", "draw", "mu_blade", "log_posterior"])
+        self.assertGreater(len(c.posterior), 1000)
+        self.assertAlmostEqual(c.correlation.loc["mu_blade", "mu_blade"], 1.0)
+        self.assertEqual(list(c.targets["response"]), ["flow_energy_mJ"])
+        self.assertFalse(pd.isna(c.targets["simulated_mean"][0]))
+        self.assertTrue(os.path.isfile(c.best_case))
+        import tomllib
+        with open(c.best_case, "rb") as f:
+            self.assertEqual(tomllib.load(f)["pairs"]["particle-blade"]["friction"], p["map"])
+        rheodem.Case(c.best_case).validate()  # a valid case
+        again = rheodem.read_calibration(out)
+        self.assertTrue(again.posterior.equals(c.posterior))
+        with self.assertRaises(rheodem.InputError) as e:  # the directory holds the calibration
+            rheodem.calibrate(os.path.join(DATA, "calibration.toml"), out)
+        self.assertIn("--resume", str(e.exception))
+        same = rheodem.calibrate(os.path.join(DATA, "calibration.toml"), out, resume=True)
+        self.assertTrue(same.posterior.equals(c.posterior))
+        with self.assertRaises(rheodem.InputError):
+            rheodem.read_calibration(fresh("calibrate-none"))
