@@ -285,8 +285,9 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, CalibrationModel&
                                             propose(spec, opt, lik, res.mcmc, data, round, count)));
         points += count;
         say(opt, fmt::format("calibration '{}': round {}: {} points simulated ({} of {} simulations; posterior "
-                             "change {:.3g})",
-                             spec.name, round, count, points * spec.replicates, spec.budget, change));
+                             "change before it {})",
+                             spec.name, round, count, points * spec.replicates, spec.budget,
+                             std::isfinite(change) ? fmt::format("{:.3g}", change) : std::string("n/a")));
     }
     if (spec.verify) {
         const Round& v = res.rounds.emplace_back(simulate_round(spec, model, opt, static_cast<int>(res.rounds.size()),

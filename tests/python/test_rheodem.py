@@ -6,6 +6,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -333,3 +334,9 @@ class CalibrateTest(unittest.TestCase):
         self.assertTrue(same.posterior.equals(c.posterior))
         with self.assertRaises(rheodem.InputError):
             rheodem.read_calibration(fresh("calibrate-none"))
+        script = os.path.join(HERE, "..", "..", "scripts", "calibration_figures.py")
+        p = subprocess.run([sys.executable, script, out], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for name in ("posterior_pairs", "targets"):
+            for ext in ("png", "svg"):
+                self.assertTrue(os.path.isfile(os.path.join(out, "figures", f"{name}.{ext}")), name)
