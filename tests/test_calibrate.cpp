@@ -242,6 +242,8 @@ TEST(Calibrate, FileErrorsNameTheFileKeyAndValue) {
     EXPECT_EQ(ok.initial, 4);  // 2 d + 2
     EXPECT_EQ(ok.parameters[0].label, "mu_b");
     EXPECT_EQ(ok.targets[0].sd, 0.1);
+    EXPECT_TRUE(ok.replicate_variance);
+    EXPECT_FALSE(load_calibration(write("norep", "replicate_variance = false\n" + par + tgt)).replicate_variance);
     const auto bad = [&](const std::string& name, const std::string& text, std::initializer_list<const char*> what) {
         const std::string p = write(name, text);
         expect_input_error([&] { load_calibration(p); }, what);

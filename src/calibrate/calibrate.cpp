@@ -227,7 +227,7 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, CalibrationModel&
     int converged = 0;
     for (int round = 1;; ++round) {
         const Data data = gather(res.rounds, d);
-        Likelihood lik(fit_targets(spec, data, round), spec.targets);
+        Likelihood lik(fit_targets(spec, data, round), spec.targets, spec.replicate_variance);
         res.mcmc = sample(spec, opt, lik, round);
         res.posterior = summarise_posterior(res.mcmc, spec.parameters);
         res.convergence.push_back(convergence_row(res.rounds, res.posterior, spec.replicates,
@@ -273,7 +273,8 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, CalibrationModel&
                 f.band05 = quantile(band, 0.05);
                 f.band95 = quantile(band, 0.95);
                 f.z = (f.map_mean - f.target.value) /
-                      std::sqrt(f.target.sd * f.target.sd + s.replicate_variance() + p.variance);
+                      std::sqrt(f.target.sd * f.target.sd + (spec.replicate_variance ? s.replicate_variance() : 0.0) +
+                                p.variance);
                 res.fits.push_back(f);
             }
             say(opt, fmt::format("calibration '{}': stopped after round {} ({}; {} simulations)", spec.name,

@@ -30,6 +30,7 @@ ojson plan_json(const CalibrationSpec& spec) {
     j["tolerance"] = spec.tolerance;
     j["patience"] = spec.patience;
     j["verify"] = spec.verify;
+    j["replicate_variance"] = spec.replicate_variance;
     j["design"] = spec.design;
     j["candidates"] = spec.candidates;
     j["parameters"] = ojson::array();

@@ -107,6 +107,7 @@ CalibrationSpec load_calibration(const std::string& path) {
     spec.tolerance = s.number("tolerance", 0.02, Range::open(0, 1), "posterior change, mapped units");
     spec.patience = static_cast<int>(s.integer("patience", 2, Range::closed(1, 100), "converged rounds"));
     spec.verify = s.boolean("verify", true);
+    spec.replicate_variance = s.boolean("replicate_variance", true);
     spec.design = s.choice("design", "latin-hypercube", {"latin-hypercube", "sobol"});
     spec.candidates = s.string_list("candidates", {});
 

@@ -42,6 +42,7 @@ struct CalibrationSpec {
     double tolerance = 0.02; // posterior change (mapped units) below which a round counts as converged
     int patience = 2;        // converged rounds in a row that stop the calibration
     bool verify = true;      // run the best point at the end (one point x replicates)
+    bool replicate_variance = true;  // add a single bed's replicate variance to each target's (likelihood.h)
     std::string design = "latin-hypercube";  // start design: latin-hypercube or sobol
     std::vector<std::string> candidates;  // responses offered as the next measurement (default: all known)
     std::vector<Parameter> parameters;

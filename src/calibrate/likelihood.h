@@ -21,8 +21,11 @@ namespace rheo::calibrate {
 
 class Likelihood {
 public:
-    // One surrogate per target, in the same order.
-    Likelihood(std::vector<ResponseSurrogate> surrogates, std::vector<Target> targets);
+    // One surrogate per target, in the same order; `replicate_variance` false leaves v_rep,k out
+    // of V_k and of the acquisition's weights (targets that are means over as many beds as their
+    // sd accounts for).
+    Likelihood(std::vector<ResponseSurrogate> surrogates, std::vector<Target> targets,
+               bool replicate_variance = true);
 
     double log_posterior(const Eigen::VectorXd& u) const;
     // The acquisition's weight: sum_k s_k^2(u) / (sd_k^2 + v_rep,k), the surrogates' variance in
@@ -37,6 +40,8 @@ public:
 private:
     std::vector<ResponseSurrogate> surrogates_;
     std::vector<Target> targets_;
+    bool replicate_variance_ = true;
+    double v_rep(std::size_t k) const { return replicate_variance_ ? surrogates_[k].replicate_variance() : 0.0; }
 };
 
 }  // namespace rheo::calibrate

@@ -25,7 +25,7 @@ std::optional<ResponseSurrogate> ResponseSurrogate::fit(const Eigen::MatrixXd& u
             if (std::isfinite(v)) ss += (v - m) * (v - m);
         rows.push_back(static_cast<int>(i));
         means.push_back(m);
-        vars.push_back(r >= 2 ? ss / (r - 1) / r : 0.0);
+        vars.push_back(static_cast<double>(r));  // replicate count for now: v_i below
         if (r >= 2) pooled += ss, pooled_dof += r - 1;
     }
     const int n = static_cast<int>(rows.size());
@@ -37,6 +37,10 @@ std::optional<ResponseSurrogate> ResponseSurrogate::fit(const Eigen::MatrixXd& u
     for (double m : means) var += (m - mean) * (m - mean);
     var /= (n - 1);
     if (!(var > 0)) return std::nullopt;
+    // v_i = pooled variance / r_i: a per-point sample variance of 2 or 3 replicates is too noisy
+    // (1 or 2 degrees of freedom) to weight points by.
+    const double v_pool = pooled_dof > 0 ? pooled / pooled_dof : 0.0;
+    for (double& v : vars) v = v_pool / v;
     ResponseSurrogate s;
     s.response_ = response;
     s.shift_ = mean;

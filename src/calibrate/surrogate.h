@@ -1,8 +1,10 @@
 // surrogate.h: the Gaussian-process surrogate of one response over the calibration's mapped
 // parameters u in [0,1]^d (stats/gaussian_process.h), from the points simulated so far.
 //
-// Per point i with r_i >= 1 valid replicates: y_i their mean, v_i = s_i^2 / r_i their sample
-// variance over r_i (0 for one replicate). The GP is fitted to the standardised means
+// Per point i with r_i >= 1 valid replicates: y_i their mean, v_i = s^2 / r_i with s^2 the
+// replicates' sample variance pooled over every point with r_i >= 2 (0 when there is none): a
+// per-point variance of 2 or 3 replicates has too few degrees of freedom to weight points by.
+// The GP is fitted to the standardised means
 // (y - mean(y)) / sd(y) with v_i / sd(y)^2 as known noise and a fitted nugget (Matern 5/2, 8
 // starts, seeded). replicate_variance() is the variance of one simulated value about the mean:
 // the pooled sample variance of the points with r_i >= 2, or the fitted nugget (in response
