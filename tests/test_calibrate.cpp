@@ -264,3 +264,18 @@ TEST(Calibrate, FileErrorsNameTheFileKeyAndValue) {
     bad("integer", "[[parameters]]\nkey = \"particles.fill.count\"\nlow = 50\nhigh = 200\n" + tgt,
         {"particles.fill.count", "real number"});
 }
+
+TEST(Calibrate, SobolStartAndChosenCandidates) {
+    CalibrationSpec s = spec_with({"y3"});
+    s.design = "sobol";
+    s.candidates = {"y2"};
+    s.verify = false;
+    const CalibrationResult r = calibrate(s);
+    ASSERT_EQ(r.rounds[0].u.rows(), 8);
+    EXPECT_EQ(r.rounds[0].u.row(0).norm(), 0.0);  // the Sobol sequence starts at the origin
+    EXPECT_EQ(r.rounds[0].u(1, 0), 0.5);
+    ASSERT_EQ(r.suggestions.size(), 1u);
+    EXPECT_EQ(r.suggestions[0].response, "y2");
+    EXPECT_NE(r.rounds.back().kind, "verify");
+    for (const auto& f : r.fits) EXPECT_EQ(f.simulated_n, 0);
+}
