@@ -34,7 +34,9 @@ helix_angle_deg = -30
 vtk_interval = 0.02
 CASE
 "$exe" run "$work/case.toml" -o "$work/run" -q
-"$xvfb" -a "$pvbatch" "$src/scripts/paraview_snapshot.py" "$work/run" -o "$work/shot" --frames 2 \
+# xvfb-run -a alone starts its search for a free display at 99: two test runs at once (other
+# worktrees, other builds) can both take it and one pvbatch aborts; start from a number of our own.
+"$xvfb" -a -n $((200 + $$ % 5000)) "$pvbatch" "$src/scripts/paraview_snapshot.py" "$work/run" -o "$work/shot" --frames 2 \
     > "$work/log.txt" 2>&1 || { cat "$work/log.txt"; exit 1; }
 cat "$work/log.txt"
 grep -q "^particles: 150 points, 150 cells; point arrays .*'radius'.*'speed'" "$work/log.txt"
