@@ -100,6 +100,11 @@ struct MeshConfig {
     bool two_sided = false;        // contacts from both sides of each triangle (open sheets)
     std::vector<MotionSegmentConfig> motion;
     ServoConfig servo;             // [meshes.servo]: load-controlled instead of `motion`
+    // FT4 module heads (presets "ft4-piston", "ft4-wall-head", "ft4-shear-head": mesh/ft4_heads.h,
+    // added by the module program presets); the diameter is blade_diameter.
+    double head_thickness = 0;     // [m] disc thickness
+    int vanes = 0;                 // shear head
+    double vane_height = 0, vane_thickness = 0, vane_inner_radius = 0;  // [m] shear head
 };
 
 struct SphereConfig {  // one explicitly listed particle
@@ -250,7 +255,9 @@ struct FillConfig {
     double settle_max_time = 3.0;   // [s] give up settling (reported) after this
 };
 
-enum class ProgramStepKind { fill, settle, condition, split, test, traverse, pause };
+// compress, consolidate, shear, wall_shear: the load-controlled steps of the FT4 modules
+// (compressibility, shear cell, wall friction; docs/ft4.md section 12, run/module_steps.h).
+enum class ProgramStepKind { fill, settle, condition, split, test, traverse, pause, compress, consolidate, shear, wall_shear };
 
 struct ProgramStepConfig {
     ProgramStepKind kind = ProgramStepKind::test;
@@ -263,10 +270,76 @@ struct ProgramStepConfig {
     double duration = 0;            // [s] pause
     int test_number = 0;            // FT4 test number (1..11) for test steps, 0 otherwise
     bool return_up = true;          // test steps: the blade returns upward (measured, "test-up")
+    // Module steps: the normal stress of the step [Pa] (compress, consolidate, wall_shear: the
+    // head's target; shear: the shear point's normal stress, 0 for the initial pre-shear alone).
+    double stress = 0;
+};
+
+// The heads of the FT4 modules (docs/ft4.md section 12): generated meshes (mesh/ft4_heads.h).
+// Every geometry value is an unverified FT4 value.
+struct HeadsConfig {
+    double piston_diameter = 0;       // [m] vented piston; 0 = the bore - 0.5 mm
+    double piston_thickness = 2e-3;   // [m]
+    double shear_head_diameter = 0;   // [m] 0 = the bore - 1 mm (24 mm head of the 25 mm vessel)
+    double shear_disc_thickness = 2e-3;  // [m]
+    int vanes = 18;                   // radial vanes under the disc
+    double vane_height = 2e-3;        // [m] below the disc face
+    double vane_thickness = 0.5e-3;   // [m]
+    double vane_inner_radius = 0;     // [m] 0 = 1/8 of the head radius (3 of 24 mm on the 48 mm head)
+    double wall_head_diameter = 0;    // [m] 0 = the bore - 1 mm
+    double wall_head_thickness = 2e-3;// [m]
+    std::string wall_material = "blade";  // the coupon's material ([materials])
+    std::string material = "blade";   // the piston's and the shear head's material
+};
+
+// The load control of the heads (model/motion.h ServoDrive) and the samples the steps take.
+struct ModuleServoConfig {
+    double max_speed = 5e-3;          // [m/s]
+    double gain = 1.0;                // [-]
+    double ramp_time = 0.05;          // [s] 0 -> stress; a step from sigma_a to sigma_b ramps over (b - a)/b of it
+    double clearance = 5e-4;          // [m] the head face is placed this far above the bed top
+    double sample_interval = 1e-3;    // [s] one sample (means of the step values) per interval
+};
+
+// A head held at a normal stress until the bed height is steady (compress, consolidate, and the
+// loading before each shear and wall-shear rotation).
+struct HoldConfig {
+    double steady_rate = 2e-4;        // [m/s] |dh/dt| over steady_window below this: steady
+    double steady_window = 0.02;      // [s]
+    double min_hold = 0.05;           // [s]
+    double max_hold = 1.0;            // [s] steady = false when reached
+};
+
+struct CompressibilityConfig {
+    std::vector<double> stresses{500, 1000, 2000, 4000, 6000, 8000, 10000, 12000, 15000};  // [Pa]
+};
+
+struct ShearCellConfig {
+    double pre_shear_stress = 9000;   // [Pa]
+    std::vector<double> stresses{7000, 6000, 5000, 4000, 3000};  // [Pa] shear points, each < pre_shear_stress
+    bool consolidate = true;          // piston at pre_shear_stress, then the split (ft4-modules.md section 0)
+    double rotation_speed = 0.5;      // [rad/s] (the FT4's 18 deg/min is too slow for DEM)
+    double steady_window_deg = 4;     // [deg] pre-shear: plateau test over this rotation
+    double steady_tolerance = 0.05;   // [-] |mean(2nd half) - mean(1st half)| / mean over the window
+    double min_angle_deg = 4;         // [deg] pre-shear rotation before the plateau test
+    double max_angle_deg = 30;        // [deg] pre-shear gives up (steady = false)
+    double relax_time = 0.02;         // [s] at sigma_i, not rotating, before the shear
+    double failure_drop = 0.05;       // [-] failure: tau (smoothed) falls this fraction below its running maximum
+    double failure_window_deg = 1;    // [deg] smoothing of tau for the failure test
+    double max_failure_angle_deg = 15;// [deg] the shear ends here (failed = false)
+};
+
+struct WallFrictionConfig {
+    std::vector<double> stresses{15000, 12000, 9000, 6000, 3000};  // [Pa], descending
+    bool consolidate = true;          // piston at the first stress, then the split
+    double rotation_speed = 0.5;      // [rad/s]
+    double slide_angle_deg = 12;      // [deg] rotation at each stress
+    double average_from_deg = 6;      // [deg] tau_w averaged from this angle of the step to its end
 };
 
 struct ProgramConfig {
     std::string preset = "none";    // none | paper | stability-variable-flow-rate | specific-energy | custom
+                                    // | compressibility | shear-cell | wall-friction
     double start_clearance = 0.002; // [m] gap between the bed top and the blade tip at a traverse start
     double stop_height = 0.004;     // [m] lowest tip height above the floor (unverified FT4 value)
     double test_tip_speed = 0.1;    // [m/s]
@@ -286,6 +359,13 @@ struct ProgramConfig {
     double max_force = 50.0;        // [N] axial
     double max_torque = 0.9;        // [N m]
     std::vector<ProgramStepConfig> steps;  // expanded program (presets fill this in)
+    // The FT4 modules (presets compressibility, shear-cell, wall-friction; docs/ft4.md section 12).
+    HeadsConfig heads;
+    ModuleServoConfig servo;
+    HoldConfig hold;
+    CompressibilityConfig compressibility;
+    ShearCellConfig shear_cell;
+    WallFrictionConfig wall_friction;
 };
 
 struct BladeConfig {

@@ -495,6 +495,182 @@ void read_fill(const Section& root, Config& c) {
     }
 }
 
+bool module_preset(const std::string& preset) {
+    return preset == "compressibility" || preset == "shear-cell" || preset == "wall-friction";
+}
+
+// A list of normal stresses [Pa], each in (0, 1e7].
+std::vector<double> stress_list(const Section& s, const char* key, const std::vector<double>& def) {
+    std::vector<double> v = s.number_list(key, def, Range::open_closed(0.0, 1e7));
+    if (v.empty()) s.fail(key, "needs at least one normal stress (Pa, > 0)");
+    return v;
+}
+
+// [program.heads], [program.servo] and the module's own table (docs/config.md "FT4 modules"):
+// read only for a module preset, so that any other program has none of these keys (an unknown
+// key there).
+void read_module_keys(const Section& s, Config& c) {
+    ProgramConfig& p = c.program;
+    if (!module_preset(p.preset)) return;
+    const double bore = c.vessel_diameter;
+    const Section h = s.section("heads");
+    HeadsConfig& hd = p.heads;
+    auto diameter = [&](const char* key, double def) {
+        const double d = h.number(key, def, Range::closed(0.0, 1.0), "m; 0 = from the bore");
+        const double v = d > 0 ? d : def;
+        if (bore > 0 && !(v < bore))
+            h.fail(key, fmt::format("= {} m: a head must be narrower than the vessel bore {} m", v, bore));
+        if (!(v > 0)) h.fail(key, fmt::format("= {} m: a head needs a diameter > 0 (m)", v));
+        return v;
+    };
+    hd.piston_diameter = diameter("piston_diameter", bore - 0.5e-3);
+    hd.piston_thickness = h.number("piston_thickness", 2e-3, Range::closed(1e-4, 0.1), "m");
+    hd.material = h.string("material", "blade");
+    if (p.preset == "shear-cell") {
+        hd.shear_head_diameter = diameter("shear_head_diameter", bore - 1e-3);
+        hd.shear_disc_thickness = h.number("shear_disc_thickness", 2e-3, Range::closed(1e-4, 0.1), "m");
+        hd.vanes = static_cast<int>(h.integer("vanes", 18, Range::closed(1, 360), "radial vanes"));
+        hd.vane_height = h.number("vane_height", 2e-3, Range::closed(1e-5, 0.05), "m");
+        hd.vane_thickness = h.number("vane_thickness", 0.5e-3, Range::closed(1e-5, 0.01), "m");
+        const double r = 0.5 * hd.shear_head_diameter;
+        hd.vane_inner_radius = h.number("vane_inner_radius", 0.0, Range::closed(0.0, 1.0), "m; 0 = R/8");
+        if (hd.vane_inner_radius == 0) hd.vane_inner_radius = r / 8;
+        if (!(hd.vane_inner_radius < 0.9 * r))
+            h.fail("vane_inner_radius", fmt::format("= {} m: must be below 0.9 of the head radius {} m",
+                                                    hd.vane_inner_radius, r));
+        if (!(hd.vane_thickness < 0.5 * r))
+            h.fail("vane_thickness", fmt::format("= {} m: must be below half the head radius {} m", hd.vane_thickness, r));
+        if (hd.vanes > 1 && !(hd.vane_thickness < 2 * M_PI * hd.vane_inner_radius / hd.vanes))
+            h.fail("vanes", fmt::format("= {}: vanes {} m thick do not fit side by side at vane_inner_radius = {} m",
+                                        hd.vanes, hd.vane_thickness, hd.vane_inner_radius));
+    }
+    if (p.preset == "wall-friction") {
+        hd.wall_head_diameter = diameter("wall_head_diameter", bore - 1e-3);
+        hd.wall_head_thickness = h.number("wall_head_thickness", 2e-3, Range::closed(1e-4, 0.1), "m");
+        hd.wall_material = h.string("wall_material", "blade");
+    }
+    const Section v = s.section("servo");
+    ModuleServoConfig& sv = p.servo;
+    sv.max_speed = v.number("max_speed", 5e-3, Range::open_closed(0.0, 1.0), "m/s");
+    sv.gain = v.number("gain", 1.0, Range::open_closed(0.0, 1e3), "proportional gain");
+    sv.ramp_time = v.number("ramp_time", 0.05, Range::closed(0.0, 1e3), "s");
+    sv.clearance = v.number("clearance", 5e-4, Range::closed(0.0, 0.1), "m above the bed top");
+    sv.sample_interval = v.number("sample_interval", 1e-3, Range::open_closed(0.0, 10.0), "s");
+    const Section hs = s.section("hold");
+    HoldConfig& hl = p.hold;
+    hl.steady_rate = hs.number("steady_rate", 2e-4, Range::positive(), "m/s");
+    hl.steady_window = hs.number("steady_window", 0.02, Range::open_closed(0.0, 1e3), "s");
+    hl.min_hold = hs.number("min_hold", 0.05, Range::closed(0.0, 1e4), "s");
+    hl.max_hold = hs.number("max_hold", 1.0, Range::open_closed(0.0, 1e4), "s");
+    if (hl.min_hold > hl.max_hold)
+        hs.fail("min_hold", fmt::format("= {} s is above max_hold = {} s", hl.min_hold, hl.max_hold));
+    if (!(hl.steady_window >= sv.sample_interval))
+        hs.fail("steady_window", fmt::format("= {} s is shorter than program.servo.sample_interval = {} s",
+                                             hl.steady_window, sv.sample_interval));
+    if (p.preset == "compressibility") {
+        const Section m = s.section("compressibility");
+        p.compressibility.stresses = stress_list(m, "stresses", p.compressibility.stresses);
+    }
+    if (p.preset == "shear-cell") {
+        const Section m = s.section("shear_cell");
+        ShearCellConfig& k = p.shear_cell;
+        k.pre_shear_stress = m.number("pre_shear_stress", 9000.0, Range::open_closed(0.0, 1e7), "Pa");
+        k.stresses = stress_list(m, "stresses", k.stresses);
+        for (std::size_t i = 0; i < k.stresses.size(); ++i)
+            if (!(k.stresses[i] < k.pre_shear_stress))
+                m.fail("stresses", fmt::format("[{}] = {} Pa: every shear stress must be below pre_shear_stress = {} Pa",
+                                               i, k.stresses[i], k.pre_shear_stress));
+        k.consolidate = m.boolean("consolidate", true);
+        k.rotation_speed = m.number("rotation_speed", 0.5, Range::open_closed(0.0, 100.0), "rad/s");
+        k.steady_window_deg = m.number("steady_window_deg", 4.0, Range::open_closed(0.0, 360.0), "deg");
+        k.steady_tolerance = m.number("steady_tolerance", 0.05, Range::open_closed(0.0, 1.0), "-");
+        k.min_angle_deg = m.number("min_angle_deg", 4.0, Range::closed(0.0, 3600.0), "deg");
+        k.max_angle_deg = m.number("max_angle_deg", 30.0, Range::open_closed(0.0, 3600.0), "deg");
+        k.relax_time = m.number("relax_time", 0.02, Range::closed(0.0, 1e3), "s");
+        k.failure_drop = m.number("failure_drop", 0.05, Range::open(0.0, 1.0), "-");
+        k.failure_window_deg = m.number("failure_window_deg", 1.0, Range::open_closed(0.0, 360.0), "deg");
+        k.max_failure_angle_deg = m.number("max_failure_angle_deg", 15.0, Range::open_closed(0.0, 3600.0), "deg");
+        if (k.min_angle_deg > k.max_angle_deg)
+            m.fail("min_angle_deg", fmt::format("= {} deg is above max_angle_deg = {} deg", k.min_angle_deg,
+                                                k.max_angle_deg));
+        if (k.steady_window_deg > k.max_angle_deg)
+            m.fail("steady_window_deg", fmt::format("= {} deg is above max_angle_deg = {} deg", k.steady_window_deg,
+                                                    k.max_angle_deg));
+    }
+    if (p.preset == "wall-friction") {
+        const Section m = s.section("wall_friction");
+        WallFrictionConfig& k = p.wall_friction;
+        k.stresses = stress_list(m, "stresses", k.stresses);
+        k.consolidate = m.boolean("consolidate", true);
+        k.rotation_speed = m.number("rotation_speed", 0.5, Range::open_closed(0.0, 100.0), "rad/s");
+        k.slide_angle_deg = m.number("slide_angle_deg", 12.0, Range::open_closed(0.0, 3600.0), "deg");
+        k.average_from_deg = m.number("average_from_deg", 6.0, Range::closed(0.0, 3600.0), "deg");
+        if (!(k.average_from_deg < k.slide_angle_deg))
+            m.fail("average_from_deg", fmt::format("= {} deg must be below slide_angle_deg = {} deg",
+                                                   k.average_from_deg, k.slide_angle_deg));
+    }
+}
+
+// The heads a module preset moves (parked above the vessel; the program places them), after
+// [blade]: "piston" (compressibility; consolidation), "shear_head", "wall_head".
+void add_module_heads(const Section& root, Config& c) {
+    const ProgramConfig& p = c.program;
+    if (!module_preset(p.preset)) return;
+    const Section s = root.section("program").section("heads");
+    auto known_material = [&](const std::string& n) {
+        for (const auto& m : c.materials)
+            if (m.name == n) return true;
+        return false;
+    };
+    auto material_list = [&] {
+        std::string list;
+        for (const auto& m : c.materials) list += (list.empty() ? "" : ", ") + m.name;
+        return list;
+    };
+    if (!known_material(p.heads.material))
+        s.fail("material", fmt::format("= \"{}\": unknown material (defined: {})", p.heads.material, material_list()));
+    auto add = [&](const char* name, const char* preset, double diameter, double thickness, const std::string& mat) {
+        for (const auto& m : c.meshes)
+            if (m.name == name)
+                s.fail("material", fmt::format("program.preset = \"{}\" adds a mesh body named '{}', and a "
+                                               "[[meshes]] entry has that name", p.preset, name));
+        MeshConfig mc;
+        mc.name = name;
+        mc.preset = preset;
+        mc.blade_diameter = diameter;
+        mc.head_thickness = thickness;
+        mc.material = mat;
+        mc.position = {0, 0, 1.0};  // parked; the program places it
+        // A servo body from the start (series.csv has its stress columns); the program parks it
+        // and sets its drive when it presses the bed.
+        mc.servo.enabled = true;
+        mc.servo.stress = 1.0;
+        mc.servo.area = M_PI * 0.25 * diameter * diameter;
+        mc.servo.max_speed = p.servo.max_speed;
+        mc.servo.gain = p.servo.gain;
+        c.meshes.push_back(mc);
+        return &c.meshes.back();
+    };
+    const bool piston = p.preset == "compressibility" || (p.preset == "shear-cell" && p.shear_cell.consolidate) ||
+                        (p.preset == "wall-friction" && p.wall_friction.consolidate);
+    if (piston) add("piston", "ft4-piston", p.heads.piston_diameter, p.heads.piston_thickness, p.heads.material);
+    if (p.preset == "shear-cell") {
+        MeshConfig* m = add("shear_head", "ft4-shear-head", p.heads.shear_head_diameter, p.heads.shear_disc_thickness,
+                            p.heads.material);
+        m->vanes = p.heads.vanes;
+        m->vane_height = p.heads.vane_height;
+        m->vane_thickness = p.heads.vane_thickness;
+        m->vane_inner_radius = p.heads.vane_inner_radius;
+    }
+    if (p.preset == "wall-friction") {
+        if (!known_material(p.heads.wall_material))
+            s.fail("wall_material", fmt::format("= \"{}\": unknown material (defined: {}); the coupon's material is "
+                                                "a [materials.NAME] table", p.heads.wall_material, material_list()));
+        add("wall_head", "ft4-wall-head", p.heads.wall_head_diameter, p.heads.wall_head_thickness,
+            p.heads.wall_material);
+    }
+}
+
 ProgramStepKind step_kind(const Section& s) {
     const std::string k = s.choice("kind", "traverse",
                                    {"fill", "settle", "condition", "split", "test", "traverse", "pause"});
@@ -511,7 +687,8 @@ void read_program(const Section& root, Config& c, bool with_fill) {
     const Section s = root.section("program");
     ProgramConfig& p = c.program;
     p.preset = s.choice("preset", "none",
-                        {"none", "paper", "stability-variable-flow-rate", "specific-energy", "custom"});
+                        {"none", "paper", "stability-variable-flow-rate", "specific-energy", "custom",
+                         "compressibility", "shear-cell", "wall-friction"});
     p.start_clearance = s.number("start_clearance", 0.002, Range::closed(0.0, 1.0), "m");
     p.stop_height = s.number("stop_height", 0.004, Range::closed(0.0, 10.0), "m above the floor");
     p.test_tip_speed = s.number("test_tip_speed", 0.1, plausible::tip_speed(), "m/s");
@@ -553,9 +730,10 @@ void read_program(const Section& root, Config& c, bool with_fill) {
     }
     if (!p.steps.empty() && p.preset != "custom")
         s.fail("step", "[[program.step]] needs preset = \"custom\"");
-    expand_program(p, with_fill);
     if (p.preset != "none" && c.vessel_diameter <= 0)
         s.fail("preset", "an FT4 program needs a [vessel] (preset = \"ft4-25mm\" or \"ft4-50mm\")");
+    read_module_keys(s, c);
+    expand_program(p, with_fill);
 }
 
 void read_blade(const Section& root, Config& c) {
@@ -643,6 +821,7 @@ LoadedConfig read_all(toml::table& table, const std::string& name,
     if (!c.fill.enabled) apply_coarse_grain(c);
     read_program(root, c, !from_bed);
     read_blade(root, c);
+    add_module_heads(root, c);
     read_neighbor(root.section("neighbor"), c.neighbor);
     read_output(root.section("output"), c.output);
     read_checks(root.section("checks"), c.checks);

@@ -1,6 +1,8 @@
 // program_presets.cpp: see program_presets.h.
 #include "config/program_presets.h"
 
+#include <algorithm>
+
 namespace rheo {
 
 const char* step_kind_name(ProgramStepKind k) {
@@ -12,6 +14,10 @@ const char* step_kind_name(ProgramStepKind k) {
         case ProgramStepKind::test: return "test";
         case ProgramStepKind::traverse: return "traverse";
         case ProgramStepKind::pause: return "pause";
+        case ProgramStepKind::compress: return "compress";
+        case ProgramStepKind::consolidate: return "consolidate";
+        case ProgramStepKind::shear: return "shear";
+        case ProgramStepKind::wall_shear: return "wall-shear";
     }
     return "?";
 }
@@ -42,6 +48,38 @@ void conditioning(const ProgramConfig& p, std::vector<ProgramStepConfig>& out) {
     }
 }
 
+ProgramStepConfig module_step(ProgramStepKind kind, const char* label, double stress) {
+    ProgramStepConfig s = step(kind, label);
+    s.stress = stress;
+    return s;
+}
+
+// The FT4 modules (docs/ft4.md section 12): conditioning, then (shear cell, wall friction)
+// consolidation with the piston and the split, or (compressibility) the split, then the steps.
+void module_program(const ProgramConfig& p, std::vector<ProgramStepConfig>& out) {
+    conditioning(p, out);
+    if (p.preset == "compressibility") {
+        out.push_back(step(ProgramStepKind::split, "split"));
+        for (double sigma : p.compressibility.stresses)
+            out.push_back(module_step(ProgramStepKind::compress, "compress", sigma));
+    } else if (p.preset == "shear-cell") {
+        if (p.shear_cell.consolidate)
+            out.push_back(module_step(ProgramStepKind::consolidate, "consolidate", p.shear_cell.pre_shear_stress));
+        out.push_back(step(ProgramStepKind::split, "split"));
+        out.push_back(module_step(ProgramStepKind::shear, "pre-shear", 0.0));
+        for (double sigma : p.shear_cell.stresses) out.push_back(module_step(ProgramStepKind::shear, "shear", sigma));
+    } else {  // wall-friction
+        if (p.wall_friction.consolidate) {
+            double top = 0;
+            for (double sigma : p.wall_friction.stresses) top = std::max(top, sigma);
+            out.push_back(module_step(ProgramStepKind::consolidate, "consolidate", top));
+        }
+        out.push_back(step(ProgramStepKind::split, "split"));
+        for (double sigma : p.wall_friction.stresses)
+            out.push_back(module_step(ProgramStepKind::wall_shear, "wall-shear", sigma));
+    }
+}
+
 }  // namespace
 
 void expand_program(ProgramConfig& p, bool with_fill) {
@@ -65,6 +103,10 @@ void expand_program(ProgramConfig& p, bool with_fill) {
         ProgramStepConfig t = test(p, 1, p.test_tip_speed);
         t.return_up = false;
         out.push_back(t);
+        return;
+    }
+    if (p.preset == "compressibility" || p.preset == "shear-cell" || p.preset == "wall-friction") {
+        module_program(p, out);
         return;
     }
     conditioning(p, out);

@@ -9,6 +9,11 @@
 //   specific-energy               fill, settle, conditioning, split, then conditioning + test
 //                                 cycles; SE = mean energy of the last two upward traverses /
 //                                 split mass (mJ/g).
+//   compressibility, shear-cell, wall-friction
+//                                 the FT4 modules (docs/ft4.md section 12): fill, settle,
+//                                 conditioning, [consolidate with the piston,] split, then one
+//                                 compress / shear / wall-shear step per normal stress (the shear
+//                                 cell's first shear step, stress 0, is the initial pre-shear);
 // Every speed, angle, height and count is a [program] key (docs/config.md); the FT4 values that
 // could not be verified from a primary source are flagged there.
 #pragma once

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "mesh/blade.h"
+#include "mesh/ft4_heads.h"
 #include "mesh/stl.h"
 #include "mesh/vessel.h"
 
@@ -87,6 +88,23 @@ MeshBody build_mesh_body(const MeshConfig& mc, int material, const std::string& 
             throw InputError(fmt::format("{}: meshes '{}': {}", case_name, mc.name, e.what()));
         }
         b.mesh = generate_blade(p);
+    } else if (mc.preset == "ft4-piston" || mc.preset == "ft4-wall-head" || mc.preset == "ft4-shear-head") {
+        try {
+            if (mc.preset == "ft4-shear-head") {
+                ShearHeadParams p;
+                p.diameter = mc.blade_diameter;
+                p.disc_thickness = mc.head_thickness;
+                p.vanes = mc.vanes;
+                p.vane_height = mc.vane_height;
+                p.vane_thickness = mc.vane_thickness;
+                p.vane_inner_radius = mc.vane_inner_radius;
+                b.mesh = generate_shear_head(p);
+            } else {
+                b.mesh = generate_disc_head(mc.blade_diameter, mc.head_thickness);
+            }
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: meshes '{}': {}", case_name, mc.name, e.what()));
+        }
     } else if (mc.preset == "vessel") {
         b.mesh = generate_vessel_mesh(mc.blade_diameter, mc.vessel_height, mc.vessel_floor_z);
     } else {

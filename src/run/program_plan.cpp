@@ -19,6 +19,28 @@ int traverses_of(const ProgramStepConfig& st) {
     }
 }
 
+bool is_module_step(ProgramStepKind k) {
+    return k == ProgramStepKind::compress || k == ProgramStepKind::consolidate || k == ProgramStepKind::shear ||
+           k == ProgramStepKind::wall_shear;
+}
+
+std::vector<ModuleLoop> module_loops(const ProgramConfig& p, const ProgramStepConfig& st) {
+    std::vector<ModuleLoop> out;
+    const double deg = M_PI / 180.0;
+    out.push_back({"hold", p.hold.max_hold, true});  // every module step first loads its head
+    if (st.kind == ProgramStepKind::shear) {
+        const ShearCellConfig& k = p.shear_cell;
+        out.push_back({"pre-shear", k.max_angle_deg * deg / k.rotation_speed, true});
+        if (st.stress > 0) {
+            out.push_back({"relax", k.relax_time, false});
+            out.push_back({"shear", k.max_failure_angle_deg * deg / k.rotation_speed, true});
+        }
+    }
+    if (st.kind == ProgramStepKind::wall_shear)
+        out.push_back({"wall-shear", p.wall_friction.slide_angle_deg * deg / p.wall_friction.rotation_speed, false});
+    return out;
+}
+
 std::vector<ProgramLoop> program_loops(const Config& c, double dt, double top, bool upper_bound) {
     const ProgramConfig& p = c.program;
     std::vector<ProgramLoop> out;
@@ -35,6 +57,10 @@ std::vector<ProgramLoop> program_loops(const Config& c, double dt, double top, b
         };
         if (st.kind == ProgramStepKind::settle) add(std::ceil(c.fill.settle_max_time / dt) + 100)->bound = true;
         if (st.kind == ProgramStepKind::pause) add(std::round(st.duration / dt));
+        if (is_module_step(st.kind)) {
+            for (const ModuleLoop& ml : module_loops(p, st)) add(std::max(1.0, std::round(ml.time / dt)))->bound = ml.bound;
+            continue;
+        }
         if (!moves_blade(st.kind)) continue;
         // The heights as the runner takes them (run/program_run.cpp cycle, single_traverse): a
         // cycle runs between the step's start (or the bed's) and its stop (or program.stop_height);

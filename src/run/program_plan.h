@@ -6,7 +6,8 @@
 // A loop is what the program runner enters one at a time (ProgramRunner::enter_loop): settling,
 // each blade traverse, each pause (program.pause after a traverse, or a "pause" step). Fill and
 // split take no time steps. Settling ends when the bed is still, so its count is an upper bound
-// (fill.settle_max_time), marked `bound`.
+// (fill.settle_max_time), marked `bound`; so are the module steps' holds (program.hold.max_hold)
+// and their rotations to a plateau or to failure (the largest angle over the rotation speed).
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,17 @@
 namespace rheo {
 
 bool moves_blade(ProgramStepKind k);
+// compress, consolidate, shear, wall_shear: the steps of the FT4 modules (run/module_steps.h).
+bool is_module_step(ProgramStepKind k);
+
+// One loop of a module step, in the runner's order: its label and its longest simulated time
+// (`bound`: it may end earlier, when the bed height is steady, tau reaches its plateau or failure).
+struct ModuleLoop {
+    const char* label = "";
+    double time = 0;   // [s]
+    bool bound = false;
+};
+std::vector<ModuleLoop> module_loops(const ProgramConfig& p, const ProgramStepConfig& st);
 int traverses_of(const ProgramStepConfig& st);  // blade traverses of one program step
 
 struct ProgramLoop {
