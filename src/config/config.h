@@ -308,6 +308,7 @@ struct HoldConfig {
     double steady_window = 0.02;      // [s]
     double min_hold = 0.05;           // [s]
     double max_hold = 1.0;            // [s] steady = false when reached
+    double stress_tolerance = 0.1;    // [-] and the window's mean stress within this fraction of the target
 };
 
 struct CompressibilityConfig {

@@ -562,6 +562,7 @@ void read_module_keys(const Section& s, Config& c) {
     hl.steady_window = hs.number("steady_window", 0.02, Range::open_closed(0.0, 1e3), "s");
     hl.min_hold = hs.number("min_hold", 0.05, Range::closed(0.0, 1e4), "s");
     hl.max_hold = hs.number("max_hold", 1.0, Range::open_closed(0.0, 1e4), "s");
+    hl.stress_tolerance = hs.number("stress_tolerance", 0.1, Range::open_closed(0.0, 1.0), "fraction of the target");
     if (hl.min_hold > hl.max_hold)
         hs.fail("min_hold", fmt::format("= {} s is above max_hold = {} s", hl.min_hold, hl.max_hold));
     if (!(hl.steady_window >= sv.sample_interval))
@@ -593,6 +594,9 @@ void read_module_keys(const Section& s, Config& c) {
         if (k.min_angle_deg > k.max_angle_deg)
             m.fail("min_angle_deg", fmt::format("= {} deg is above max_angle_deg = {} deg", k.min_angle_deg,
                                                 k.max_angle_deg));
+        if (!(k.failure_window_deg < k.max_failure_angle_deg))
+            m.fail("failure_window_deg", fmt::format("= {} deg must be below max_failure_angle_deg = {} deg",
+                                                     k.failure_window_deg, k.max_failure_angle_deg));
         if (k.steady_window_deg > k.max_angle_deg)
             m.fail("steady_window_deg", fmt::format("= {} deg is above max_angle_deg = {} deg", k.steady_window_deg,
                                                     k.max_angle_deg));

@@ -23,6 +23,7 @@
 #include "measure/probes.h"
 #include "model/particle_sources.h"
 #include "particles/psd_stats.h"
+#include "run/module_steps.h"
 #include "run/program_plan.h"
 #include "run/settle_forecast.h"
 #include "run/run_loop.h"
@@ -53,7 +54,11 @@ std::int64_t program_row_every(const Config& c, const Model& m) {
     return std::llround((c.output.series_interval > 0 ? c.output.series_interval : 1e-3) / m.dt);
 }
 
-class ProgramRunner final : public RunKind {
+bool is_module_preset(const std::string& p) {
+    return p == "compressibility" || p == "shear-cell" || p == "wall-friction";
+}
+
+class ProgramRunner final : public RunKind, public ModuleHost {
 public:
     ProgramRunner(const Config& c, const CompiledCase& cc, const ProgramRunOptions& o)
         : cfg_(c), full_(cc.model), fill_copy_(fill_model(cc.model, c)),
@@ -70,6 +75,7 @@ public:
         for (const ClumpInit& cl : cc.particles.clumps)
             park_z_ = std::max(park_z_, cl.position.z + full_.clump_shapes[cl.shape].bounding_radius + 0.01);
         warnings_ = cc.warnings;  // the case's (printed by the caller); a checkpoint has them all
+        if (is_module_preset(c.program.preset)) modules_.emplace(c, full_, floor_z_, park_z_);
         // ParaView snapshots every output.vtk_interval of simulated time, counted in steps of the
         // whole program (RunLoop::steps), so that the series is continuous across its phases.
         if (full_.output.vtk_interval > 0) {
@@ -110,6 +116,15 @@ public:
                     case ProgramStepKind::test: cycle(st, "test"); break;
                     case ProgramStepKind::traverse: single_traverse(st); break;
                     case ProgramStepKind::pause: pause(st.duration); break;
+                    case ProgramStepKind::compress:
+                    case ProgramStepKind::consolidate:
+                    case ProgramStepKind::shear:
+                    case ProgramStepKind::wall_shear:
+                        if (!modules_)
+                            throw InputError(fmt::format("{}: program step {} ({}) belongs to an FT4 module preset",
+                                                         cfg_.source, step_no, step_kind_name(st.kind)));
+                        modules_->run_step(*this, st, step_no);
+                        break;
                 }
             }
             status_ = "complete";
@@ -139,8 +154,12 @@ private:
         return false;
     }
 
+    // ---- ModuleHost (run/module_steps.h)
+    State& state() override { return s_; }
+    double time_offset() const override { return time_base_; }
+
     // A warning: on stderr now and in summary.json `warnings`.
-    void warn(const std::string& w) {
+    void warn(const std::string& w) override {
         loop_.note("warning: " + w);
         warnings_.push_back(w);
     }
@@ -150,7 +169,7 @@ private:
         for (const std::string& w : state_warnings(full_, s_, time_base_)) warn(w);
     }
 
-    void announce(const std::string& line) {
+    void announce(const std::string& line) override {
         if (!opt_.quiet) loop_.note(line);
     }
 
@@ -172,7 +191,9 @@ private:
         info["iterations_done"] = done;
         info["traverse"] = recording_ ? static_cast<int>(traverses_.size()) + 1 : 0;
     }
-    std::string progress_note(const State&) const override {
+    std::string progress_note(const State& s) const override {
+        if (modules_)
+            if (std::string n = modules_->progress_note(s); !n.empty()) return n;
         return fmt::format("blade {:.2f} mm", blade_height() * 1e3);
     }
     // The loops after the current one (run/program_plan.h), their traverses from the bed as it is.
@@ -193,7 +214,7 @@ private:
 
     // Runs one segment of the program on the run loop; a failure or an interruption ends the
     // program (its snapshot or checkpoint is written).
-    void advance(Segment seg) {
+    void advance(Segment seg) override {
         seg.model = &model();
         if (vtk_) {  // a snapshot on every vtk_every_-th step of the program, whatever the phase
             seg.after_step = [this, inner = std::move(seg.after_step)](std::int64_t done) {
@@ -235,6 +256,8 @@ private:
     std::vector<Motion> parked_drives() const {
         std::vector<Motion> d = case_drives(full_);
         if (blade_ >= 0) d[blade_] = held(park_z_, 0.0);
+        for (std::size_t b = 0; b < d.size(); ++b)
+            if (modules_ && modules_->is_head(static_cast<int>(b))) d[b] = held(park_z_, 0.0);
         return d;
     }
 
@@ -250,7 +273,7 @@ private:
     // Start of the next loop of the program step: returns the first iteration to run (0, or the
     // saved one when resuming into this loop), or -1 if the loop had finished before the
     // checkpoint. `resumed` is set when the loop continues from the checkpoint.
-    std::int64_t enter_loop(bool& resumed) {
+    std::int64_t enter_loop(bool& resumed) override {
         const int loop = loop_no_++;
         resumed = false;
         current_loop_ = loop;
@@ -332,7 +355,7 @@ private:
         beds_.push_back(name);
     }
 
-    double bed_top() const {
+    double bed_top() const override {
         double top = floor_z_;
         for (int i = 0; i < s_.n; ++i)
             if (std::hypot(s_.x[i], s_.y[i]) <= vessel_r_) top = std::max(top, s_.z[i] + s_.radius[i]);
@@ -539,6 +562,8 @@ private:
     int split_removed_ = 0, particles_lost_ = 0;
     double prepared_bed_height_ = -1;
     double time_base_ = 0;
+    // The FT4 modules' steps (a module preset only).
+    std::optional<ModuleSteps> modules_;
     // ParaView output (output.vtk_interval > 0): the series and its interval in steps.
     std::optional<VtkSeries> vtk_;
     std::int64_t vtk_every_ = 0;
@@ -585,6 +610,7 @@ void ProgramRunner::save(ByteWriter& w, std::int64_t done) const {
         w("t.file", t.file);
     }
     if (vtk_) vtk_->save(w);
+    if (modules_) modules_->save(w);
     w("runner.recording", recording_ != nullptr);
     if (recording_) recording_->save(w);
 }
@@ -636,6 +662,7 @@ void ProgramRunner::load_checkpoint(const Checkpoint& c) {
         r("t.file", t.file);
     }
     if (vtk_) vtk_->load(r);
+    if (modules_) modules_->load(r);
     bool recording = false;
     r("runner.recording", recording);
     if (recording) resume_recorder_ = r;  // the open traverse reads its records from here
@@ -694,6 +721,7 @@ void ProgramRunner::write_summary_entries(json& out) {
     out["traverses"] = tl;
     out["beds"] = beds_;
     out["warnings"] = warnings_;
+    if (modules_) modules_->write_outputs(dir_.string(), split_mass_, cfg_.program.split_height, split_done_, out);
     out["wall_time_s"] = wall;
     out["steps"] = loop_.steps();
     out["dt_s"] = full_.dt;
