@@ -294,7 +294,7 @@ struct HeadsConfig {
 
 // The load control of the heads (model/motion.h ServoDrive) and the samples the steps take.
 struct ModuleServoConfig {
-    double max_speed = 5e-3;          // [m/s]
+    double max_speed = 0.02;          // [m/s]
     double gain = 1.0;                // [-]
     double ramp_time = 0.05;          // [s] 0 -> stress; a step from sigma_a to sigma_b ramps over (b - a)/b of it
     double clearance = 5e-4;          // [m] the head face is placed this far above the bed top

@@ -551,7 +551,7 @@ void read_module_keys(const Section& s, Config& c) {
     }
     const Section v = s.section("servo");
     ModuleServoConfig& sv = p.servo;
-    sv.max_speed = v.number("max_speed", 5e-3, Range::open_closed(0.0, 1.0), "m/s");
+    sv.max_speed = v.number("max_speed", 0.02, Range::open_closed(0.0, 1.0), "m/s");
     sv.gain = v.number("gain", 1.0, Range::open_closed(0.0, 1e3), "proportional gain");
     sv.ramp_time = v.number("ramp_time", 0.05, Range::closed(0.0, 1e3), "s");
     sv.clearance = v.number("clearance", 5e-4, Range::closed(0.0, 0.1), "m above the bed top");
