@@ -3,13 +3,22 @@
 
 #include <cmath>
 
-#include <fmt/format.h>
+#include <sstream>
+#include <string>
 
 #include "core/error.h"
 
 namespace rheo {
 
 namespace {
+
+// A number as a message shows it (6 significant digits).
+std::string num(double v) {
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+}
 
 int vertex(TriangleMesh& m, const Vec3& p) {
     m.vertices.push_back(p);
@@ -69,8 +78,8 @@ void add_vane(TriangleMesh& m, double phi, double r0, double r1, double w, doubl
 
 TriangleMesh generate_disc_head(double diameter, double thickness, int segments) {
     if (!(diameter > 0) || !(thickness > 0) || segments < 8)
-        throw InputError(fmt::format("disc head: diameter {} m and thickness {} m must be > 0, segments {} >= 8",
-                                     diameter, thickness, segments));
+        throw InputError("disc head: diameter " + num(diameter) + " m and thickness " + num(thickness) +
+                         " m must be > 0, segments " + std::to_string(segments) + " >= 8");
     TriangleMesh m;
     add_disc(m, 0.5 * diameter, 0.0, thickness, segments);
     validate_mesh(m, "generated disc head");
@@ -80,20 +89,20 @@ TriangleMesh generate_disc_head(double diameter, double thickness, int segments)
 void validate_shear_head(const ShearHeadParams& p) {
     const double r = 0.5 * p.diameter;
     auto fail = [](const std::string& what) { throw InputError("shear head: " + what); };
-    if (!(p.diameter > 0)) fail(fmt::format("diameter {} m must be > 0", p.diameter));
-    if (!(p.disc_thickness > 0)) fail(fmt::format("disc thickness {} m must be > 0", p.disc_thickness));
-    if (p.vanes < 1 || p.vanes > 360) fail(fmt::format("{} vanes: 1 to 360 are allowed", p.vanes));
-    if (!(p.vane_height > 0)) fail(fmt::format("vane height {} m must be > 0", p.vane_height));
+    if (!(p.diameter > 0)) fail("diameter " + num(p.diameter) + " m must be > 0");
+    if (!(p.disc_thickness > 0)) fail("disc thickness " + num(p.disc_thickness) + " m must be > 0");
+    if (p.vanes < 1 || p.vanes > 360) fail(std::to_string(p.vanes) + " vanes: 1 to 360 are allowed");
+    if (!(p.vane_height > 0)) fail("vane height " + num(p.vane_height) + " m must be > 0");
     if (!(p.vane_thickness > 0) || !(p.vane_thickness < 0.5 * r))
-        fail(fmt::format("vane thickness {} m must be > 0 and below a quarter of the diameter", p.vane_thickness));
+        fail("vane thickness " + num(p.vane_thickness) + " m must be > 0 and below a quarter of the diameter");
     if (!(p.vane_inner_radius > 0) || !(p.vane_inner_radius < 0.9 * r))
-        fail(fmt::format("vane inner radius {} m must be in (0, 0.9 R) (R = {} m)", p.vane_inner_radius, r));
+        fail("vane inner radius " + num(p.vane_inner_radius) + " m must be in (0, 0.9 R) (R = " + num(r) + " m)");
     // Neighbouring vanes must not overlap at their inner ends.
     const double pitch = 2 * M_PI * p.vane_inner_radius / p.vanes;
     if (p.vanes > 1 && !(p.vane_thickness < pitch))
-        fail(fmt::format("{} vanes of {} m do not fit side by side at the inner radius (pitch {:.3g} m)", p.vanes,
-                         p.vane_thickness, pitch));
-    if (p.segments < 8) fail(fmt::format("segments {} must be >= 8", p.segments));
+        fail(std::to_string(p.vanes) + " vanes of " + num(p.vane_thickness) +
+             " m do not fit side by side at the inner radius (pitch " + num(pitch) + " m)");
+    if (p.segments < 8) fail("segments " + std::to_string(p.segments) + " must be >= 8");
 }
 
 TriangleMesh generate_shear_head(const ShearHeadParams& p) {
