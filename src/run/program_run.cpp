@@ -721,7 +721,9 @@ void ProgramRunner::write_summary_entries(json& out) {
     out["traverses"] = tl;
     out["beds"] = beds_;
     out["warnings"] = warnings_;
-    if (modules_) modules_->write_outputs(dir_.string(), split_mass_, cfg_.program.split_height, split_done_, out);
+    // The module's CSV files and summary entries of a complete program only (an interrupted run
+    // continues them when resumed; summary.json is not written for it either).
+    if (modules_ && status_ == "complete") modules_->write_outputs(dir_.string(), split_mass_, cfg_.program.split_height, split_done_, out);
     out["wall_time_s"] = wall;
     out["steps"] = loop_.steps();
     out["dt_s"] = full_.dt;

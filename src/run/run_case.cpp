@@ -178,6 +178,11 @@ int run_program_case(const RunOptions& opt, const Loaded& l, const fs::path& dir
                 std::cout << fmt::format("  {} = {:.4g}\n", k, result[k].get<double>());
             else if (result.contains(k))  // null after an overload (docs/ft4.md section 10)
                 std::cout << fmt::format("  {} = null: {}\n", k, result["index_notes"][k].get<std::string>());
+        // The FT4 modules' headline responses (docs/ft4.md section 12).
+        for (const char* k : {"compressibility_pct_at_15kPa", "cohesion_kPa", "ffc", "angle_internal_friction_deg",
+                              "wall_friction_angle_deg"})
+            if (result.contains(k) && result[k].is_number())
+                std::cout << fmt::format("  {} = {:.4g}\n", k, result[k].get<double>());
         std::cout << "  outputs: " << dir.string() << " (summary.json, traverse_NN.csv, series.csv)\n";
     }
     return kExitOk;
