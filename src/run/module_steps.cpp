@@ -114,7 +114,7 @@ void ModuleSteps::engage(ModuleHost& host, int head, double stress, double omega
 }
 
 template <class Test>
-bool ModuleSteps::run_loop(ModuleHost& host, int head, int phase, int step_no, std::int64_t steps, bool bound,
+bool ModuleSteps::run_loop(ModuleHost& host, int head, int phase, int point, std::int64_t steps, bool bound,
                            bool trace, const std::function<void()>& start, Test test) {
     bool resumed = false;
     const std::int64_t k0 = host.enter_loop(resumed);
@@ -153,7 +153,7 @@ bool ModuleSteps::run_loop(ModuleHost& host, int head, int phase, int step_no, s
         loop_.acc_n = 0;
         loop_.acc_stress = loop_.acc_torque = 0;
         loop_.samples.push_back(x);
-        if (trace) trace_.push_back({x.time + host.time_offset(), phase, step_no, x});
+        if (trace) trace_.push_back({x.time + host.time_offset(), phase, point, x});
         if (test(loop_)) {
             loop_.ended = true;
             return false;
@@ -212,9 +212,15 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
     const double load = st.kind == ProgramStepKind::shear ? pre : st.stress;
     const bool traced = st.kind == ProgramStepKind::shear || st.kind == ProgramStepKind::wall_shear;
     const double kpa = st.stress * 1e-3;
+    // The point this step measures (1-based among the steps of its kind with a stress; 0: the
+    // initial pre-shear): the `step` of the traces and of pre_shear_runs / failure_runs.
+    int point = 0;
+    if (st.stress > 0)
+        for (int k = 0; k < step_no && k < static_cast<int>(p_.steps.size()); ++k)
+            point += p_.steps[k].kind == st.kind && p_.steps[k].stress > 0;
 
     // Loop 0: the head loaded to its stress, not rotating, until the bed height is steady.
-    const bool loaded = run_loop(host, head, kLoad, step_no, count(0), true, traced,
+    const bool loaded = run_loop(host, head, kLoad, point, count(0), true, traced,
                                  [&] { engage(host, head, load, 0.0); },
                                  [&](Loop& l) { return hold_steady(l, load); });
     if (loaded) {
@@ -240,12 +246,12 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
     if (st.kind == ProgramStepKind::wall_shear) {
         const WallFrictionConfig& k = p_.wall_friction;
         const double from = k.average_from_deg * kDeg;
-        const bool ran = run_loop(host, head, kWallShear, step_no, count(1), false, true,
+        const bool ran = run_loop(host, head, kWallShear, point, count(1), false, true,
                                   [&] { s.drives[head].servo.omega = k.rotation_speed; },
                                   [](Loop&) { return false; });
         if (!ran) return;
         WallPoint w;
-        w.step = step_no;
+        w.step = point;
         w.stress = st.stress;
         double sum = 0;
         for (const Sample& x : loop_.samples)
@@ -270,7 +276,7 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
     const ShearCellConfig& k = p_.shear_cell;
     const double window = k.steady_window_deg * kDeg, min_angle = k.min_angle_deg * kDeg;
     const bool pre_ran = run_loop(
-        host, head, kPreShear, step_no, count(1), true, true, [&] { s.drives[head].servo.omega = k.rotation_speed; },
+        host, head, kPreShear, point, count(1), true, true, [&] { s.drives[head].servo.omega = k.rotation_speed; },
         [&](Loop& l) {
             const double angle = l.samples.back().angle - l.theta_start;
             if (angle < min_angle || angle < window || l.samples.size() < 4) return false;
@@ -280,7 +286,7 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
         });
     if (pre_ran) {
         PreShear ps;
-        ps.step = step_no;
+        ps.step = point;
         ps.stress = pre;
         ps.steady = loop_.ended;
         ps.angle = s.bodies[head].theta - loop_.theta_start;
@@ -296,7 +302,7 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
         return;
     }
     // Rotation stopped, the stress down to sigma_i, held relax_time.
-    run_loop(host, head, kRelax, step_no, count(2), false, true,
+    run_loop(host, head, kRelax, point, count(2), false, true,
              [&] {
                  s.drives[head].servo.omega = 0.0;
                  set_stress(s, head, st.stress);
@@ -305,7 +311,7 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
     // Sheared to incipient failure.
     const double fwin = k.failure_window_deg * kDeg;
     const bool sheared = run_loop(
-        host, head, kShear, step_no, count(3), true, true, [&] { s.drives[head].servo.omega = k.rotation_speed; },
+        host, head, kShear, point, count(3), true, true, [&] { s.drives[head].servo.omega = k.rotation_speed; },
         [&](Loop& l) {
             const double angle = l.samples.back().angle - l.theta_start;
             if (angle < fwin) return false;
@@ -315,7 +321,7 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
         });
     if (!sheared) return;
     Failure f;
-    f.step = step_no;
+    f.step = point;
     f.stress = st.stress;
     f.failed = loop_.ended;
     f.angle = s.bodies[head].theta - loop_.theta_start;

@@ -100,7 +100,7 @@ private:
     // checkpoint), `test(loop)` is the end test after each sample. False: the loop had finished
     // before the checkpoint this run resumed from (nothing ran).
     template <class Test>
-    bool run_loop(ModuleHost& host, int head, int phase, int step_no, std::int64_t steps, bool bound, bool trace,
+    bool run_loop(ModuleHost& host, int head, int phase, int point, std::int64_t steps, bool bound, bool trace,
                   const std::function<void()>& start, Test test);
     bool hold_steady(const Loop& l, double target) const;
     double window_mean(const Loop& l, double window, double* first_half, double* second_half) const;
