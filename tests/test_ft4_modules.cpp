@@ -138,8 +138,10 @@ TEST(Ft4Modules, ShearCellCompletesWithItsLocus) {
     EXPECT_EQ(rows(root() / "shear" / "shear_cell.csv"), 2);
     const std::string trace = slurp(root() / "shear" / "shear_trace.csv");
     EXPECT_EQ(trace.rfind("time_s,phase,step,normal_stress_Pa,shear_stress_Pa,head_height_mm,head_angle_deg", 0), 0u);
-    for (const char* phase : {",load,", ",pre-shear,", ",relax,", ",shear,"})
-        EXPECT_NE(trace.find(phase), std::string::npos) << phase;
+    for (const char* phase : {",load,0,", ",pre-shear,0,", ",load,1,", ",pre-shear,1,", ",relax,1,", ",shear,1,",
+                              ",shear,2,"})
+        EXPECT_NE(trace.find(phase), std::string::npos) << phase;  // phase and shear point
+    EXPECT_EQ(trace.find(",shear,3,"), std::string::npos);
 }
 
 // The wall head slides at each stress: the wall friction object, responses and files.

@@ -388,12 +388,17 @@ void ModuleSteps::load(ByteReader& r) {
         if (v.size() % width != 0) r.fail(fmt::format("{} of the wrong size", name));
         return v;
     };
+    // A count or index stored as a number: a whole number in [0, 1e9], else the file is bad.
+    auto whole = [&](double x, const char* name) {
+        if (!(x >= 0 && x <= 1e9) || x != std::floor(x)) r.fail(fmt::format("{} holds a bad count {}", name, x));
+        return static_cast<int>(x);
+    };
     std::vector<double> holds;
     r("module.holds", holds);
     std::size_t at = 0;
     for (auto* list : {&compressions_, &consolidations_}) {
         if (at >= holds.size()) r.fail("module.holds of the wrong size");
-        const std::size_t n = static_cast<std::size_t>(holds[at++]);
+        const std::size_t n = static_cast<std::size_t>(whole(holds[at++], "module.holds"));
         if (at + 4 * n > holds.size()) r.fail("module.holds of the wrong size");
         list->clear();
         for (std::size_t i = 0; i < n; ++i, at += 4)
@@ -402,21 +407,21 @@ void ModuleSteps::load(ByteReader& r) {
     std::vector<double> v = sized("module.pre_shears", 5);
     pre_shears_.clear();
     for (std::size_t i = 0; i < v.size(); i += 5)
-        pre_shears_.push_back({static_cast<int>(v[i]), v[i + 1], v[i + 2], v[i + 3] != 0, v[i + 4]});
+        pre_shears_.push_back({whole(v[i], "module.pre_shears"), v[i + 1], v[i + 2], v[i + 3] != 0, v[i + 4]});
     v = sized("module.failures", 6);
     failures_.clear();
     for (std::size_t i = 0; i < v.size(); i += 6)
-        failures_.push_back({static_cast<int>(v[i]), v[i + 1], v[i + 2], v[i + 3], v[i + 4] != 0, v[i + 5]});
+        failures_.push_back({whole(v[i], "module.failures"), v[i + 1], v[i + 2], v[i + 3], v[i + 4] != 0, v[i + 5]});
     v = sized("module.walls", 4);
     walls_.clear();
     for (std::size_t i = 0; i < v.size(); i += 4)
-        walls_.push_back({static_cast<int>(v[i]), v[i + 1], v[i + 2], static_cast<int>(v[i + 3])});
+        walls_.push_back({whole(v[i], "module.walls"), v[i + 1], v[i + 2], whole(v[i + 3], "module.walls")});
     v = sized("module.trace", 8);
     trace_.clear();
     for (std::size_t i = 0; i < v.size(); i += 8) {
-        const int phase = static_cast<int>(v[i + 1]);
-        if (phase < 0 || phase > kWallShear) r.fail("module.trace has an unknown phase");
-        trace_.push_back({v[i], phase, static_cast<int>(v[i + 2]), {v[i + 3], v[i + 4], v[i + 5], v[i + 6], v[i + 7]}});
+        const int phase = whole(v[i + 1], "module.trace");
+        if (phase > kWallShear) r.fail("module.trace has an unknown phase");
+        trace_.push_back({v[i], phase, whole(v[i + 2], "module.trace"), {v[i + 3], v[i + 4], v[i + 5], v[i + 6], v[i + 7]}});
     }
     bool in_loop = false;
     r("module.in_loop", in_loop);
@@ -426,7 +431,7 @@ void ModuleSteps::load(ByteReader& r) {
     r("module.loop", l);
     if (l.size() != 7) r.fail("module.loop of the wrong size");
     loop_ = Loop{};
-    loop_.t_start = l[0], loop_.theta_start = l[1], loop_.acc_n = static_cast<std::int64_t>(l[2]);
+    loop_.t_start = l[0], loop_.theta_start = l[1], loop_.acc_n = whole(l[2], "module.loop");
     loop_.acc_stress = l[3], loop_.acc_torque = l[4], loop_.run_max = l[5], loop_.ended = l[6] != 0;
     v = sized("module.samples", 5);
     for (std::size_t i = 0; i < v.size(); i += 5) loop_.samples.push_back({v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4]});
