@@ -43,17 +43,6 @@ int sh(const std::string& cmd, std::string* log = nullptr) {
     return rheo::test::shell(cmd, root() / "last.log", log);
 }
 
-pid_t start_group(const std::string& cmd) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-        setpgid(0, 0);
-        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    if (pid > 0) setpgid(pid, pid);
-    return pid;
-}
-
 }  // namespace
 
 TEST(CalibrateCli, RunsEndToEndAndResumesAfterAKillWithTheSameBits) {
@@ -78,7 +67,7 @@ TEST(CalibrateCli, RunsEndToEndAndResumesAfterAKillWithTheSameBits) {
                      j["parameters"][0]["map"].get<double>());
 
     // Killed (the whole process group, as a lost node) once round 1's study exists, then resumed.
-    const pid_t pid = start_group(exe() + " calibrate " + cal.string() + " -o " + dir.string() + " -q --jobs 2 > " +
+    const pid_t pid = rheo::test::spawn_group(exe() + " calibrate " + cal.string() + " -o " + dir.string() + " -q --jobs 2 > " +
                                   dir.string() + ".log 2>&1");
     ASSERT_GT(pid, 0);
     const auto t0 = std::chrono::steady_clock::now();

@@ -89,14 +89,7 @@ const std::string& reference() {
 pid_t start_study_group(const fs::path& study, const fs::path& dir) {
     const std::string cmd = exe() + " study " + study.string() + " -o " + dir.string() + " -q > " +
                             dir.string() + ".log 2>&1";
-    const pid_t pid = fork();
-    if (pid == 0) {
-        setpgid(0, 0);
-        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    if (pid > 0) setpgid(pid, pid);
-    return pid;
+    return rheo::test::spawn_group(cmd);
 }
 
 // SIGKILL to the group; returns the wait status of the study's shell.

@@ -82,23 +82,12 @@ void check_spec(const CalibrationSpec& spec, const std::string& where) {
 CalibrationSpec load_calibration(const std::string& path) {
     CalibrationSpec spec;
     spec.file = path;
-    toml::table table;
-    try {
-        table = toml::parse(read_input_file(path, "calibration file"), path);
-    } catch (const toml::parse_error& e) {
-        throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
-    }
+    const toml::table table = parse_toml_file(path, "calibration file");
     TomlReader reader(table, path);
     const Section root = reader.root();
     const Section s = root.section("calibration");
     spec.name = s.string("name", fs::path(path).stem().string());
-    const std::string base = s.string("base_case", "");
-    if (base.empty()) s.fail("base_case", "required: the case file every simulation starts from");
-    const fs::path bp = fs::path(base).is_absolute() ? fs::path(base) : fs::path(path).parent_path() / base;
-    std::error_code ec;
-    if (!fs::is_regular_file(bp, ec))
-        s.fail("base_case", fmt::format("= \"{}\": no such file ({})", base, bp.string()));
-    spec.base_case = fs::absolute(bp).lexically_normal().string();
+    spec.base_case = base_case_path(s, path, "every simulation starts from");
     spec.overrides = s.string_list("set", {});
     spec.budget = static_cast<int>(s.integer("budget", 40, Range::closed(4, 100000), "simulations"));
     spec.replicates = static_cast<int>(s.integer("replicates", 1, Range::closed(1, 1000), "runs per point"));

@@ -134,12 +134,7 @@ std::string convergence_csv(const CalibrationSpec& spec, const CalibrationResult
 
 std::string best_case_toml(const CalibrationSpec& spec, const CalibrationResult& res) {
     if (spec.base_case.empty()) return "";
-    toml::table table;
-    try {
-        table = toml::parse(read_input_file(spec.base_case, "base case"), spec.base_case);
-    } catch (const toml::parse_error& e) {
-        throw InputError(fmt::format("{}:{}: {}", spec.base_case, e.source().begin.line, e.description()));
-    }
+    toml::table table = parse_toml_file(spec.base_case, "base case");
     std::string head = fmt::format("# best.toml: written by `rheodem calibrate` ({}): the base case {}\n",
                                    spec.file.empty() ? spec.name : spec.file, spec.base_case);
     if (!spec.overrides.empty()) head += "# with [calibration] set";

@@ -3,10 +3,12 @@
 #include "config/toml_reader.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace rheo {
 
@@ -393,6 +395,27 @@ void apply_override(toml::table& root, const std::string& assignment) {
         cur = next->as_table();
         start = dot + 1;
     }
+}
+
+toml::table parse_toml_file(const std::string& path, const char* what) {
+    try {
+        return toml::parse(read_input_file(path, what), path);
+    } catch (const toml::parse_error& e) {
+        throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+    }
+}
+
+std::string base_case_path(const Section& s, const std::string& file, const char* role) {
+    namespace fs = std::filesystem;
+    const std::string base = s.string("base_case", "");
+    if (base.empty()) s.fail("base_case", fmt::format("required: the case file {}", role));
+    const fs::path bp = fs::path(base).is_absolute() ? fs::path(base) : fs::path(file).parent_path() / base;
+    std::error_code ec;  // a name the file system rejects (too long, ...) is "no such file" too
+    if (!fs::exists(bp, ec)) s.fail("base_case", fmt::format("= \"{}\": no such file ({})", base, bp.string()));
+    if (!fs::is_regular_file(bp, ec))
+        s.fail("base_case", fmt::format("= \"{}\": {} is not a regular file (a case file is a TOML file)", base,
+                                        bp.string()));
+    return fs::absolute(bp).lexically_normal().string();
 }
 
 }  // namespace rheo

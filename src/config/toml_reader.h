@@ -125,4 +125,13 @@ private:
 // non-table or names an element the case does not have.
 void apply_override(toml::table& root, const std::string& assignment);
 
+// Reads and parses the TOML file `path` (`what` names it in messages: "study file"); a syntax
+// error is an InputError "FILE:LINE: description".
+toml::table parse_toml_file(const std::string& path, const char* what);
+
+// The required `base_case` key of section s of the file `file` (a study or calibration file):
+// absolute, or relative to the file's folder; it must name a regular file. Returns the absolute,
+// normalised path. `role` ends the "required" message ("every run starts from").
+std::string base_case_path(const Section& s, const std::string& file, const char* role);
+
 }  // namespace rheo

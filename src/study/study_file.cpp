@@ -225,25 +225,12 @@ bool bed_relevant_key(const std::string& key, bool fill_cohesion) {
 Study load_study(const std::string& path) {
     Study st;
     st.file = path;
-    toml::table table;
-    try {
-        table = toml::parse(read_input_file(path, "study file"), path);
-    } catch (const toml::parse_error& e) {
-        throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
-    }
+    const toml::table table = parse_toml_file(path, "study file");
     TomlReader reader(table, path);
     const Section root = reader.root();
     const Section s = root.section("study");
     st.name = s.string("name", fs::path(path).stem().string());
-    const std::string base = s.string("base_case", "");
-    if (base.empty()) s.fail("base_case", "required: the case file every run starts from");
-    fs::path bp = fs::path(base).is_absolute() ? fs::path(base) : fs::path(path).parent_path() / base;
-    std::error_code ec;  // a name the file system rejects (too long, ...) is "no such file" too
-    if (!fs::exists(bp, ec)) s.fail("base_case", fmt::format("= \"{}\": no such file ({})", base, bp.string()));
-    if (!fs::is_regular_file(bp, ec))
-        s.fail("base_case", fmt::format("= \"{}\": {} is not a regular file (a case file is a TOML file)", base,
-                                        bp.string()));
-    st.base_case = fs::absolute(bp).lexically_normal().string();
+    st.base_case = base_case_path(s, path, "every run starts from");
     st.master_seed = static_cast<std::uint64_t>(s.integer("master_seed", 1, Range::non_negative()));
     st.replicates = static_cast<int>(s.integer("replicates", 1, Range::closed(1, 10000)));
     st.seeds = s.choice("seeds", "common", {"common", "per-point"});

@@ -70,6 +70,20 @@ inline pid_t spawn_cli(const std::string& args, const std::filesystem::path& log
     return pid;
 }
 
+// Starts `sh -c cmd` in a process group of its own, so that killing the group (kill(-pid, ...))
+// kills it and every process it started at once, as a lost node would. Returns the pid (-1 if
+// fork failed).
+inline pid_t spawn_group(const std::string& cmd) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::setpgid(0, 0);
+        ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    if (pid > 0) ::setpgid(pid, pid);
+    return pid;
+}
+
 // Exit code of a child; -signal if it was killed by a signal.
 inline int wait_exit(pid_t pid) {
     int status = 0;
