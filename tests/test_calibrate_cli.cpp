@@ -101,6 +101,51 @@ TEST(CalibrateCli, RunsEndToEndAndResumesAfterAKillWithTheSameBits) {
     EXPECT_EQ(slurp(ref / "best.toml"), slurp(dir / "best.toml"));
 }
 
+namespace {
+
+// Cases of a calibration directory that filled their bed (case_status.json from_bed empty).
+int fills(const fs::path& dir, int* cases) {
+    int n = 0;
+    *cases = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir / "rounds"))
+        if (e.path().filename() == "case_status.json") {
+            ++*cases;
+            if (nlohmann::json::parse(slurp(e.path())).value("from_bed", "x").empty()) ++n;
+        }
+    return n;
+}
+
+}  // namespace
+
+// The blade friction does not change the bed: with replicates = 1 every case of every round
+// starts from the one bed round 0 filled (1 fill for 5 cases), and gives the same bits as a
+// calibration that fills every case's bed (reuse_beds = false).
+TEST(CalibrateCli, BedsOfEarlierRoundsAreReusedWithTheSameBits) {
+    std::ofstream(root() / "base.toml") << rheo::test::kTinyStudyBase;
+    const fs::path cal = root() / "reuse.toml";
+    const std::string body = "base_case = \"base.toml\"\nbudget = 5\ninitial = 3\nbatch = 1\nseed = 5\n"
+                             "[[parameters]]\nkey = \"pairs.particle-blade.friction\"\nlabel = \"mu_blade\"\n"
+                             "low = 0.1\nhigh = 0.6\n[[targets]]\nresponse = \"flow_energy_mJ\"\nvalue = 10.0\n"
+                             "sd = 0.3\n";
+    const fs::path reuse = root() / "reuse", full = root() / "full";
+    std::string log;
+    std::ofstream(cal) << "[calibration]\n" << body;
+    ASSERT_EQ(sh(exe() + " calibrate " + cal.string() + " -o " + reuse.string() + " -q --jobs 2", &log), 0) << log;
+    std::ofstream(cal) << "[calibration]\nreuse_beds = false\n" << body;
+    ASSERT_EQ(sh(exe() + " calibrate " + cal.string() + " -o " + full.string() + " -q --jobs 2", &log), 0) << log;
+    int cases = 0;
+    EXPECT_EQ(fills(reuse, &cases), 1);
+    EXPECT_EQ(cases, 5);
+    EXPECT_EQ(fills(full, &cases), 5);
+    EXPECT_EQ(cases, 5);
+    // Round 1 and later started from round 0's bed.
+    const auto st = nlohmann::json::parse(slurp(reuse / "rounds/r001/cases/p0000_r00/case_status.json"));
+    EXPECT_NE(st["from_bed"].get<std::string>().find("r000"), std::string::npos) << st.dump();
+    for (const char* f : {"rounds/r000.json", "rounds/r001.json", "rounds/r002.json",
+                          "calibration.json", "posterior.csv", "convergence.csv", "best.toml"})
+        EXPECT_EQ(slurp(reuse / f), slurp(full / f)) << f;
+}
+
 TEST(CalibrateCli, BadFileIsExitTwo) {
     write_files();
     const fs::path p = root() / "bad.toml";

@@ -108,6 +108,7 @@ CalibrationSpec load_calibration(const std::string& path) {
     spec.patience = static_cast<int>(s.integer("patience", 2, Range::closed(1, 100), "converged rounds"));
     spec.verify = s.boolean("verify", true);
     spec.replicate_variance = s.boolean("replicate_variance", true);
+    spec.reuse_beds = s.boolean("reuse_beds", true);
     spec.design = s.choice("design", "latin-hypercube", {"latin-hypercube", "sobol"});
     spec.candidates = s.string_list("candidates", {});
 

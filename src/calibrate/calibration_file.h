@@ -1,7 +1,8 @@
 // calibration_file.h: a calibration file (TOML, docs/calibration.md) -> CalibrationSpec.
 //
 //   [calibration]  base_case, budget (simulations), initial (space-filling points), replicates,
-//                  seed, batch (points per sequential round), tolerance, patience, verify, set
+//                  seed, batch (points per sequential round), tolerance, patience, verify, set,
+//                  replicate_variance, reuse_beds, design, candidates
 //   [[parameters]] key (a case key, as a study factor), label, low, high, scale = linear|log
 //   [[targets]]    response (a numeric summary.json key), value, sd
 // load_calibration() checks everything before anything runs: unknown keys, a parameter key that
@@ -43,6 +44,7 @@ struct CalibrationSpec {
     int patience = 2;        // converged rounds in a row that stop the calibration
     bool verify = true;      // run the best point at the end (one point x replicates)
     bool replicate_variance = true;  // add a single bed's replicate variance to each target's (likelihood.h)
+    bool reuse_beds = true;  // start a case from an earlier round's bed when it would fill the same bed
     std::string design = "latin-hypercube";  // start design: latin-hypercube or sobol
     std::vector<std::string> candidates;  // responses offered as the next measurement (default: all known)
     std::vector<Parameter> parameters;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "study/results.h"
 #include "study/run_study.h"
 #include "study/seeds.h"
+#include "study/study_plan.h"
 #include "study/study_dir.h"
 
 namespace rheo::calibrate {
@@ -46,7 +48,7 @@ study::Study StudyModel::round_study(int round, const std::vector<std::vector<do
     st.master_seed = spec_.seed;
     st.replicates = spec_.replicates;
     st.seeds = "common";
-    st.reuse_beds = true;
+    st.reuse_beds = spec_.reuse_beds;
     st.overrides = spec_.overrides;
     st.design = "list";
     for (const auto& p : spec_.parameters) {
@@ -73,8 +75,7 @@ study::Study StudyModel::round_study(int round, const std::vector<std::vector<do
             c.values = points[p];
             c.overrides = point_set;
             c.overrides.push_back(fmt::format("run.seed={}", c.seed));
-            for (const auto& o : c.overrides)
-                if (study::bed_relevant_key(o.substr(0, o.find('=')), fill_cohesion_)) c.bed_key += o + "\n";
+            c.bed_key = study::bed_key_of(c.overrides, fill_cohesion_);
             st.cases.push_back(std::move(c));
         }
         try {
@@ -87,8 +88,35 @@ study::Study StudyModel::round_study(int round, const std::vector<std::vector<do
     return st;
 }
 
+std::vector<std::pair<std::string, std::string>> StudyModel::earlier_beds(int round) const {
+    std::vector<std::pair<std::string, std::string>> beds;
+    if (!spec_.reuse_beds) return beds;
+    std::set<std::string> seen;
+    for (int k = 0; k < round; ++k) {
+        const std::string dir = fs::absolute(round_dir(opt_.dir, k)).lexically_normal().string();
+        const auto text = read_whole_file((fs::path(dir) / "study.json").string());
+        if (!text) continue;  // an analytic round, or none
+        study::Study earlier;
+        try {
+            earlier = study::study_from_plan(nlohmann::json::parse(*text), dir + "/study.json");
+        } catch (const nlohmann::json::exception&) {
+            continue;  // unreadable: its beds are not reused (filled again: the same bits)
+        } catch (const InputError&) {
+            continue;
+        }
+        for (const auto& c : earlier.cases) {
+            const std::string bed = (fs::path(study::case_dir(dir, c)) / "bed_settled.csv").string();
+            if (study::read_case_status(dir, c).status != "complete" || !fs::exists(bed)) continue;
+            std::string key = study::bed_key_of(c.overrides, fill_cohesion_);
+            if (seen.insert(key).second) beds.emplace_back(std::move(key), bed);
+        }
+    }
+    return beds;
+}
+
 std::vector<PointRuns> StudyModel::evaluate(int round, const std::vector<std::vector<double>>& points) {
-    const study::Study st = round_study(round, points);
+    study::Study st = round_study(round, points);
+    st.earlier_beds = earlier_beds(round);
     study::StudyRunOptions ro;
     ro.out_dir = round_dir(opt_.dir, round);
     ro.jobs = opt_.jobs;

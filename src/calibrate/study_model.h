@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "calibrate/calibration_file.h"
@@ -33,6 +34,12 @@ public:
 
     // The study of one round (validated through the case reader: InputError naming the point).
     study::Study round_study(int round, const std::vector<std::vector<double>>& points) const;
+
+    // Beds of rounds 0 .. round-1 to reuse (docs/calibration.md "Beds"): per bed group (the
+    // bed-relevant --set entries, run.seed included) the first complete case that wrote
+    // bed_settled.csv, read from the rounds' study directories (so the same after --resume).
+    // Empty with reuse_beds = false.
+    std::vector<std::pair<std::string, std::string>> earlier_beds(int round) const;
 
 private:
     CalibrationSpec spec_;

@@ -1,11 +1,26 @@
 // case_queue.cpp: see case_queue.h.
 #include "study/case_queue.h"
 
+#include <filesystem>
+
+#include "study/study_dir.h"
+
 namespace rheo::study {
 
 CaseQueue::CaseQueue(const Study& st, std::vector<int> todo, const std::vector<int>& finished_beds)
     : st_(st), pending_(std::move(todo)) {
     for (int i : finished_beds) bed_of_.emplace(st_.cases[i].bed_key, i);
+    for (std::size_t e = 0; e < st_.earlier_beds.size(); ++e)
+        bed_of_.emplace(st_.earlier_beds[e].first, -2 - static_cast<int>(e));
+}
+
+std::string bed_file_of(const Study& st, const std::string& study_dir, int bed_source) {
+    if (bed_source >= 0)
+        return (std::filesystem::path(case_dir(study_dir, st.cases[static_cast<std::size_t>(bed_source)])) /
+                "bed_settled.csv")
+            .string();
+    if (bed_source <= -2) return st.earlier_beds[static_cast<std::size_t>(-2 - bed_source)].second;
+    return {};
 }
 
 Assignment CaseQueue::next() {

@@ -18,8 +18,13 @@ namespace rheo::study {
 struct Assignment {
     enum Kind { kCase, kWait, kDone } kind = kDone;
     int case_index = -1;
-    int bed_source = -1;  // case whose bed_settled.csv to start from, -1: fill
+    int bed_source = -1;  // case whose bed_settled.csv to start from, -1: fill, <= -2: the
+                          // study's earlier_beds[-2 - bed_source]
 };
+
+// The bed file of an assignment's bed_source ("" for -1): a case's DIR/cases/<id>/bed_settled.csv
+// or an earlier bed's path.
+std::string bed_file_of(const Study& st, const std::string& study_dir, int bed_source);
 
 class CaseQueue {
 public:

@@ -110,9 +110,7 @@ void work_loop(const Study& st, const StudyRunOptions& opt, CaseSource& source,
             continue;
         }
         const Case& c = st.cases[a.case_index];
-        const std::string bed =
-            a.bed_source >= 0 ? (fs::path(case_dir(opt.out_dir, st.cases[a.bed_source])) / "bed_settled.csv").string()
-                              : std::string();
+        const std::string bed = bed_file_of(st, opt.out_dir, a.bed_source);
         const CaseStatus s = run_one_case(st, c, ro, bed);
         if (s.exit_code == kExitIo) g_case_io_error.store(true);
         const bool bed_written = s.status == "complete" && bed.empty() &&

@@ -222,6 +222,13 @@ bool bed_relevant_key(const std::string& key, bool fill_cohesion) {
     return key != "run.threads";
 }
 
+std::string bed_key_of(const std::vector<std::string>& overrides, bool fill_cohesion) {
+    std::string key;
+    for (const auto& o : overrides)
+        if (bed_relevant_key(o.substr(0, o.find('=')), fill_cohesion)) key += o + "\n";
+    return key;
+}
+
 Study load_study(const std::string& path) {
     Study st;
     st.file = path;
@@ -291,8 +298,7 @@ Study load_study(const std::string& path) {
             c.values = st.points[p];
             c.overrides = point_set;
             c.overrides.push_back(fmt::format("run.seed={}", c.seed));
-            for (const auto& o : c.overrides)
-                if (bed_relevant_key(o.substr(0, o.find('=')), fill_cohesion)) c.bed_key += o + "\n";
+            c.bed_key = bed_key_of(c.overrides, fill_cohesion);
             st.cases.push_back(std::move(c));
         }
         try {

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stats/design.h"
@@ -45,6 +46,11 @@ struct Study {
     std::vector<std::string> defining_relation;  // fractional factorial only
     int resolution = 0;
     std::vector<Case> cases;
+    // Beds prepared outside this study (bed_key, path of its bed_settled.csv): a case whose
+    // bed_key is among them starts from that bed instead of filling (after the study's own
+    // finished beds). Set by `rheodem calibrate` to reuse an earlier round's beds; not part of
+    // the plan (the results are the same bits either way).
+    std::vector<std::pair<std::string, std::string>> earlier_beds;
 };
 
 Study load_study(const std::string& path);
@@ -56,5 +62,8 @@ Study load_study(const std::string& path);
 // the default of particles.fill.cohesion: the fill's without_cohesion() zeroes it until
 // settling has ended).
 bool bed_relevant_key(const std::string& key, bool fill_cohesion = true);
+
+// A case's bed group from its --set entries: the bed-relevant ones (bed_relevant_key), in order.
+std::string bed_key_of(const std::vector<std::string>& overrides, bool fill_cohesion = true);
 
 }  // namespace rheo::study
