@@ -38,8 +38,13 @@ ojson plan_json(const CalibrationSpec& spec) {
         j["parameters"].push_back({{"key", p.key}, {"label", p.label}, {"low", p.low}, {"high", p.high},
                                    {"scale", p.log_scale ? "log" : "linear"}});
     j["targets"] = ojson::array();
-    for (const auto& t : spec.targets)
-        j["targets"].push_back({{"response", t.response}, {"value", t.value}, {"sd", t.sd}});
+    for (const auto& t : spec.targets) {
+        ojson e = {{"response", t.response}, {"value", t.value}, {"sd", t.sd}};
+        if (t.curve_test > 0)
+            e["curve"] = {{"kind", "energy_gradient"}, {"test", t.curve_test}, {"height_mm", t.curve_height_mm},
+                          {"half_width_mm", t.curve_half_width_mm}};
+        j["targets"].push_back(e);
+    }
     return j;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "calibrate/curve_target.h"
 #include "config/load_config.h"
 #include "config/toml_reader.h"
 #include "core/error.h"
@@ -37,6 +38,53 @@ const nlohmann::json* resolved_at(const nlohmann::json& resolved, const std::str
 std::string number_text(double v) {
     stats::Factor f;
     return study::level_text(f, v);
+}
+
+// A [[targets]] table with `curve`: one Target per height (curve_target.h).
+void read_curve_target(const Section& ts, const std::string& path, CalibrationSpec& spec) {
+    const std::string curve = ts.string("curve", "");
+    if (curve != "energy_gradient")
+        ts.fail("curve", fmt::format("= \"{}\": the only curve target is \"energy_gradient\" (mJ/mm against "
+                                     "height)", curve));
+    for (const char* k : {"response", "value", "sd"})
+        if (ts.has(k))
+            ts.fail(k, "not with curve: a curve's values and SDs are its points (or its file)");
+    if (!ts.has("test")) ts.fail("test", "required with curve: the FT4 test number whose downward traverse is compared");
+    const int test = static_cast<int>(ts.integer("test", 1, Range::closed(1, 1000), "FT4 test number"));
+    std::vector<CurvePoint> points;
+    if (ts.has("file") == ts.has("points"))
+        ts.fail("points", "give either points = [[height_mm, gradient_mJ_per_mm, sd], ...] or file = \"CSV\", "
+                          "not both or neither");
+    if (ts.has("file")) {
+        const std::string f = ts.string("file", "");
+        const fs::path fp = fs::path(f).is_absolute() ? fs::path(f) : fs::path(path).parent_path() / f;
+        std::error_code ec;
+        if (f.empty() || !fs::is_regular_file(fp, ec))
+            ts.fail("file", fmt::format("= \"{}\": no such file ({})", f, fp.string()));
+        points = read_curve_file(fp.string());
+    } else {
+        for (const auto& row : ts.number_rows("points", 3)) points.push_back({row[0], row[1], row[2]});
+        try {
+            check_curve_points(points, "the points");
+        } catch (const InputError& e) {
+            ts.fail("points", e.what());
+        }
+    }
+    const double bin = ts.number("bin_mm", default_bin_width(points), Range::positive(), "bin width, mm");
+    for (const auto& p : points) {
+        Target t;
+        t.response = curve_bin_response(test, p.height_mm);
+        for (const auto& u : spec.targets)
+            if (u.response == t.response)
+                ts.fail("test", fmt::format("= {}: the bin at {:.2f} mm (\"{}\") is given twice", test, p.height_mm,
+                                            t.response));
+        t.value = p.value;
+        t.sd = p.sd;
+        t.curve_test = test;
+        t.curve_height_mm = p.height_mm;
+        t.curve_half_width_mm = 0.5 * bin;
+        spec.targets.push_back(t);
+    }
 }
 
 }  // namespace
@@ -155,6 +203,10 @@ CalibrationSpec load_calibration(const std::string& path) {
     }
     if (spec.parameters.empty()) root.fail("parameters", "a calibration needs at least one [[parameters]] table");
     for (const auto& ts : root.array_of_tables("targets")) {
+        if (ts.has("curve")) {
+            read_curve_target(ts, path, spec);
+            continue;
+        }
         Target t;
         t.response = ts.string("response", "");
         if (t.response.empty())

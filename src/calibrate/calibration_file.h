@@ -4,7 +4,9 @@
 //                  seed, batch (points per sequential round), tolerance, patience, verify, set,
 //                  replicate_variance, reuse_beds, design, candidates
 //   [[parameters]] key (a case key, as a study factor), label, low, high, scale = linear|log
-//   [[targets]]    response (a numeric summary.json key), value, sd
+//   [[targets]]    response (a numeric summary.json key), value, sd; or curve = "energy_gradient",
+//                  test, points = [[height_mm, gradient, sd], ...] or file (CSV), bin_mm: one
+//                  target per height (curve_target.h)
 // load_calibration() checks everything before anything runs: unknown keys, a parameter key that
 // is not a numeric key of the base case, bounds the case reader rejects, a budget too small for
 // the start design; InputError (exit 2) naming the file, the line, the key, the value and what
@@ -28,6 +30,12 @@ struct Target {
     std::string response;  // summary.json key, e.g. "bfe_mJ"
     double value = 0;      // measured value
     double sd = 0;         // its standard deviation (> 0), same unit
+    // A bin of an energy gradient curve target (curve_target.h; curve_test 0: a summary.json key):
+    // the mean energy_gradient_mJ_per_mm of test curve_test's rows within curve_half_width_mm of
+    // curve_height_mm.
+    int curve_test = 0;
+    double curve_height_mm = 0;
+    double curve_half_width_mm = 0;
 };
 
 struct CalibrationSpec {

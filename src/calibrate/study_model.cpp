@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibrate/calibration_dir.h"
+#include "calibrate/curve_target.h"
 #include "config/load_config.h"
 #include "core/error.h"
 #include "core/input_file.h"
@@ -143,6 +144,18 @@ std::vector<PointRuns> StudyModel::evaluate(int round, const std::vector<std::ve
         for (const auto& r : responses_)
             if (j.contains(r) && j[r].is_number())
                 out[static_cast<std::size_t>(c.point)][r][static_cast<std::size_t>(c.replicate)] = j[r].get<double>();
+        // Curve targets: the bins of the test's traverse rows (NaN where a bin has no row).
+        std::vector<double> heights, gradients;
+        int read_test = 0;
+        for (const auto& t : spec_.targets) {
+            if (t.curve_test <= 0) continue;
+            if (t.curve_test != read_test) {
+                read_test = t.curve_test;
+                if (!read_test_curve(study::case_dir(ro.out_dir, c), read_test, heights, gradients)) heights.clear();
+            }
+            out[static_cast<std::size_t>(c.point)][t.response][static_cast<std::size_t>(c.replicate)] =
+                bin_mean(heights, gradients, {t.curve_test, t.curve_height_mm, t.curve_half_width_mm});
+        }
     }
     return out;
 }
