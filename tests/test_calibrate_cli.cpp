@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "calibrate/curve_target.h"
 #include "config/load_config.h"
 #include "support/files.h"
 #include "support/study_case.h"
@@ -144,6 +146,50 @@ TEST(CalibrateCli, BedsOfEarlierRoundsAreReusedWithTheSameBits) {
     for (const char* f : {"rounds/r000.json", "rounds/r001.json", "rounds/r002.json",
                           "calibration.json", "posterior.csv", "convergence.csv", "best.toml"})
         EXPECT_EQ(slurp(reuse / f), slurp(full / f)) << f;
+}
+
+// A curve target on a real traverse: two bins of test 1's energy gradient, placed inside the bed
+// from a probe run; the round files hold each case's bin means of its traverse_01.csv.
+TEST(CalibrateCli, EnergyGradientCurveTargetOnARealTraverse) {
+    std::ofstream(root() / "base.toml") << rheo::test::kTinyStudyBase;
+    std::string log;
+    const fs::path probe = root() / "probe";
+    ASSERT_EQ(sh(exe() + " run " + (root() / "base.toml").string() + " -o " + probe.string() +
+                     " -q --set pairs.particle-blade.friction=0.3",
+                 &log),
+              0)
+        << log;
+    std::vector<double> h, g;
+    ASSERT_TRUE(rheo::calibrate::read_test_curve(probe.string(), 1, h, g));
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+        lo = std::min(lo, h[i]);
+        if (g[i] != 0) hi = std::max(hi, h[i]);
+    }
+    ASSERT_GT(hi, lo);
+    const double c1 = lo + 0.25 * (hi - lo), c2 = lo + 0.75 * (hi - lo), w = 0.5 * (hi - lo);
+    std::string points = "points = [";
+    for (double c : {c1, c2}) {
+        const double v = rheo::calibrate::bin_mean(h, g, {1, c, 0.5 * w});
+        points += "[" + std::to_string(c) + ", " + std::to_string(v) + ", " + std::to_string(0.1 * v + 0.01) + "],";
+    }
+    points.back() = ']';
+    const fs::path cal = root() / "curve.toml";
+    std::ofstream(cal) << "[calibration]\nbase_case = \"base.toml\"\nbudget = 4\ninitial = 3\nseed = 2\n"
+                          "[[parameters]]\nkey = \"pairs.particle-blade.friction\"\nlow = 0.1\nhigh = 0.6\n"
+                          "[[targets]]\ncurve = \"energy_gradient\"\ntest = 1\nbin_mm = "
+                       << std::to_string(w) << "\n" << points << "\n";
+    const fs::path dir = root() / "curve";
+    ASSERT_EQ(sh(exe() + " calibrate " + cal.string() + " -o " + dir.string() + " -q --jobs 2", &log), 0) << log;
+    const auto j = nlohmann::json::parse(slurp(dir / "calibration.json"));
+    ASSERT_EQ(j["targets"].size(), 2u);
+    const std::string name = rheo::calibrate::curve_bin_response(1, std::stod(std::to_string(c1)));
+    EXPECT_EQ(j["targets"][0]["response"], name);
+    EXPECT_TRUE(j["targets"][0]["predicted_at_map"].is_number());
+    const auto r0 = nlohmann::json::parse(slurp(dir / "rounds/r000.json"));
+    ASSERT_TRUE(rheo::calibrate::read_test_curve((dir / "rounds/r000/cases/p0001_r00").string(), 1, h, g));
+    EXPECT_EQ(r0["points"][1]["responses"][name][0].get<double>(),
+              rheo::calibrate::bin_mean(h, g, {1, std::stod(std::to_string(c1)), 0.5 * std::stod(std::to_string(w))}));
 }
 
 TEST(CalibrateCli, BadFileIsExitTwo) {
