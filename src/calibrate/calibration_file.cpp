@@ -21,20 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The value of a dotted key in a resolved configuration (nullptr if absent).
-const nlohmann::json* resolved_at(const nlohmann::json& resolved, const std::string& key) {
-    const nlohmann::json* cur = &resolved;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t dot = key.find('.', start);
-        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-        if (!cur->is_object() || !cur->contains(part)) return nullptr;
-        cur = &(*cur)[part];
-        if (dot == std::string::npos) return cur;
-        start = dot + 1;
-    }
-}
-
 std::string number_text(double v) {
     stats::Factor f;
     return study::level_text(f, v);

@@ -397,6 +397,19 @@ void apply_override(toml::table& root, const std::string& assignment) {
     }
 }
 
+const nlohmann::json* resolved_at(const nlohmann::json& resolved, const std::string& key) {
+    const nlohmann::json* cur = &resolved;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = key.find('.', start);
+        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+        if (!cur->is_object() || !cur->contains(part)) return nullptr;
+        cur = &(*cur)[part];
+        if (dot == std::string::npos) return cur;
+        start = dot + 1;
+    }
+}
+
 toml::table parse_toml_file(const std::string& path, const char* what) {
     try {
         return toml::parse(read_input_file(path, what), path);

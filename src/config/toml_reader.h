@@ -125,6 +125,10 @@ private:
 // non-table or names an element the case does not have.
 void apply_override(toml::table& root, const std::string& assignment);
 
+// The value of the dotted key ("pairs.particle-particle.friction") in a resolved configuration
+// (TomlReader::resolved()), or nullptr if it has none.
+const nlohmann::json* resolved_at(const nlohmann::json& resolved, const std::string& key);
+
 // Reads and parses the TOML file `path` (`what` names it in messages: "study file"); a syntax
 // error is an InputError "FILE:LINE: description".
 toml::table parse_toml_file(const std::string& path, const char* what);

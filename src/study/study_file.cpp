@@ -28,20 +28,6 @@ const std::vector<std::string_view> kDesigns = {"one-at-a-time", "full-factorial
                                                 "fractional-factorial", "latin-hypercube",
                                                 "sobol", "halton", "list"};
 
-// The value of a dotted key in the resolved configuration (nullptr if absent).
-const nlohmann::json* resolved_value(const nlohmann::json& resolved, const std::string& key) {
-    const nlohmann::json* cur = &resolved;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t dot = key.find('.', start);
-        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-        if (!cur->is_object() || !cur->contains(part)) return nullptr;
-        cur = &(*cur)[part];
-        if (dot == std::string::npos) return cur;
-        start = dot + 1;
-    }
-}
-
 bool space_filling(const std::string& design) {
     return design == "latin-hypercube" || design == "sobol" || design == "halton";
 }
@@ -100,7 +86,7 @@ Factor read_factor(const Section& s, const nlohmann::json& resolved, const std::
     if (f.key.empty()) s.fail("key", "required: the dotted case key to vary (docs/config.md)");
     if (f.key == "run.seed")
         s.fail("key", "= \"run.seed\": the fill seed is set by the study (master_seed, replicates)");
-    const nlohmann::json* v = resolved_value(resolved, f.key);
+    const nlohmann::json* v = resolved_at(resolved, f.key);
     if (!v) s.fail("key", fmt::format("= \"{}\": not a key of the base case (see docs/config.md)", f.key));
     f.label = s.string("label", f.key);
     if (f.label.empty() || f.label.find_first_of("\n\r\t") != std::string::npos)
@@ -267,7 +253,7 @@ Study load_study(const std::string& path) {
     reader.check_unknown();
 
     // The cases: point-major, replicate-minor; each point's overrides checked by the case reader.
-    const nlohmann::json* base_fill_coh = resolved_value(base_cfg.resolved, "particles.fill.cohesion");
+    const nlohmann::json* base_fill_coh = resolved_at(base_cfg.resolved, "particles.fill.cohesion");
     for (std::size_t p = 0; p < st.points.size(); ++p) {
         std::vector<std::string> point_set = st.overrides;
         for (std::size_t j = 0; j < st.factors.size(); ++j)
