@@ -111,9 +111,13 @@ std::string posterior_csv(const CalibrationSpec& spec, const CalibrationResult& 
     const McmcResult& m = res.mcmc;
     for (Eigen::Index i = 0; i < m.samples.rows(); ++i) {
         out += fmt::format("{},{}", i / m.per_chain, i % m.per_chain);
-        for (std::size_t j = 0; j < spec.parameters.size(); ++j)
-            out += "," + num(from_unit(spec.parameters[j], m.samples(i, static_cast<Eigen::Index>(j))));
-        out += "," + num(m.log_density(i)) + "\n";
+        for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
+            out += ',';  // appended piece by piece: GCC 12's -Wrestrict misreads "," + std::string&&
+            out += num(from_unit(spec.parameters[j], m.samples(i, static_cast<Eigen::Index>(j))));
+        }
+        out += ',';
+        out += num(m.log_density(i));
+        out += '\n';
     }
     return out;
 }
