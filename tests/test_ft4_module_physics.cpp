@@ -1,0 +1,172 @@
+// test_ft4_module_physics.cpp: physics checks of the FT4 module presets (issue 26 item 7,
+// docs/validation.md "FT4 modules: physics checks") on tiny beds with replicates: each level of a
+// parameter is run from three fill seeds, and a check holds when the difference of the replicate
+// means exceeds twice the standard deviation of that difference (sqrt(s1^2/n + s2^2/n), s the
+// replicates' sample SDs). The tolerances are therefore the measured replicate scatter itself; the
+// numbers measured on 2026-12-25 are quoted at each test and in docs/validation.md.
+//
+// The bed: the 25 mm vessel, 450 spheres of 2 mm (about 6.5 mm deep after settling), no
+// conditioning, split at 6 mm, holds of 0.02-0.3 s (shorter holds left the head above the bed at
+// the initial pre-shear and the stress not yet at sigma_i when a shear started).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "support/files.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using rheo::test::slurp;
+
+namespace {
+
+const fs::path& root() { return rheo::test::test_root("ft4_module_physics"); }
+
+struct Level {
+    double friction = 0.3;           // particle-particle sliding friction mu_s
+    double cohesion_energy = 0.0;    // SJKR k, J/m^3 (0: no cohesion model)
+    double youngs_modulus = 5e6;     // Pa
+    double dt = 2.4e-5;              // s (0.2 T_R at 5 MPa; 1.2e-5 at 20 MPa)
+};
+
+// The shear cell: pre-shear 9 kPa (default), two shear points, 2 rad/s (docs/ft4.md 12.3: inertial
+// number about 3e-3 at 3 kPa), pre-shear up to 16 deg, failure within 8 deg, relax 0.03 s.
+const char* kShear = "[program.shear_cell]\nstresses = [6000, 3000]\nrotation_speed = 2.0\nmax_angle_deg = 16\n"
+                     "min_angle_deg = 4\nsteady_window_deg = 3\nmax_failure_angle_deg = 8\nfailure_window_deg = 0.5\n"
+                     "relax_time = 0.03\n";
+const char* kCompress = "[program.compressibility]\nstresses = [1000, 4000, 15000]\n";
+
+std::string bed_case(const std::string& preset, const Level& l, int seed, const std::string& extra) {
+    std::string t = "[run]\ndt = " + std::to_string(l.dt) + "\nthreads = 1\nseed = " + std::to_string(seed) + "\n";
+    if (l.cohesion_energy > 0) t += "[contact]\ncohesion = \"sjkr\"\n";
+    t += "[materials.particle]\nyoungs_modulus = " + std::to_string(l.youngs_modulus) + "\n";
+    t += "[pairs.particle-particle]\nfriction = " + std::to_string(l.friction) + "\n";
+    if (l.cohesion_energy > 0) t += "cohesion_energy_density = " + std::to_string(l.cohesion_energy) + "\n";
+    t += "[vessel]\npreset = \"ft4-25mm\"\n"
+         "[particles.fill]\ncount = 450\ndiameter = 0.002\nsettle_max_time = 0.4\n"
+         "[program]\npreset = \"" + preset + "\"\nconditioning_cycles = 0\nsplit_height = 0.006\n"
+         "[program.hold]\nmin_hold = 0.02\nmax_hold = 0.3\nsteady_window = 0.01\n" + extra;
+    return t;
+}
+
+// Runs every (level, seed) case, two processes at a time; returns the summaries [level][seed].
+std::vector<std::vector<json>> run_levels(const std::string& name, const std::string& preset,
+                                          const std::vector<Level>& levels, const std::string& extra, int seeds) {
+    struct Job {
+        std::size_t level;
+        int seed;
+        std::string dir;
+    };
+    std::vector<Job> jobs;
+    for (std::size_t l = 0; l < levels.size(); ++l)
+        for (int s = 1; s <= seeds; ++s) {
+            const std::string dir = name + "_L" + std::to_string(l) + "_s" + std::to_string(s);
+            std::ofstream(root() / (dir + ".toml")) << bed_case(preset, levels[l], s, extra);
+            jobs.push_back({l, s, dir});
+        }
+    std::vector<std::vector<json>> out(levels.size(), std::vector<json>(seeds));
+    for (std::size_t i = 0; i < jobs.size(); i += 2) {
+        std::vector<pid_t> pids;
+        for (std::size_t j = i; j < std::min(i + 2, jobs.size()); ++j)
+            pids.push_back(rheo::test::spawn_cli("run " + (root() / (jobs[j].dir + ".toml")).string() + " -o " +
+                                                     (root() / jobs[j].dir).string() + " -q",
+                                                 root() / (jobs[j].dir + ".log")));
+        for (std::size_t j = i; j < std::min(i + 2, jobs.size()); ++j) {
+            const int rc = rheo::test::wait_exit(pids[j - i]);
+            EXPECT_EQ(rc, 0) << jobs[j].dir << ": " << slurp(root() / (jobs[j].dir + ".log"));
+            const json s = json::parse(slurp(root() / jobs[j].dir / "summary.json"), nullptr, false);
+            out[jobs[j].level][jobs[j].seed - 1] = s.is_discarded() ? json::object() : s;
+        }
+    }
+    return out;
+}
+
+struct Stats {
+    double mean = 0, sd = 0;
+    std::size_t n = 0;
+};
+
+// Mean and sample SD of key `k` over the replicates (a missing or null value counts as NaN).
+Stats stats(const std::vector<json>& reps, const std::string& k) {
+    Stats s;
+    std::vector<double> v;
+    for (const json& r : reps)
+        v.push_back(r.contains(k) && r[k].is_number() ? r[k].get<double>() : std::nan(""));
+    s.n = v.size();
+    for (double x : v) s.mean += x / static_cast<double>(s.n);
+    for (double x : v) s.sd += (x - s.mean) * (x - s.mean) / static_cast<double>(s.n - 1);
+    s.sd = std::sqrt(s.sd);
+    return s;
+}
+
+double sd_of_difference(const Stats& a, const Stats& b) {
+    return std::sqrt(a.sd * a.sd / static_cast<double>(a.n) + b.sd * b.sd / static_cast<double>(b.n));
+}
+
+void print(const std::string& what, const Stats& s) {
+    std::cout << "[ measured ] " << what << ": " << s.mean << " +- " << s.sd << " (n = " << s.n << ")\n";
+}
+
+void print_values(const std::string& what, const std::vector<json>& reps, const std::string& k) {
+    std::cout << "[ measured ] " << what << " " << k << ":";
+    for (const json& r : reps) std::cout << " " << (r.contains(k) ? r[k].dump() : std::string("-"));
+    std::cout << "\n";
+}
+
+}  // namespace
+
+// Shear cell of a cohesionless frictional bed (Hertz + history, no cohesion model): the angle of
+// internal friction rises with mu_s (0.1 against 0.6). Measured 2026-12-25 (3 seeds each):
+// mu_s = 0.1: 10.25 +- 4.0 deg, mu_s = 0.6: 17.0 +- 3.6 deg; difference 6.8 deg, SD of the
+// difference 3.1 deg. Tolerance: the difference must exceed 2 SD of the difference (measured).
+// The cohesion of these loci is not near zero on this bed (0.9-1.7 kPa at mu_s = 0.1, 0.2-0.8 kPa
+// at 0.6, of tau_pre 2.7-3.0 kPa: docs/validation.md), so it is printed, not asserted.
+TEST(Ft4ModulePhysics, AngleOfInternalFrictionRisesWithSlidingFriction) {
+    Level lo, hi;
+    lo.friction = 0.1;
+    hi.friction = 0.6;
+    const auto r = run_levels("mu", "shear-cell", {lo, hi}, kShear, 3);
+    for (const auto& level : r)
+        for (const json& s : level) ASSERT_EQ(s.value("status", ""), "complete");
+    const Stats a = stats(r[0], "angle_internal_friction_deg"), b = stats(r[1], "angle_internal_friction_deg");
+    print("phi at mu_s = 0.1 (deg)", a);
+    print("phi at mu_s = 0.6 (deg)", b);
+    print("c at mu_s = 0.1 (kPa)", stats(r[0], "cohesion_kPa"));
+    print("c at mu_s = 0.6 (kPa)", stats(r[1], "cohesion_kPa"));
+    for (const auto& level : r) {
+        print_values("level", level, "angle_internal_friction_deg");
+        print_values("level", level, "cohesion_kPa");
+    }
+    ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean));
+    EXPECT_GT(b.mean - a.mean, 2 * sd_of_difference(a, b))
+        << "phi " << a.mean << " +- " << a.sd << " at mu_s = 0.1, " << b.mean << " +- " << b.sd << " at 0.6";
+}
+
+// Compressibility at 15 kPa of a soft (E = 5 MPa) against a stiffer (E = 20 MPa) particle
+// material, mu_s = 0.3, no cohesion. Measured 2026-12-25 (3 seeds each): 2.09 +- 0.74 % at 5 MPa,
+// -5.52 +- 0.35 % at 20 MPa (negative: V0 is the split height, and the 2 mm tops stand above it,
+// docs/ft4.md 12.3); difference 7.6 %, SD of the difference 0.47 %. Tolerance: the difference must
+// exceed 2 SD of the difference (measured).
+TEST(Ft4ModulePhysics, StifferMaterialLowersCompressibility) {
+    Level soft, stiff;
+    soft.youngs_modulus = 5e6;
+    stiff.youngs_modulus = 2e7;
+    stiff.dt = 1.2e-5;
+    const auto r = run_levels("stiff", "compressibility", {soft, stiff}, kCompress, 3);
+    for (const auto& level : r)
+        for (const json& s : level) ASSERT_EQ(s.value("status", ""), "complete");
+    const Stats a = stats(r[0], "compressibility_pct_at_15kPa"), b = stats(r[1], "compressibility_pct_at_15kPa");
+    print("CPS at 15 kPa, E = 5 MPa (%)", a);
+    print("CPS at 15 kPa, E = 20 MPa (%)", b);
+    for (const auto& level : r) print_values("level", level, "compressibility_pct_at_15kPa");
+    ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean));
+    EXPECT_GT(a.mean - b.mean, 2 * sd_of_difference(a, b))
+        << "CPS " << a.mean << " +- " << a.sd << " at 5 MPa, " << b.mean << " +- " << b.sd << " at 20 MPa";
+}
