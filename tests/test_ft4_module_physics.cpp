@@ -34,6 +34,7 @@ struct Level {
     double cohesion_energy = 0.0;    // SJKR k, J/m^3 (0: no cohesion model)
     double youngs_modulus = 5e6;     // Pa
     double dt = 2.4e-5;              // s (0.2 T_R at 5 MPa; 1.2e-5 at 20 MPa)
+    std::string extra;               // TOML appended after the test's own tables
 };
 
 // The shear cell: pre-shear 9 kPa (default), two shear points, 2 rad/s (docs/ft4.md 12.3: inertial
@@ -42,6 +43,18 @@ const char* kShear = "[program.shear_cell]\nstresses = [6000, 3000]\nrotation_sp
                      "min_angle_deg = 4\nsteady_window_deg = 3\nmax_failure_angle_deg = 8\nfailure_window_deg = 0.5\n"
                      "relax_time = 0.03\n";
 const char* kCompress = "[program.compressibility]\nstresses = [1000, 4000, 15000]\n";
+
+// The cohesion check's shear cell: as kShear at a pre-shear of 4.5 kPa with points 3 and 1.5 kPa,
+// no piston consolidation, and a head of a "rough" material (friction 0.8, and the particles' own
+// cohesion energy density): with the default head (particle-blade friction 0.3, k = 50 J/m^3) the
+// vanes stay on top of a cohesive bed and the head slides over it (docs/validation.md), so
+// cohesion lowered tau instead of raising it.
+const char* kShearRough = "[program.shear_cell]\npre_shear_stress = 4500\nstresses = [3000, 1500]\nrotation_speed = 2.0\n"
+                          "max_angle_deg = 16\nmin_angle_deg = 4\nsteady_window_deg = 3\nmax_failure_angle_deg = 8\n"
+                          "failure_window_deg = 0.5\nrelax_time = 0.03\nconsolidate = false\n"
+                          "[program.heads]\nmaterial = \"rough\"\n"
+                          "[materials.rough]\nyoungs_modulus = 1.9e11\npoisson_ratio = 0.3\ndensity = 7900\n"
+                          "[pairs.particle-rough]\nrestitution = 0.7\nfriction = 0.8\n";
 
 std::string bed_case(const std::string& preset, const Level& l, int seed, const std::string& extra) {
     std::string t = "[run]\ndt = " + std::to_string(l.dt) + "\nthreads = 1\nseed = " + std::to_string(seed) + "\n";
@@ -52,7 +65,7 @@ std::string bed_case(const std::string& preset, const Level& l, int seed, const 
     t += "[vessel]\npreset = \"ft4-25mm\"\n"
          "[particles.fill]\ncount = 450\ndiameter = 0.002\nsettle_max_time = 0.4\n"
          "[program]\npreset = \"" + preset + "\"\nconditioning_cycles = 0\nsplit_height = 0.006\n"
-         "[program.hold]\nmin_hold = 0.02\nmax_hold = 0.3\nsteady_window = 0.01\n" + extra;
+         "[program.hold]\nmin_hold = 0.02\nmax_hold = 0.3\nsteady_window = 0.01\n" + extra + l.extra;
     return t;
 }
 
@@ -147,6 +160,56 @@ TEST(Ft4ModulePhysics, AngleOfInternalFrictionRisesWithSlidingFriction) {
     ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean));
     EXPECT_GT(b.mean - a.mean, 2 * sd_of_difference(a, b))
         << "phi " << a.mean << " +- " << a.sd << " at mu_s = 0.1, " << b.mean << " +- " << b.sd << " at 0.6";
+}
+
+// Raising the SJKR cohesion energy density k (0 against 3e5 J/m^3, E = 5 MPa, mu_s = 0.3; 3e5 is
+// about the largest k this soft bed takes: 4.5e5 failed with an overlap of 0.5 R when cohesion
+// started) raises the cohesion and lowers ffc, on the rough head at 4.5 kPa (kShearRough).
+// Measured 2026-12-25 (3 seeds each): c = -0.009 +- 0.041 kPa at k = 0, 0.057 +- 0.025 kPa at
+// k = 3e5 (difference 0.066, SD of the difference 0.028 kPa); ffc at k = 0: infinite, 75.6, 349;
+// at 3e5: 31.9, 70.2, 28.0. ffc is compared as 1/ffc = sigma_c/sigma_1 (0 for an infinite ffc):
+// 0.0054 +- 0.0069 against 0.0271 +- 0.0114 (difference 0.0217, SD 0.0077). Tolerances: each
+// difference above 2 SD of the difference (measured). Cohesion near zero for the cohesionless
+// level: |c| below 10 % of its tau_pre (measured at most 5.4 %: |c| <= 0.055 kPa, tau_pre 1.00-1.52 kPa).
+TEST(Ft4ModulePhysics, CohesionEnergyRaisesCohesionAndLowersFfc) {
+    Level none, coh;
+    coh.cohesion_energy = 3e5;
+    coh.extra = "cohesion_energy_density = 3e5\n";  // the rough head's pair (the last table of kShearRough)
+    const auto r = run_levels("k", "shear-cell", {none, coh}, kShearRough, 3);
+    for (const auto& level : r)
+        for (const json& s : level) ASSERT_EQ(s.value("status", ""), "complete");
+    const Stats a = stats(r[0], "cohesion_kPa"), b = stats(r[1], "cohesion_kPa");
+    print("c at k = 0 (kPa)", a);
+    print("c at k = 3e5 (kPa)", b);
+    // 1/ffc per replicate: sigma_c / sigma_1 of the shear_cell object (sigma_c = 0 where ffc is
+    // infinite, c <= 0: docs/ft4-modules.md).
+    auto inverse_ffc = [](std::vector<json> reps) {
+        for (json& s : reps) {
+            const json& sc = s["shear_cell"];
+            s["inverse_ffc"] = sc["unconfined_yield_strength_kPa"].is_number() && sc["major_principal_stress_kPa"].is_number()
+                                   ? sc["unconfined_yield_strength_kPa"].get<double>() /
+                                         sc["major_principal_stress_kPa"].get<double>()
+                                   : std::nan("");
+        }
+        return reps;
+    };
+    const auto ia = inverse_ffc(r[0]), ib = inverse_ffc(r[1]);
+    const Stats fa = stats(ia, "inverse_ffc"), fb = stats(ib, "inverse_ffc");
+    print("1/ffc at k = 0", fa);
+    print("1/ffc at k = 3e5", fb);
+    for (const auto& level : r) {
+        print_values("level", level, "cohesion_kPa");
+        print_values("level", level, "ffc");
+    }
+    ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean) && std::isfinite(fa.mean) && std::isfinite(fb.mean));
+    EXPECT_GT(b.mean - a.mean, 2 * sd_of_difference(a, b)) << "c " << a.mean << " +- " << a.sd << " at k = 0, "
+                                                           << b.mean << " +- " << b.sd << " at 3e5";
+    EXPECT_GT(fb.mean - fa.mean, 2 * sd_of_difference(fa, fb)) << "1/ffc " << fa.mean << " +- " << fa.sd << " at k = 0, "
+                                                               << fb.mean << " +- " << fb.sd << " at 3e5";
+    for (const json& s : r[0])
+        EXPECT_LT(std::abs(s["cohesion_kPa"].get<double>()),
+                  0.1 * s["shear_cell"]["pre_shear_shear_stress_kPa"].get<double>())
+            << "cohesionless bed: c " << s["cohesion_kPa"] << " kPa";
 }
 
 // Compressibility at 15 kPa of a soft (E = 5 MPa) against a stiffer (E = 20 MPa) particle
