@@ -140,7 +140,8 @@ void print_values(const std::string& what, const std::vector<json>& reps, const 
 // mu_s = 0.1: 10.25 +- 4.0 deg, mu_s = 0.6: 17.0 +- 3.6 deg; difference 6.8 deg, SD of the
 // difference 3.1 deg. Tolerance: the difference must exceed 2 SD of the difference (measured).
 // The cohesion of these loci is not near zero on this bed (0.9-1.7 kPa at mu_s = 0.1, 0.2-0.8 kPa
-// at 0.6, of tau_pre 2.7-3.0 kPa: docs/validation.md), so it is printed, not asserted.
+// at 0.6, of tau_pre 2.7-3.0 kPa: docs/validation.md), so it is printed, not asserted here; a
+// cohesionless |c| near zero is asserted on the rough head (CohesionEnergyRaisesCohesionAndLowersFfc).
 TEST(Ft4ModulePhysics, AngleOfInternalFrictionRisesWithSlidingFriction) {
     Level lo, hi;
     lo.friction = 0.1;
