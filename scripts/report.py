@@ -481,13 +481,7 @@ def report_program_run(d, out, man, s):
              for _, name, val, unit, definition, _, note in idx]
     tb = ax.table(cellText=cells, colLabels=["index", "value", "unit", "definition", "why n/a"],
                   loc="upper center", cellLoc="left", colLoc="left", colWidths=[0.07, 0.1, 0.06, 0.5, 0.27])
-    tb.auto_set_font_size(False)
-    tb.set_fontsize(7)
-    tb.scale(1, 1.25)
-    for (r, _), cell in tb.get_celld().items():
-        if r == 0:
-            cell.set_text_props(weight="bold")
-            cell.set_facecolor("0.9")
+    style_table(tb, 1.25)
     ax.set_title("Indices", fontsize=9, weight="bold", loc="left")
     ax = fig.add_subplot(gs[2, :])
     energy_bars(ax, tests)
@@ -755,17 +749,22 @@ def module_rows(name, m):
     return rows
 
 
-def draw_module_table(ax, title, rows):
-    ax.axis("off")
-    tb = ax.table(cellText=[list(r) for r in rows], colLabels=["quantity", "value", "unit"], loc="upper center",
-                  cellLoc="left", colLoc="left", colWidths=[0.55, 0.3, 0.15])
+def style_table(tb, row_scale):
+    """The report's table look: 7 pt text, rows stretched by row_scale, a bold grey header row."""
     tb.auto_set_font_size(False)
     tb.set_fontsize(7)
-    tb.scale(1, 1.2)
+    tb.scale(1, row_scale)
     for (r, _), cell in tb.get_celld().items():
         if r == 0:
             cell.set_text_props(weight="bold")
             cell.set_facecolor("0.9")
+
+
+def draw_module_table(ax, title, rows):
+    ax.axis("off")
+    tb = ax.table(cellText=[list(r) for r in rows], colLabels=["quantity", "value", "unit"], loc="upper center",
+                  cellLoc="left", colLoc="left", colWidths=[0.55, 0.3, 0.15])
+    style_table(tb, 1.2)
     ax.set_title(title, fontsize=9, weight="bold", loc="left")
 
 
