@@ -123,6 +123,20 @@ double sd_of_difference(const Stats& a, const Stats& b) {
     return std::sqrt(a.sd * a.sd / static_cast<double>(a.n) + b.sd * b.sd / static_cast<double>(b.n));
 }
 
+// The check of every test: mean(hi) - mean(lo) above twice the SD of the difference.
+::testing::AssertionResult exceeds_two_sd(const Stats& lo, const Stats& hi, const std::string& what) {
+    const double diff = hi.mean - lo.mean, limit = 2 * sd_of_difference(lo, hi);
+    if (diff > limit) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << what << ": " << hi.mean << " +- " << hi.sd << " against " << lo.mean
+                                         << " +- " << lo.sd << ", difference " << diff << " <= 2 SD = " << limit;
+}
+
+// Every replicate of every level completed (a failed run has no indices to compare).
+void assert_complete(const std::vector<std::vector<json>>& levels) {
+    for (const auto& level : levels)
+        for (const json& s : level) ASSERT_EQ(s.value("status", ""), "complete");
+}
+
 void print(const std::string& what, const Stats& s) {
     std::cout << "[ measured ] " << what << ": " << s.mean << " +- " << s.sd << " (n = " << s.n << ")\n";
 }
@@ -147,8 +161,7 @@ TEST(Ft4ModulePhysics, AngleOfInternalFrictionRisesWithSlidingFriction) {
     lo.friction = 0.1;
     hi.friction = 0.6;
     const auto r = run_levels("mu", "shear-cell", {lo, hi}, kShear, 3);
-    for (const auto& level : r)
-        for (const json& s : level) ASSERT_EQ(s.value("status", ""), "complete");
+    ASSERT_NO_FATAL_FAILURE(assert_complete(r));
     const Stats a = stats(r[0], "angle_internal_friction_deg"), b = stats(r[1], "angle_internal_friction_deg");
     print("phi at mu_s = 0.1 (deg)", a);
     print("phi at mu_s = 0.6 (deg)", b);
@@ -159,8 +172,7 @@ TEST(Ft4ModulePhysics, AngleOfInternalFrictionRisesWithSlidingFriction) {
         print_values("level", level, "cohesion_kPa");
     }
     ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean));
-    EXPECT_GT(b.mean - a.mean, 2 * sd_of_difference(a, b))
-        << "phi " << a.mean << " +- " << a.sd << " at mu_s = 0.1, " << b.mean << " +- " << b.sd << " at 0.6";
+    EXPECT_TRUE(exceeds_two_sd(a, b, "phi at mu_s = 0.6 against 0.1 (deg)"));
 }
 
 // Raising the SJKR cohesion energy density k (0 against 3e5 J/m^3, E = 5 MPa, mu_s = 0.3; 3e5 is
@@ -177,8 +189,7 @@ TEST(Ft4ModulePhysics, CohesionEnergyRaisesCohesionAndLowersFfc) {
     coh.cohesion_energy = 3e5;
     coh.extra = "cohesion_energy_density = 3e5\n";  // the rough head's pair (the last table of kShearRough)
     const auto r = run_levels("k", "shear-cell", {none, coh}, kShearRough, 3);
-    for (const auto& level : r)
-        for (const json& s : level) ASSERT_EQ(s.value("status", ""), "complete");
+    ASSERT_NO_FATAL_FAILURE(assert_complete(r));
     const Stats a = stats(r[0], "cohesion_kPa"), b = stats(r[1], "cohesion_kPa");
     print("c at k = 0 (kPa)", a);
     print("c at k = 3e5 (kPa)", b);
@@ -203,10 +214,8 @@ TEST(Ft4ModulePhysics, CohesionEnergyRaisesCohesionAndLowersFfc) {
         print_values("level", level, "ffc");
     }
     ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean) && std::isfinite(fa.mean) && std::isfinite(fb.mean));
-    EXPECT_GT(b.mean - a.mean, 2 * sd_of_difference(a, b)) << "c " << a.mean << " +- " << a.sd << " at k = 0, "
-                                                           << b.mean << " +- " << b.sd << " at 3e5";
-    EXPECT_GT(fb.mean - fa.mean, 2 * sd_of_difference(fa, fb)) << "1/ffc " << fa.mean << " +- " << fa.sd << " at k = 0, "
-                                                               << fb.mean << " +- " << fb.sd << " at 3e5";
+    EXPECT_TRUE(exceeds_two_sd(a, b, "c at k = 3e5 against 0 (kPa)"));
+    EXPECT_TRUE(exceeds_two_sd(fa, fb, "1/ffc at k = 3e5 against 0"));
     for (const json& s : r[0])
         EXPECT_LT(std::abs(s["cohesion_kPa"].get<double>()),
                   0.1 * s["shear_cell"]["pre_shear_shear_stress_kPa"].get<double>())
@@ -224,13 +233,11 @@ TEST(Ft4ModulePhysics, StifferMaterialLowersCompressibility) {
     stiff.youngs_modulus = 2e7;
     stiff.dt = 1.2e-5;
     const auto r = run_levels("stiff", "compressibility", {soft, stiff}, kCompress, 3);
-    for (const auto& level : r)
-        for (const json& s : level) ASSERT_EQ(s.value("status", ""), "complete");
+    ASSERT_NO_FATAL_FAILURE(assert_complete(r));
     const Stats a = stats(r[0], "compressibility_pct_at_15kPa"), b = stats(r[1], "compressibility_pct_at_15kPa");
     print("CPS at 15 kPa, E = 5 MPa (%)", a);
     print("CPS at 15 kPa, E = 20 MPa (%)", b);
     for (const auto& level : r) print_values("level", level, "compressibility_pct_at_15kPa");
     ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean));
-    EXPECT_GT(a.mean - b.mean, 2 * sd_of_difference(a, b))
-        << "CPS " << a.mean << " +- " << a.sd << " at 5 MPa, " << b.mean << " +- " << b.sd << " at 20 MPa";
+    EXPECT_TRUE(exceeds_two_sd(b, a, "CPS at 5 MPa against 20 MPa (%)"));
 }
