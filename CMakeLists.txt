@@ -180,6 +180,7 @@ install(TARGETS rheodem RUNTIME DESTINATION bin)
 # The scripts that `rheodem report` (app/cmd_report.cpp: <exe>/../share/rheodem/report.py when the
 # source tree is gone) and docs/paraview.md use, beside the installed executable.
 install(FILES scripts/report.py scripts/paraview_state.py scripts/paraview_snapshot.py DESTINATION share/rheodem)
+install(FILES LICENSE README.md DESTINATION share/doc/rheodem)
 
 # The Python package rheodem (docs/python.md): the extension module rheodem._rheodem (pybind11,
 # src/python/) and the pure-Python files of python/rheodem/, both in BUILD/python/rheodem/, so
