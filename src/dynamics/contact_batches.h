@@ -3,19 +3,24 @@
 //
 //   pair_batch<Law>, wall_batch<Law>            scalar: each in-reach candidate through
 //                                               Law::evaluate at once;
-//   pair_batch_avx2<Law>, wall_batch_avx2<Law>  four lanes (contact/pair_law_x4.h, where
-//                                               PairLawX4<Law>::kAvailable), compiled for AVX2;
+//   pair_batch_avx2<Law>, wall_batch_avx2<Law>  four lanes (contact/pair_law_lanes.h, where
+//                                               PairLawLanes<Law>::kAvailable), compiled for AVX2;
+//   pair_batch_avx512_x8<Law>, wall_...         eight lanes, compiled for AVX-512 (GCC builds);
+//   pair_batch_avx512_x4<Law>, wall_...         four lanes compiled for AVX-512 (measured in
+//                                               docs/performance.md, not chosen by default);
 // each over rows [begin, end) with the signature of LawKernels (dynamics/law_kernels.h).
 // dynamics/contact_forces.cpp instantiates them for the built-in combinations and picks one per
 // call; dynamics/register_contact_law.h for a law registered at run time. Same bits either way.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
-#include "contact/pair_law_x4.h"
+#include "contact/pair_law_lanes.h"
 #include "core/vec3_columns.h"
+#include "dynamics/law_kernels.h"
 #include "model/model.h"
 #include "state/state.h"
 
@@ -71,15 +76,15 @@ inline bool wall_reach(const Model& m, const Wall& wall, const Vec3& x, double r
     return true;
 }
 
-// ---- The walk that the four batches (pair and wall, scalar and four lanes) share.
+// ---- The walk that the batches (pair and wall, scalar and lanes) share.
 //
 // A Source is what the rows meet: the entries of their half-list rows (PairSource) or the
 // analytic walls (WallSource). For each row start_row says whether anything can be in reach
 // (and starts the row's sums), the candidates c are [first(i), last(i)), reach tests one and
 // fills its Candidate, clear(i, c) zeroes the history of one out of reach (the common case) and marks
 // it not touching (its results are not read: the gather skips it). The in-reach candidates go,
-// in row and candidate order, to an evaluator: a scalar one evaluates each at once, a four-lane
-// one (LaneQueue) queues them across rows and evaluates them four at a time; each entry or slot
+// in row and candidate order, to an evaluator: a scalar one evaluates each at once, a lane
+// one (LaneQueue) queues them across rows and evaluates them four or eight at a time; each entry or slot
 // gets the same results either way.
 template <class Source, class Eval>
 RHEO_SIMD_INLINE void walk_rows(Source& src, Eval& eval, int begin, int end) {
@@ -272,78 +277,101 @@ void wall_batch(const Model& m, State& s, int begin, int end) {
     walk_rows(src, eval, begin, end);
 }
 
-// The material-pair parameters of four lanes. All four lanes share one material pair in the
-// common case: its lane form is then kept between calls.
+// The material-pair parameters of W lanes. All lanes share one material pair in the common
+// case: its lane form is then kept between calls.
+template <int W>
 struct ParamsCache {
     const PairParams* cached = nullptr;
-    PairParamsX4 cached_lanes;
-    PairParamsX4 mixed;
+    PairParamsLanes<W> cached_lanes;
+    PairParamsLanes<W> mixed;
 
-    RHEO_SIMD_INLINE const PairParamsX4& lanes(const PairParams* const pp[kLanes]) {
-        if (pp[0] == pp[1] && pp[0] == pp[2] && pp[0] == pp[3]) {
+    RHEO_SIMD_INLINE const PairParamsLanes<W>& lanes(const PairParams* const pp[W]) {
+        bool shared = true;
+        for (int l = 1; l < W; ++l) shared = shared && pp[l] == pp[0];
+        if (shared) {
             if (pp[0] != cached) {
-                cached_lanes = PairParamsX4::from(pp);
+                cached_lanes = PairParamsLanes<W>::from(pp);
                 cached = pp[0];
             }
             return cached_lanes;
         }
-        mixed = PairParamsX4::from(pp);
+        mixed = PairParamsLanes<W>::from(pp);
         return mixed;
     }
 };
 
-// A lane's tangential and rolling history out (in: gather_rows of the four lanes' slots).
-RHEO_SIMD_INLINE void store_history(const V4& hist_t, const V4& hist_r, int l, double* h) {
+// A lane's tangential and rolling history out (in: gather_rows of the lanes' slots).
+template <int W>
+RHEO_SIMD_INLINE void store_history(const VecLanes<W>& hist_t, const VecLanes<W>& hist_r, int l, double* h) {
     get_lane(hist_t, l, h);
     get_lane(hist_r, l, h + 3);
 }
 
-RHEO_SIMD_INLINE Vec3 lane_of(const V4& v, int l) { return Vec3{v.x[l], v.y[l], v.z[l]}; }
+template <int W>
+RHEO_SIMD_INLINE Vec3 lane_of(const VecLanes<W>& v, int l) {
+    return Vec3{v.x[l], v.y[l], v.z[l]};
+}
 
-// The four-lane evaluator (contact/pair_law_x4.h): the in-reach candidates are queued across
-// rows and evaluated in groups of four lanes (idle lanes of the last group repeat lane 0 and are
-// not stored). Lanes says what a candidate is: its Queue holds four candidates as a structure of
-// arrays (put(l, c) and get(l) write and read lane l), so that the kernel's inputs are read as
-// whole D4 values (load(q, in), with gather4 for the particles' columns); history(q, l) and
-// touch(q, l) are lane l's history and touching flag, pair(q, l) its material pair,
-// evaluate(params, in, hist_t, hist_r, out) is the kernel and store(q, l, in, out) keeps the
-// results of a touching lane. add and finish are forced inline into the AVX2 entry points below
-// (on plain SSE2 the four lanes are slower than the scalar kernel); evaluate, the kernel and its
-// loads and stores, is one direct call per group of four, itself compiled for AVX2 (LaneQueue is
-// only used there): inline, the kernel's use of every vector register pushed the row walk's own
-// values (the row's centre and radius, the columns' addresses) to the stack, reloaded at every
-// entry of the row (docs/performance.md, 2026-12-25: -8 % instructions in the pair batch).
-template <class Lanes>
+// The instruction set a lane kernel is compiled for (its entry points' target).
+enum class LaneIsa { avx2, avx512 };
+
+// The lane evaluator (contact/pair_law_lanes.h): the in-reach candidates are queued across rows
+// and evaluated in groups of W = Lanes::kWidth lanes (idle lanes of the last group repeat lane 0
+// and are not stored). Lanes says what a candidate is: its Queue holds W candidates as a
+// structure of arrays (put(l, c) and get(l) write and read lane l), so that the kernel's inputs
+// are read as whole lane values (load(q, in), with gather for the particles' columns);
+// history(q, l) and touch(q, l) are lane l's history and touching flag, pair(q, l) its material
+// pair, evaluate(params, in, hist_t, hist_r, out) is the kernel and store(q, l, in, out) keeps the
+// results of a touching lane. add and finish are forced inline into the AVX2 / AVX-512 entry
+// points below (on plain SSE2 the four lanes are slower than the scalar kernel); evaluate, the
+// kernel and its loads and stores, is one direct call per group, itself compiled for the
+// entry point's target Isa (LaneQueue is only used there): inline, the kernel's use of every
+// vector register pushed the row walk's own values (the row's centre and radius, the columns'
+// addresses) to the stack, reloaded at every entry of the row (docs/performance.md, 2026-12-25:
+// -8 % instructions in the pair batch).
+template <class Lanes, LaneIsa Isa>
 struct LaneQueue {
+    static constexpr int W = Lanes::kWidth;
     Lanes lanes;
-    ParamsCache params{};
+    ParamsCache<W> params{};
     typename Lanes::Queue queue{};
     int queued = 0;
 
     RHEO_SIMD_INLINE void add(const typename Lanes::Candidate& c) {
         queue.put(queued, c);
-        if (++queued == kLanes) {
-            evaluate(kLanes);
+        if (++queued == W) {
+            evaluate(W);
             queued = 0;
         }
     }
     RHEO_SIMD_INLINE void finish() {
         if (queued == 0) return;
         const auto first = queue.get(0);
-        for (int l = queued; l < kLanes; ++l) queue.put(l, first);
+        for (int l = queued; l < W; ++l) queue.put(l, first);
         evaluate(queued);
     }
-    __attribute__((noinline, target("avx2"))) void evaluate(int count) {  // see above
-        double* hist[kLanes];
-        const PairParams* pp[kLanes];
-        for (int l = 0; l < kLanes; ++l) {
+    RHEO_SIMD_INLINE void evaluate(int count) {
+        if constexpr (Isa == LaneIsa::avx2) {
+            evaluate_avx2(count);
+        } else {
+            evaluate_avx512(count);
+        }
+    }
+    __attribute__((noinline, target("avx2"))) void evaluate_avx2(int count) { evaluate_group(count); }
+#if RHEO_HAVE_AVX512_KERNELS
+    __attribute__((noinline, target(RHEO_AVX512_TARGET))) void evaluate_avx512(int count) { evaluate_group(count); }
+#endif
+    RHEO_SIMD_INLINE void evaluate_group(int count) {  // see above
+        double* hist[W];
+        const PairParams* pp[W];
+        for (int l = 0; l < W; ++l) {
             hist[l] = lanes.history(queue, l);
             pp[l] = &lanes.pair(queue, l);
         }
         typename Lanes::Input in;
         lanes.load(queue, in);
-        V4 hist_t = gather_rows(hist, 0), hist_r = gather_rows(hist, 3);
-        PairOutputX4 out;
+        VecLanes<W> hist_t = gather_rows<W>(hist, 0), hist_r = gather_rows<W>(hist, 3);
+        PairOutputLanes<W> out;
         lanes.evaluate(params.lanes(pp), in, hist_t, hist_r, out);
         for (int l = 0; l < count; ++l) {
             store_history(hist_t, hist_r, l, hist[l]);
@@ -354,13 +382,14 @@ struct LaneQueue {
     }
 };
 
-// The indices of four queued candidates, lane by lane: the particle, what it meets (a particle or
+// The indices of W queued candidates, lane by lane: the particle, what it meets (a particle or
 // a wall) and the list entry or wall slot. The last member of each lane type's Queue, after the
 // vectors: with the indices first GCC spent two more address computations per queued candidate
 // (the layout decides; docs/performance.md).
+template <int W>
 struct LaneIds {
-    int i[kLanes], other[kLanes];
-    std::int64_t slot[kLanes];
+    int i[W], other[W];
+    std::int64_t slot[W];
 
     RHEO_SIMD_INLINE void put(int l, std::int64_t slot_l, int i_l, int other_l) {
         slot[l] = slot_l;
@@ -369,18 +398,21 @@ struct LaneIds {
     }
 };
 
-template <class Law>
+template <class Law, int Width>
 struct PairLanes {
-    using X4 = PairLawX4<Law>;
+    static constexpr int kWidth = Width;
+    using X = PairLawLanes<Law>;
     using Candidate = PairSource::Candidate;
-    using Input = PairInputX4;
-    static_assert(X4::kHistorySlots == Law::kHistorySlots);
+    using Input = PairInputLanes<Width>;
+    using D = DoubleLanes<Width>;
+    using V = VecLanes<Width>;
+    static_assert(X::kHistorySlots == Law::kHistorySlots);
     const Model& m;
     State& s;
 
     struct Queue {
-        D4 dx, dy, dz, r2;
-        LaneIds ids;  // entry k, particles i and j
+        D dx, dy, dz, r2;
+        LaneIds<Width> ids;  // entry k, particles i and j
 
         RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
             dx[l] = c.dx;
@@ -395,16 +427,18 @@ struct PairLanes {
     };
 
     RHEO_SIMD_INLINE void load(const Queue& q, Input& in) const {
-        in.d = V4{q.dx, q.dy, q.dz};
+        constexpr int W = Width;
+        in.d = V{q.dx, q.dy, q.dz};
         in.r2 = q.r2;
-        in.r_i = gather4(s.radius.data(), q.ids.i);
-        in.r_j = gather4(s.radius.data(), q.ids.other);
-        in.m_i = gather4(s.mass.data(), q.ids.i);
-        in.m_j = gather4(s.mass.data(), q.ids.other);
+        in.r_i = gather<W>(s.radius.data(), q.ids.i);
+        in.r_j = gather<W>(s.radius.data(), q.ids.other);
+        in.m_i = gather<W>(s.mass.data(), q.ids.i);
+        in.m_j = gather<W>(s.mass.data(), q.ids.other);
         // Lane by lane the scalar kernels' v_i - v_j.
-        in.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) - gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.other);
-        in.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
-        in.w_j = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.other);
+        in.v_rel = gather<W>(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) -
+                   gather<W>(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.other);
+        in.w_i = gather<W>(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
+        in.w_j = gather<W>(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.other);
     }
     RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
         return s.nbr.hist.data() + q.ids.slot[l] * Law::kHistorySlots;
@@ -413,11 +447,11 @@ struct PairLanes {
     RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
         return m.pair(s.material[q.ids.i[l]], s.material[q.ids.other[l]]);
     }
-    RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& in, V4& hist_t, V4& hist_r,
-                                   PairOutputX4& out) const {
-        X4::evaluate(p, in, m.dt, hist_t, hist_r, out);
+    RHEO_SIMD_INLINE void evaluate(const PairParamsLanes<Width>& p, const Input& in, V& hist_t, V& hist_r,
+                                   PairOutputLanes<Width>& out) const {
+        X::evaluate(p, in, m.dt, hist_t, hist_r, out);
     }
-    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& in, const PairOutputX4& out) const {
+    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& in, const PairOutputLanes<Width>& out) const {
         const int i = q.ids.i[l];
         const double worst = out.overlap[l] / std::min(in.r_i[l], in.r_j[l]);
         s.row_max_overlap[i] = std::max(s.row_max_overlap[i], worst);
@@ -425,18 +459,21 @@ struct PairLanes {
     }
 };
 
-template <class Law>
+template <class Law, int Width>
 struct WallLanes {
-    using X4 = PairLawX4<Law>;
+    static constexpr int kWidth = Width;
+    using X = PairLawLanes<Law>;
     using Candidate = WallSource::Candidate;
-    using Input = LawInputX4;
+    using Input = LawInputLanes<Width>;
+    using D = DoubleLanes<Width>;
+    using V = VecLanes<Width>;
     const Model& m;
     State& s;
 
     struct Queue {
-        V4 n, v_wall;
-        D4 overlap;
-        LaneIds ids;  // slot, particle i, wall w
+        V n, v_wall;
+        D overlap;
+        LaneIds<Width> ids;  // slot, particle i, wall w
 
         RHEO_SIMD_INLINE void put(int l, const Candidate& c) {
             ids.put(l, c.slot, c.i, c.w);
@@ -450,16 +487,17 @@ struct WallLanes {
     };
 
     RHEO_SIMD_INLINE void load(const Queue& q, Input& g) const {
+        constexpr int W = Width;
         g.n = q.n;
         g.overlap = q.overlap;
-        g.r_i = gather4(s.radius.data(), q.ids.i);
-        g.r_j = splat(0.0);
+        g.r_i = gather<W>(s.radius.data(), q.ids.i);
+        g.r_j = splat<W>(0.0);
         g.r_eff = g.r_i;
-        g.m_eff = gather4(s.mass.data(), q.ids.i);
+        g.m_eff = gather<W>(s.mass.data(), q.ids.i);
         // Lane by lane the scalar wall stage's v_i - v_wall.
-        g.v_rel = gather4(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) - q.v_wall;
-        g.w_i = gather4(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
-        g.w_j = V4{splat(0.0), splat(0.0), splat(0.0)};
+        g.v_rel = gather<W>(s.vx.data(), s.vy.data(), s.vz.data(), q.ids.i) - q.v_wall;
+        g.w_i = gather<W>(s.wx.data(), s.wy.data(), s.wz.data(), q.ids.i);
+        g.w_j = zero_lanes<W>();
     }
     RHEO_SIMD_INLINE double* history(const Queue& q, int l) const {
         return s.wall_hist.data() + q.ids.slot[l] * Law::kHistorySlots;
@@ -468,40 +506,80 @@ struct WallLanes {
     RHEO_SIMD_INLINE const PairParams& pair(const Queue& q, int l) const {
         return m.pair(s.material[q.ids.i[l]], m.walls[q.ids.other[l]].material);
     }
-    RHEO_SIMD_INLINE void evaluate(const PairParamsX4& p, const Input& g, V4& hist_t, V4& hist_r,
-                                   PairOutputX4& out) const {
-        X4::evaluate_wall(p, g, m.dt, hist_t, hist_r, out);
+    RHEO_SIMD_INLINE void evaluate(const PairParamsLanes<Width>& p, const Input& g, V& hist_t, V& hist_r,
+                                   PairOutputLanes<Width>& out) const {
+        X::evaluate_wall(p, g, m.dt, hist_t, hist_r, out);
     }
-    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& g, const PairOutputX4& out) const {
+    RHEO_SIMD_INLINE void store(const Queue& q, int l, const Input& g, const PairOutputLanes<Width>& out) const {
         const int i = q.ids.i[l];
         s.boundary_max_overlap[i] = std::max(s.boundary_max_overlap[i], out.overlap[l] / g.r_i[l]);
         store_wall_result(s, q.ids.slot[l], lane_of(out.force, l), lane_of(out.torque_i, l));
     }
 };
 
-template <class Law>
-RHEO_SIMD_INLINE void pair_batch_x4(const Model& m, State& s, int begin, int end) {
+template <class Law, int W, LaneIsa Isa>
+RHEO_SIMD_INLINE void pair_batch_lanes(const Model& m, State& s, int begin, int end) {
     PairSource src{m, s, Law::kHistorySlots};
-    LaneQueue<PairLanes<Law>> eval{{m, s}};
+    LaneQueue<PairLanes<Law, W>, Isa> eval{{m, s}};
     walk_rows(src, eval, begin, end);
 }
 
-template <class Law>
-RHEO_SIMD_INLINE void wall_batch_x4(const Model& m, State& s, int begin, int end) {
+template <class Law, int W, LaneIsa Isa>
+RHEO_SIMD_INLINE void wall_batch_lanes(const Model& m, State& s, int begin, int end) {
     WallSource src{m, s, Law::kHistorySlots};
-    LaneQueue<WallLanes<Law>> eval{{m, s}};
+    LaneQueue<WallLanes<Law, W>, Isa> eval{{m, s}};
     walk_rows(src, eval, begin, end);
 }
 
 // The AVX2 entry points: the four-lane batches compiled for AVX2, chosen at run time.
 template <class Law>
 __attribute__((target("avx2"))) void pair_batch_avx2(const Model& m, State& s, int begin, int end) {
-    pair_batch_x4<Law>(m, s, begin, end);
+    pair_batch_lanes<Law, 4, LaneIsa::avx2>(m, s, begin, end);
 }
 
 template <class Law>
 __attribute__((target("avx2"))) void wall_batch_avx2(const Model& m, State& s, int begin, int end) {
-    wall_batch_x4<Law>(m, s, begin, end);
+    wall_batch_lanes<Law, 4, LaneIsa::avx2>(m, s, begin, end);
+}
+
+#if RHEO_HAVE_AVX512_KERNELS
+// The AVX-512 entry points (RHEO_AVX512_TARGET: F, DQ and VL), chosen at run time where the CPU
+// has all three: eight lanes in 512-bit registers (x8), and for comparison the four lanes of the
+// AVX2 form compiled for AVX-512 (x4: 256-bit registers, EVEX encoding, mask registers).
+template <class Law>
+__attribute__((target(RHEO_AVX512_TARGET))) void pair_batch_avx512_x8(const Model& m, State& s, int begin, int end) {
+    pair_batch_lanes<Law, 8, LaneIsa::avx512>(m, s, begin, end);
+}
+
+template <class Law>
+__attribute__((target(RHEO_AVX512_TARGET))) void wall_batch_avx512_x8(const Model& m, State& s, int begin, int end) {
+    wall_batch_lanes<Law, 8, LaneIsa::avx512>(m, s, begin, end);
+}
+
+template <class Law>
+__attribute__((target(RHEO_AVX512_TARGET))) void pair_batch_avx512_x4(const Model& m, State& s, int begin, int end) {
+    pair_batch_lanes<Law, 4, LaneIsa::avx512>(m, s, begin, end);
+}
+
+template <class Law>
+__attribute__((target(RHEO_AVX512_TARGET))) void wall_batch_avx512_x4(const Model& m, State& s, int begin, int end) {
+    wall_batch_lanes<Law, 4, LaneIsa::avx512>(m, s, begin, end);
+}
+#endif
+
+// The lane forms of Law's batches, indexed by LaneKernel (all null where PairLawLanes<Law> has
+// none; the AVX-512 ones null in builds without them).
+template <class Law>
+std::array<LaneBatches, kLaneKernels> lane_batches() {
+    std::array<LaneBatches, kLaneKernels> b{};
+    if constexpr (PairLawLanes<Law>::kAvailable) {
+        b[static_cast<int>(LaneKernel::avx2_x4)] = {&pair_batch_avx2<Law>, &wall_batch_avx2<Law>};
+#if RHEO_HAVE_AVX512_KERNELS
+        b[static_cast<int>(LaneKernel::avx512_x4)] = {&pair_batch_avx512_x4<Law>, &wall_batch_avx512_x4<Law>};
+        b[static_cast<int>(LaneKernel::avx512_x8)] = {&pair_batch_avx512_x8<Law>, &wall_batch_avx512_x8<Law>};
+#endif
+    }
+    return b;
 }
 
 }  // namespace rheo::batches

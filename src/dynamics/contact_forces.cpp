@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 
-#include "contact/pair_law_x4.h"
 #include "contact/registry.h"
 #include "core/vec3_columns.h"
 #include "dynamics/contact_batches.h"
@@ -19,35 +21,85 @@ namespace rheo {
 
 namespace {
 
-bool cpu_has_avx2() {
-    static const bool has = __builtin_cpu_supports("avx2");
-    return has;
+// The lane kernels in order of preference, the default first (docs/performance.md, "The
+// eight-lane kernel"): the first one the build, the CPU and RHEO_PAIR_KERNEL allow is used.
+constexpr LaneKernel kPreference[kLaneKernels] = {LaneKernel::avx512_x8, LaneKernel::avx512_x4, LaneKernel::avx2_x4};
+
+bool cpu_has(LaneKernel k) {
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                               __builtin_cpu_supports("avx512vl");
+    return k == LaneKernel::avx2_x4 ? avx2 : avx512;
+}
+
+// RHEO_PAIR_KERNEL (unset or empty: no limit): "scalar" runs the scalar kernels, a lane kernel's
+// name ("avx2-x4", "avx512-x4", "avx512-x8") that one where the CPU has it, else the next in
+// kPreference. For measurements (docs/performance.md): the results are the same bits whichever
+// runs. Read once; an unknown value stops the program (exit code 2) at the first force stage.
+struct KernelLimit {
+    bool scalar = false;
+    int first = 0;  // index into kPreference
+};
+
+KernelLimit read_kernel_limit() {
+    KernelLimit lim;
+    const char* v = std::getenv("RHEO_PAIR_KERNEL");
+    if (!v || !*v) return lim;
+    const std::string value{v};
+    if (value == "scalar") {
+        lim.scalar = true;
+        return lim;
+    }
+    for (int p = 0; p < kLaneKernels; ++p) {
+        std::string name{lane_kernel_name(kPreference[p])};
+        std::replace(name.begin(), name.end(), ' ', '-');
+        if (value == name) {
+            lim.first = p;
+            return lim;
+        }
+    }
+    std::fprintf(stderr,
+                 "error: environment variable RHEO_PAIR_KERNEL = '%s': allowed are scalar, avx2-x4, avx512-x4, "
+                 "avx512-x8 (or unset: the fastest the CPU has)\n",
+                 v);
+    std::exit(2);
+}
+
+const KernelLimit& kernel_limit() {
+    static const KernelLimit lim = read_kernel_limit();
+    return lim;
 }
 
 struct KernelPair {
     BatchFn pair = nullptr;
     BatchFn wall = nullptr;
+    const char* name = "scalar";
 };
+
+// The first lane form of `lanes` the build, the CPU and RHEO_PAIR_KERNEL allow, else the scalar
+// batches `scalar`.
+KernelPair choose(const Model& m, const LaneBatches* lanes, KernelPair scalar) {
+    const KernelLimit& lim = kernel_limit();
+    if (!m.simd || lim.scalar) return scalar;
+    for (int p = lim.first; p < kLaneKernels; ++p) {
+        const LaneKernel k = kPreference[p];
+        const LaneBatches& b = lanes[static_cast<int>(k)];
+        if (b.pair && cpu_has(k)) return {b.pair, b.wall, lane_kernel_name(k)};
+    }
+    return scalar;
+}
 
 // The built-in combination's batches, else the registered ones (compile() accepts no other).
 KernelPair select(const Model& m) {
     KernelPair k;
     const bool builtin = dispatch_law(m.models, [&](auto tag) {
         using Law = typename decltype(tag)::type;
-        k.pair = &batches::pair_batch<Law>;
-        k.wall = &batches::wall_batch<Law>;
-        if constexpr (PairLawX4<Law>::kAvailable) {
-            if (m.simd && cpu_has_avx2()) {
-                k.pair = &batches::pair_batch_avx2<Law>;
-                k.wall = &batches::wall_batch_avx2<Law>;
-            }
-        }
+        static const auto lanes = batches::lane_batches<Law>();
+        k = choose(m, lanes.data(), {&batches::pair_batch<Law>, &batches::wall_batch<Law>});
     });
     if (!builtin) {
         const LawKernels& r = *registered_kernels(m.models);
-        const bool x4 = r.pair_avx2 && m.simd && cpu_has_avx2();
-        k.pair = x4 ? r.pair_avx2 : r.pair;
-        k.wall = x4 ? r.wall_avx2 : r.wall;
+        k = choose(m, r.lanes, {r.pair, r.wall});
     }
     return k;
 }
@@ -59,18 +111,7 @@ void compute_pair_forces(const Model& m, State& s, int begin, int end) {
     select(m).pair(m, s, begin, end);
 }
 
-const char* pair_kernel_name(const Model& m) {
-    const BatchFn fn = select(m).pair;
-    const char* name = "scalar";
-    const bool builtin = dispatch_law(m.models, [&](auto tag) {
-        using Law = typename decltype(tag)::type;
-        if constexpr (PairLawX4<Law>::kAvailable) {
-            if (fn == &batches::pair_batch_avx2<Law>) name = "avx2 x4";
-        }
-    });
-    if (!builtin && fn == registered_kernels(m.models)->pair_avx2) name = "avx2 x4";
-    return name;
-}
+const char* pair_kernel_name(const Model& m) { return select(m).name; }
 
 void compute_wall_forces(const Model& m, State& s, int begin, int end) {
     std::fill(s.boundary_max_overlap.begin() + begin, s.boundary_max_overlap.begin() + end, 0.0);

@@ -24,8 +24,10 @@ namespace rheo {
 
 // Rows [begin, end) of the half list.
 void compute_pair_forces(const Model& m, State& s, int begin, int end);
-// "avx2 x4" when compute_pair_forces uses the four-lane kernel (contact/pair_law_x4.h: the
-// case's law has one, run.simd is on and the CPU has AVX2), else "scalar". Same bits either way.
+// The lane kernel compute_pair_forces uses (contact/pair_law_lanes.h: where the case's law has
+// one and run.simd is on): "avx512 x8" where the CPU has AVX-512 F/DQ/VL, else "avx2 x4" where it
+// has AVX2, as limited by the environment variable RHEO_PAIR_KERNEL (docs/performance.md);
+// else "scalar". Same bits either way.
 const char* pair_kernel_name(const Model& m);
 // Rows [begin, end): also resets their boundary_max_overlap, which the mesh pass then raises.
 void compute_wall_forces(const Model& m, State& s, int begin, int end);

@@ -21,9 +21,20 @@ std::deque<Entry>& entries() {
 
 }  // namespace
 
+const char* lane_kernel_name(LaneKernel k) {
+    switch (k) {
+        case LaneKernel::avx2_x4: return "avx2 x4";
+        case LaneKernel::avx512_x4: return "avx512 x4";
+        case LaneKernel::avx512_x8: return "avx512 x8";
+    }
+    return "?";
+}
+
 void register_law_kernels(RegisteredLaw law, const LawKernels& kernels) {
-    if (!kernels.pair || !kernels.wall || !kernels.mesh || !kernels.pair_avx2 != !kernels.wall_avx2)
-        throw std::logic_error("register_law_kernels: a scalar batch is missing, or one of the two four-lane ones");
+    bool paired = true;
+    for (const LaneBatches& l : kernels.lanes) paired = paired && !l.pair == !l.wall;
+    if (!kernels.pair || !kernels.wall || !kernels.mesh || !paired)
+        throw std::logic_error("register_law_kernels: a scalar batch is missing, or one of a lane form's two");
     const ContactModels models = law.models;
     register_law(std::move(law));  // throws for a combination that has kernels already
     entries().push_back({models, kernels});

@@ -18,16 +18,30 @@ namespace rheo {
 // A batch: rows [begin, end) of one force stage with one contact law.
 using BatchFn = void (*)(const Model& m, State& s, int begin, int end);
 
+// The lane forms of the pair and wall batches (dynamics/contact_batches.h, where
+// PairLawLanes<Law>::kAvailable): four lanes for AVX2, four and eight lanes for AVX-512
+// (F + DQ + VL; GCC builds only). Same bits as the scalar batches.
+enum class LaneKernel { avx2_x4, avx512_x4, avx512_x8 };
+inline constexpr int kLaneKernels = 3;
+
+// "avx2 x4", "avx512 x4", "avx512 x8" (the profile's and the bench's name of the pair kernel).
+const char* lane_kernel_name(LaneKernel k);
+
+struct LaneBatches {
+    BatchFn pair = nullptr;  // null where the law or the build has no such form
+    BatchFn wall = nullptr;
+};
+
 struct LawKernels {
-    BatchFn pair = nullptr;       // batches::pair_batch<Law>
-    BatchFn wall = nullptr;       // batches::wall_batch<Law>
-    BatchFn mesh = nullptr;       // mesh_batches::mesh_batch<Law>
-    BatchFn pair_avx2 = nullptr;  // the four-lane forms where PairLawX4<Law>::kAvailable, else null
-    BatchFn wall_avx2 = nullptr;
+    BatchFn pair = nullptr;  // batches::pair_batch<Law>
+    BatchFn wall = nullptr;  // batches::wall_batch<Law>
+    BatchFn mesh = nullptr;  // mesh_batches::mesh_batch<Law>
+    LaneBatches lanes[kLaneKernels] = {};  // batches::lane_batches<Law>(), indexed by LaneKernel
 };
 
 // Registers the law (register_law: throws std::logic_error if the combination has kernels
-// already or names a model the contact table lacks) and its batches (every scalar one given).
+// already or names a model the contact table lacks) and its batches (every scalar one given,
+// each lane form with both its pair and its wall batch or neither).
 void register_law_kernels(RegisteredLaw law, const LawKernels& kernels);
 
 // The batches of a registered combination, or null (a built-in one is never registered).

@@ -16,7 +16,6 @@
 
 #include <vector>
 
-#include "contact/pair_law_x4.h"
 #include "contact/registry.h"
 #include "dynamics/contact_batches.h"
 #include "dynamics/law_kernels.h"
@@ -30,10 +29,8 @@ void register_contact_law(const ContactModels& models) {
                       &Law::interaction_range};
     Law::mirror_signs(law.mirror_signs.data());
     LawKernels k{&batches::pair_batch<Law>, &batches::wall_batch<Law>, &mesh_batches::mesh_batch<Law>};
-    if constexpr (PairLawX4<Law>::kAvailable) {
-        k.pair_avx2 = &batches::pair_batch_avx2<Law>;
-        k.wall_avx2 = &batches::wall_batch_avx2<Law>;
-    }
+    const auto lanes = batches::lane_batches<Law>();
+    for (int l = 0; l < kLaneKernels; ++l) k.lanes[l] = lanes[l];
     register_law_kernels(std::move(law), k);
 }
 
