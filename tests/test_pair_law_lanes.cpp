@@ -1,8 +1,10 @@
-// test_pair_law_x4.cpp: the four-lane kernel (contact/pair_law_x4.h, pairs and walls) against the scalar
-// contact law, bit for bit, on random contacts that reach every branch: apart but in reach,
-// sticking and sliding springs, rolling spring within and at its limit, limit_force,
-// tangential_damping off, tangential_reduce on, and lanes of different material pairs.
-// Exact equality is the tolerance: the kernel promises the scalar bits (docs/performance.md).
+// test_pair_law_lanes.cpp: the lane kernel (contact/pair_law_lanes.h, pairs and walls) at four and
+// at eight lanes against the scalar contact law, bit for bit, on random contacts that reach every
+// branch: apart but in reach, sticking and sliding springs, rolling spring within and at its
+// limit, limit_force, tangential_damping off, tangential_reduce on, and lanes of different
+// material pairs. Exact equality is the tolerance: the kernel promises the scalar bits
+// (docs/performance.md). The four lanes run as compiled for this file (SSE2 on plain x86-64), the
+// eight in a function compiled for AVX-512 as the pair stage's (skipped where the CPU lacks it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,14 +12,14 @@
 #include <random>
 
 #include "contact/cohesion_sjkr2.h"
-#include "contact/pair_law_x4.h"
+#include "contact/pair_law_lanes.h"
 
 using namespace rheo;
 
 namespace {
 
 using Law = ContactLaw<TangentialHistory, CohesionSjkr, RollingEpsd2>;
-using X4 = PairLawX4<Law>;
+using X = PairLawLanes<Law>;
 
 struct Lane {
     PairParams p;
@@ -113,18 +115,20 @@ Branches branches(const Lane& l, double dt) {
     return {ns.k_t * norm(xi) > f_max, norm(m) > m_max};
 }
 
-// Lane l's start history into the X4 history registers.
-void set_history(V4& ht, V4& hr, int l, const double* hist) {
+// Lane l's start history into the lane kernel's history values.
+template <int W>
+void set_history(VecLanes<W>& ht, VecLanes<W>& hr, int l, const double* hist) {
     set_lane(ht, l, hist[0], hist[1], hist[2]);
     set_lane(hr, l, hist[3], hist[4], hist[5]);
 }
 
-// Lane l of the X4 output (`out`, histories `ht` and `hr`) against the scalar law,
+// Lane l of the lane kernel's output (`out`, histories `ht` and `hr`) against the scalar law,
 // `scalar(hist, res)` -> touching, run on a copy of the lane's start history `hist0`: the same
 // touching (returned in `touching`), history and bits of the first `results` values of force,
 // torque_i, torque_j (6 for a wall lane: no torque on j).
-template <class Scalar>
-::testing::AssertionResult same_lane(const PairOutputX4& out, const V4& ht, const V4& hr, int l, const double* hist0,
+template <int W, class Scalar>
+::testing::AssertionResult same_lane(const PairOutputLanes<W>& out, const VecLanes<W>& ht, const VecLanes<W>& hr, int l,
+                                     const double* hist0,
                                      int results, Scalar scalar, bool& touching) {
     double hist[6];
     std::memcpy(hist, hist0, sizeof hist);
@@ -150,26 +154,62 @@ template <class Scalar>
     return ::testing::AssertionSuccess();
 }
 
-}  // namespace
+// One group of W lanes: the kernel's inputs, histories (in and out) and outputs.
+template <int W>
+struct PairGroup {
+    PairParamsLanes<W> p;
+    PairInputLanes<W> in;
+    VecLanes<W> ht, hr;
+    PairOutputLanes<W> out;
+};
+template <int W>
+struct WallGroup {
+    PairParamsLanes<W> p;
+    LawInputLanes<W> g;
+    VecLanes<W> ht, hr;
+    PairOutputLanes<W> out;
+};
 
-TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
-    static_assert(X4::kAvailable);
-    static_assert(!PairLawX4<ContactLaw<TangentialHistory, CohesionSjkr2, RollingEpsd2>>::kAvailable);
+constexpr double kDt = 1e-5;
+
+// The kernel on one group, compiled as this file (four lanes) or for AVX-512 as the pair stage's
+// eight-lane entry points (contact_batches.h).
+void evaluate(PairGroup<4>& q) { X::evaluate(q.p, q.in, kDt, q.ht, q.hr, q.out); }
+void evaluate(WallGroup<4>& q) { X::evaluate_wall(q.p, q.g, kDt, q.ht, q.hr, q.out); }
+#if RHEO_HAVE_AVX512_KERNELS
+__attribute__((target(RHEO_AVX512_TARGET))) void evaluate(PairGroup<8>& q) {
+    X::evaluate(q.p, q.in, kDt, q.ht, q.hr, q.out);
+}
+__attribute__((target(RHEO_AVX512_TARGET))) void evaluate(WallGroup<8>& q) {
+    X::evaluate_wall(q.p, q.g, kDt, q.ht, q.hr, q.out);
+}
+#endif
+
+// Why the eight-lane kernel cannot run here, or null where it can.
+const char* no_avx512() {
+    if (!RHEO_HAVE_AVX512_KERNELS) return "this build has no AVX-512 kernels (not GCC on x86-64)";
+    if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq") ||
+        !__builtin_cpu_supports("avx512vl"))
+        return "the CPU lacks AVX-512 F, DQ or VL: the eight-lane kernel is not used here";
+    return nullptr;
+}
+
+template <int W>
+void check_pair_lanes(int groups) {
     std::mt19937_64 rng(20261217);
-    const double dt = 1e-5;
     int touching = 0, apart = 0, slid = 0, rolled_to_limit = 0;
-    for (int trial = 0; trial < 20000; ++trial) {
-        Lane lanes[kLanes];
-        const PairParams* pp[kLanes];
+    for (int trial = 0; trial < groups; ++trial) {
+        Lane lanes[W];
+        const PairParams* pp[W];
         const bool shared = trial % 2 == 0;  // half the groups: one material pair in all lanes
-        for (int l = 0; l < kLanes; ++l) {
+        for (int l = 0; l < W; ++l) {
             lanes[l] = random_lane(rng);
             if (shared && l > 0) lanes[l].p = lanes[0].p;
             pp[l] = &lanes[l].p;
         }
-        PairInputX4 in;
-        V4 ht, hr;
-        for (int l = 0; l < kLanes; ++l) {
+        PairGroup<W> q;
+        PairInputLanes<W>& in = q.in;
+        for (int l = 0; l < W; ++l) {
             const Lane& a = lanes[l];
             set_lane(in.d, l, a.d.x, a.d.y, a.d.z);
             in.r2[l] = a.d.x * a.d.x + a.d.y * a.d.y + a.d.z * a.d.z;
@@ -180,14 +220,14 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
             set_lane(in.v_rel, l, a.v_rel.x, a.v_rel.y, a.v_rel.z);
             set_lane(in.w_i, l, a.w_i.x, a.w_i.y, a.w_i.z);
             set_lane(in.w_j, l, a.w_j.x, a.w_j.y, a.w_j.z);
-            set_history(ht, hr, l, a.hist);
+            set_history(q.ht, q.hr, l, a.hist);
         }
-        PairOutputX4 out;
-        X4::evaluate(PairParamsX4::from(pp), in, dt, ht, hr, out);
-        for (int l = 0; l < kLanes; ++l) {
+        q.p = PairParamsLanes<W>::from(pp);
+        evaluate(q);
+        for (int l = 0; l < W; ++l) {
             bool t = false;
-            const auto law = [&](double* hist, ContactResult& res) { return scalar(lanes[l], dt, hist, res); };
-            ASSERT_TRUE(same_lane(out, ht, hr, l, lanes[l].hist, 9, law, t)) << "trial " << trial << " lane " << l;
+            const auto law = [&](double* hist, ContactResult& res) { return scalar(lanes[l], kDt, hist, res); };
+            ASSERT_TRUE(same_lane(q.out, q.ht, q.hr, l, lanes[l].hist, 9, law, t)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;
@@ -195,7 +235,7 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
             ++touching;
             // Which branches this lane took, from the trial values of contact_law.h (counted
             // so that the test shows it reached them).
-            const Branches br = branches(lanes[l], dt);
+            const Branches br = branches(lanes[l], kDt);
             slid += br.slides;
             rolled_to_limit += br.rolls_to_limit;
         }
@@ -208,18 +248,18 @@ TEST(PairLawX4, EveryLaneGivesTheScalarBits) {
 
 // The wall form (analytic planes and cylinders): lanes built as contact_batches.h wall_batch
 // builds ContactGeometry (r_j = 0, R* = R_i, m* = m_i, w_j = 0), against the scalar law.
-TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
+template <int W>
+void check_wall_lanes(int groups) {
     std::mt19937_64 rng(17122026);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double dt = 1e-5;
     int touching = 0, apart = 0;
-    for (int trial = 0; trial < 20000; ++trial) {
-        Lane lanes[kLanes];
-        ContactGeometry geo[kLanes];
-        const PairParams* pp[kLanes];
-        LawInputX4 g;
-        V4 ht, hr;
-        for (int l = 0; l < kLanes; ++l) {
+    for (int trial = 0; trial < groups; ++trial) {
+        Lane lanes[W];
+        ContactGeometry geo[W];
+        const PairParams* pp[W];
+        WallGroup<W> q;
+        LawInputLanes<W>& g = q.g;
+        for (int l = 0; l < W; ++l) {
             lanes[l] = random_lane(rng);
             const Lane& a = lanes[l];
             pp[l] = &a.p;
@@ -242,14 +282,14 @@ TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
             set_lane(g.v_rel, l, c.v_rel.x, c.v_rel.y, c.v_rel.z);
             set_lane(g.w_i, l, c.w_i.x, c.w_i.y, c.w_i.z);
             set_lane(g.w_j, l, 0.0, 0.0, 0.0);
-            set_history(ht, hr, l, a.hist);
+            set_history(q.ht, q.hr, l, a.hist);
         }
-        PairOutputX4 out;
-        X4::evaluate_wall(PairParamsX4::from(pp), g, dt, ht, hr, out);
-        for (int l = 0; l < kLanes; ++l) {
+        q.p = PairParamsLanes<W>::from(pp);
+        evaluate(q);
+        for (int l = 0; l < W; ++l) {
             bool t = false;
-            const auto law = [&](double* hist, ContactResult& res) { return Law::evaluate(lanes[l].p, geo[l], dt, hist, res); };
-            ASSERT_TRUE(same_lane(out, ht, hr, l, lanes[l].hist, 6, law, t)) << "trial " << trial << " lane " << l;
+            const auto law = [&](double* hist, ContactResult& res) { return Law::evaluate(lanes[l].p, geo[l], kDt, hist, res); };
+            ASSERT_TRUE(same_lane(q.out, q.ht, q.hr, l, lanes[l].hist, 6, law, t)) << "trial " << trial << " lane " << l;
             if (!t) {
                 ++apart;
                 continue;
@@ -259,4 +299,33 @@ TEST(PairLawX4, EveryWallLaneGivesTheScalarBits) {
     }
     EXPECT_GT(touching, 20000);
     EXPECT_GT(apart, 20000);
+}
+
+}  // namespace
+
+TEST(PairLawLanes, EveryLaneOfFourGivesTheScalarBits) {
+    static_assert(X::kAvailable);
+    static_assert(!PairLawLanes<ContactLaw<TangentialHistory, CohesionSjkr2, RollingEpsd2>>::kAvailable);
+    check_pair_lanes<4>(20000);
+}
+
+TEST(PairLawLanes, EveryWallLaneOfFourGivesTheScalarBits) { check_wall_lanes<4>(20000); }
+
+// Eight lanes: half the groups, the same number of lanes.
+TEST(PairLawLanes, EveryLaneOfEightGivesTheScalarBits) {
+#if RHEO_HAVE_AVX512_KERNELS
+    if (const char* why = no_avx512()) GTEST_SKIP() << why;
+    check_pair_lanes<8>(10000);
+#else
+    GTEST_SKIP() << no_avx512();
+#endif
+}
+
+TEST(PairLawLanes, EveryWallLaneOfEightGivesTheScalarBits) {
+#if RHEO_HAVE_AVX512_KERNELS
+    if (const char* why = no_avx512()) GTEST_SKIP() << why;
+    check_wall_lanes<8>(10000);
+#else
+    GTEST_SKIP() << no_avx512();
+#endif
 }
