@@ -15,8 +15,9 @@ option(RHEO_FUZZ "Build the libFuzzer targets fuzz/fuzz_*.cpp (clang only; prese
 # Deterministic floating point: no FMA contraction (it is the one value-changing transform
 # compilers enable by default), no fast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
-# GCC notes that 32-byte vector arguments change the ABI without AVX; rheodem passes them only
-# between inline functions of one translation unit (src/core/simd4.h), so the note never applies.
+# GCC notes that 32- and 64-byte vector arguments change the ABI without AVX / AVX-512; rheodem
+# passes them only between inline functions of one translation unit (src/core/simd.h), so the note
+# never applies.
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 if(RHEO_WERROR)
   add_compile_options(-Werror)

@@ -228,23 +228,31 @@ TEST(Ft4Program, OneAndTwoThreadsGiveIdenticalSummary) {
     EXPECT_EQ(slurp(root() / "threads1" / "traverse_01.csv"), slurp(root() / "threads2" / "traverse_01.csv"));
 }
 
-// The four-lane pair kernel (contact/pair_law_x4.h, used where the CPU has AVX2) and the scalar
-// one (run.simd = false) give the same traverse bit for bit: the same summary.json but for the
-// timing fields and the same traverse CSV, from the same settled bed. On a CPU without AVX2 both
-// runs use the scalar kernel (the log says which); tests/test_pair_law_x4.cpp checks the
-// four-lane kernel itself on every machine.
+// The lane pair kernels (contact/pair_law_lanes.h: the default, eight lanes where the CPU has
+// AVX-512, and the four-lane AVX2 one, RHEO_PAIR_KERNEL=avx2-x4) and the scalar one
+// (run.simd = false) give the same traverse bit for bit: the same summary.json but for the timing
+// fields and the same traverse CSV, from the same settled bed. On a CPU without AVX-512 the first
+// two runs use the same kernel, without AVX2 all three the scalar one;
+// tests/test_pair_law_lanes.cpp checks the lane kernels themselves.
 TEST(Ft4Program, SimdAndScalarPairKernelsGiveIdenticalTraverses) {
     paper();
     std::string log;
     const std::string text = small_case(one_traverse(-5.0));
     ASSERT_EQ(run("simd_on", text, bed(), &log), 0) << log;
+    ::setenv("RHEO_PAIR_KERNEL", "avx2-x4", 1);
+    const int rc_x4 = run("simd_x4", text, bed(), &log);
+    ::unsetenv("RHEO_PAIR_KERNEL");
+    ASSERT_EQ(rc_x4, 0) << log;
     ASSERT_EQ(run("simd_off", text, bed() + " --set run.simd=false", &log), 0) << log;
-    json a = summary("simd_on"), b = summary("simd_off");
-    for (json* j : {&a, &b})
+    json a = summary("simd_on"), x4 = summary("simd_x4"), b = summary("simd_off");
+    for (json* j : {&a, &x4, &b})
         for (const char* k : {"wall_time_s", "particle_steps_per_s", "profile_s"}) j->erase(k);
     EXPECT_NE(a["traverses"][0]["work_mJ"].get<double>(), 0.0) << a["traverses"].dump();
     EXPECT_EQ(a, b);
-    EXPECT_EQ(slurp(root() / "simd_on" / "traverse_01.csv"), slurp(root() / "simd_off" / "traverse_01.csv"));
+    EXPECT_EQ(x4, b);
+    const std::string csv = slurp(root() / "simd_off" / "traverse_01.csv");
+    EXPECT_EQ(slurp(root() / "simd_on" / "traverse_01.csv"), csv);
+    EXPECT_EQ(slurp(root() / "simd_x4" / "traverse_01.csv"), csv);
 }
 
 // Friction mu_s = 0.5 takes clearly more energy than mu_s = 0.05 (same bed, same seed).
