@@ -311,19 +311,11 @@ TEST(PairLawLanes, EveryLaneOfFourGivesTheScalarBits) {
 
 TEST(PairLawLanes, EveryWallLaneOfFourGivesTheScalarBits) { check_wall_lanes<4>(20000); }
 
-// Eight lanes: half the groups, the same number of lanes.
+// Eight lanes, pairs and walls: half the groups, the same number of lanes.
 TEST(PairLawLanes, EveryLaneOfEightGivesTheScalarBits) {
 #if RHEO_HAVE_AVX512_KERNELS
     if (const char* why = no_avx512()) GTEST_SKIP() << why;
     check_pair_lanes<8>(10000);
-#else
-    GTEST_SKIP() << no_avx512();
-#endif
-}
-
-TEST(PairLawLanes, EveryWallLaneOfEightGivesTheScalarBits) {
-#if RHEO_HAVE_AVX512_KERNELS
-    if (const char* why = no_avx512()) GTEST_SKIP() << why;
     check_wall_lanes<8>(10000);
 #else
     GTEST_SKIP() << no_avx512();
