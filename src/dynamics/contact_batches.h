@@ -351,11 +351,10 @@ struct LaneQueue {
         evaluate(queued);
     }
     RHEO_SIMD_INLINE void evaluate(int count) {
-        if constexpr (Isa == LaneIsa::avx2) {
-            evaluate_avx2(count);
-        } else {
-            evaluate_avx512(count);
-        }
+        if constexpr (Isa == LaneIsa::avx2) evaluate_avx2(count);
+#if RHEO_HAVE_AVX512_KERNELS
+        else evaluate_avx512(count);
+#endif
     }
     __attribute__((noinline, target("avx2"))) void evaluate_avx2(int count) { evaluate_group(count); }
 #if RHEO_HAVE_AVX512_KERNELS
