@@ -35,7 +35,8 @@ bool cpu_has(LaneKernel k) {
 // RHEO_PAIR_KERNEL (unset or empty: no limit): "scalar" runs the scalar kernels, a lane kernel's
 // name ("avx2-x4", "avx512-x4", "avx512-x8") that one where the CPU has it, else the next in
 // kPreference. For measurements (docs/performance.md): the results are the same bits whichever
-// runs. Read once; an unknown value stops the program (exit code 2) at the first force stage.
+// runs. Read once, when the program starts (kKernelLimitRead below): an unknown value stops it
+// there with exit code 2, before it has written anything.
 struct KernelLimit {
     bool scalar = false;
     int first = 0;  // index into kPreference
@@ -69,6 +70,8 @@ const KernelLimit& kernel_limit() {
     static const KernelLimit lim = read_kernel_limit();
     return lim;
 }
+
+[[maybe_unused]] const bool kKernelLimitRead = (kernel_limit(), true);
 
 struct KernelPair {
     BatchFn pair = nullptr;
