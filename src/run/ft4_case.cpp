@@ -9,6 +9,7 @@
 
 #include "config/load_config.h"
 #include "core/error.h"
+#include "ft4/helix_traverse.h"
 
 namespace rheo {
 
@@ -53,6 +54,31 @@ double bed_top(const State& s, double floor_z, double vessel_r) {
     for (int i = 0; i < s.n; ++i)
         if (std::hypot(s.x[i], s.y[i]) <= vessel_r) top = std::max(top, s.z[i] + s.radius[i]);
     return top;
+}
+
+TestTraverse first_test_traverse(const Config& c, const Model& m, const ParticleSet& particles, int blade,
+                                 const std::string& source) {
+    const MeshBody& body = m.meshes[static_cast<std::size_t>(blade)];
+    const TestHelix th = first_test_helix(c);
+    const double floor_z = c.vessel_floor_z;
+    const State probe = make_state(m, particles);
+    TestTraverse t;
+    t.bed_top = bed_top(probe, floor_z, 0.5 * c.vessel_diameter) - floor_z;
+    const double h0 = th.start_height >= 0 ? th.start_height : t.bed_top + c.program.start_clearance;
+    const double h1 = th.stop_height >= 0 ? th.stop_height : c.program.stop_height;
+    if (!(h1 < h0))
+        throw InputError(fmt::format("{}: the test would start at {:.4g} mm (bed top {:.4g} mm + clearance) "
+                                     "and stop at {:.4g} mm: not a downward traverse", source,
+                                     1e3 * h0, 1e3 * t.bed_top, 1e3 * h1));
+    const HelixTraverse ht = helix_traverse(0.0, h0, h1, th.tip_speed, th.angle_deg, body.tip_radius, m.dt);
+    t.start_height = h0;
+    t.steps = ht.steps;
+    t.axial_speed = ht.axial_speed;
+    t.stop_height = h0 - ht.steps * m.dt * ht.axial_speed;
+    t.drive.origin0 = {0, 0, floor_z + h0};
+    t.drive.theta0 = 0.0;
+    t.drive.segments = {ht.segment};
+    return t;
 }
 
 }  // namespace rheo

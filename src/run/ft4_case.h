@@ -3,6 +3,7 @@
 // and the bed's top.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,21 @@ CaseOnBed compile_with_bed(const std::string& case_path, const std::string& bed,
 
 // Highest sphere top inside the bore [m, absolute z] (floor_z for an empty bed).
 double bed_top(const State& s, double floor_z, double vessel_r);
+
+// The case's first downward test traverse from its bed (`particles`, as compiled into `m`): the
+// blade (mesh body `blade`) from the start height (the step's, or bed top + program.start_clearance)
+// at angle 0 down the test helix to the stop height, as `rheodem run --from-bed` drives it;
+// `rheodem export-liggghts` and `rheodem bench` both take it from here. Heights [m] above the
+// floor; InputError naming `source` when the traverse would not go down.
+struct TestTraverse {
+    double bed_top = 0;       // [m] above the floor
+    double start_height = 0;  // [m] tip height at the first step
+    double stop_height = 0;   // [m] tip height after the last step (to rounding of the step count)
+    std::int64_t steps = 0;
+    double axial_speed = 0;   // [m/s]
+    Motion drive;             // the blade's: start pose and the helix segment
+};
+TestTraverse first_test_traverse(const Config& c, const Model& m, const ParticleSet& particles, int blade,
+                                 const std::string& source);
 
 }  // namespace rheo

@@ -132,39 +132,25 @@ nlohmann::ordered_json export_liggghts_test(const std::string& case_path,
     const int b = blade_index(m, case_path);
     const MeshBody& body = m.meshes[static_cast<std::size_t>(b)];
     const TestHelix th = first_test_helix(c);
-    const double floor_z = c.vessel_floor_z;
-    const State probe = make_state(m, cb.compiled.particles);
-    const double top = bed_top(probe, floor_z, 0.5 * c.vessel_diameter) - floor_z;
-    const double h0 = th.start_height >= 0 ? th.start_height : top + c.program.start_clearance;
-    const double h1 = th.stop_height >= 0 ? th.stop_height : c.program.stop_height;
-    if (!(h1 < h0))
-        throw InputError(fmt::format("{}: the test would start at {:.4g} mm (bed top {:.4g} mm + clearance) "
-                                     "and stop at {:.4g} mm: not a downward traverse", case_path,
-                                     1e3 * h0, 1e3 * top, 1e3 * h1));
-    const HelixTraverse ht =
-        helix_traverse(0.0, h0, h1, th.tip_speed, th.angle_deg, body.tip_radius, m.dt);
-    Motion drive;  // the blade's in the test: from the start height, angle 0, down the helix
-    drive.origin0 = {0, 0, floor_z + h0};
-    drive.theta0 = 0.0;
-    drive.segments = {ht.segment};
+    const TestTraverse tt = first_test_traverse(c, m, cb.compiled.particles, b, case_path);
     const double tan_alpha = std::tan(std::fabs(th.angle_deg * M_PI / 180.0));
     const std::string extra = fmt::format("variable out_every equal {}\n", output_every);
-    write_liggghts_inputs(dir, c, m, cb.compiled.particles, b, drive, ht.steps, extra);
+    write_liggghts_inputs(dir, c, m, cb.compiled.particles, b, tt.drive, tt.steps, extra);
     nlohmann::ordered_json j;
     j["case_file"] = std::filesystem::absolute(case_path).string();
     j["overrides"] = overrides;
     j["bed"] = std::filesystem::absolute(bed).string();
     j["particles"] = cb.compiled.particles.size();
-    j["bed_top_mm"] = 1e3 * top;
-    j["start_height_mm"] = 1e3 * h0;
-    j["stop_height_mm"] = 1e3 * (h0 - ht.steps * m.dt * ht.axial_speed);
-    j["steps"] = ht.steps;
+    j["bed_top_mm"] = 1e3 * tt.bed_top;
+    j["start_height_mm"] = 1e3 * tt.start_height;
+    j["stop_height_mm"] = 1e3 * tt.stop_height;
+    j["steps"] = tt.steps;
     j["dt_s"] = m.dt;
     j["output_every"] = output_every;
     j["tip_speed_mm_per_s"] = 1e3 * th.tip_speed;
     j["helix_angle_deg"] = th.angle_deg;
-    j["axial_speed_mm_per_s"] = 1e3 * ht.axial_speed;
-    j["omega_rad_per_s"] = ht.segment.omega;
+    j["axial_speed_mm_per_s"] = 1e3 * tt.axial_speed;
+    j["omega_rad_per_s"] = tt.drive.segments[0].omega;
     j["tip_radius_mm"] = 1e3 * body.tip_radius;
     j["tan_alpha"] = tan_alpha;
     j["blade_triangles"] = body.mesh.triangles.size();
