@@ -96,7 +96,7 @@ TEST(Cli, BenchRejectsABadWindowOverrideBeforePreparing) {
     const std::string bench_case = std::string(RHEO_SOURCE_DIR) + "/bench/ft4-bench.toml";
     std::string out;
     EXPECT_EQ(run_cli("bench --case " + bench_case + " --cache " + (d / "cache").string() +
-                      " --steps 1 --set neighbor.sort_interval=-5", &out), 2);
+                      " --window --steps 1 --set neighbor.sort_interval=-5", &out), 2);
     EXPECT_NE(out.find("neighbor.sort_interval"), std::string::npos) << out;
     EXPECT_FALSE(fs::exists(d / "cache")) << "nothing may be prepared for a bad override";
 }
