@@ -301,6 +301,12 @@ if(RHEO_BUILD_TESTS)
     endforeach()
   endif()
 
+  # bench/compare_liggghts.py on a tiny bed without LIGGGHTS (docs/performance.md).
+  add_test(NAME Bench.WholeTestCompareScript
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/check_bench_compare.py $<TARGET_FILE:rheodem>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bench-compare-test)
+  set_tests_properties(Bench.WholeTestCompareScript PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
   # Real ParaView, where it is installed (Debian's paraview and python3-paraview with xvfb; not
   # a dependency and not in CI): a small program run opened with scripts/paraview_snapshot.py.
   find_program(RHEO_PVBATCH pvbatch)

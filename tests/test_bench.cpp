@@ -26,11 +26,13 @@ const fs::path& dir() {
     return d;
 }
 
-// `rheodem bench` on the tiny bed (`extra`: more options); returns the exit code, *log the output.
-int bench(const std::string& extra, const std::string& name, std::string* log) {
+// `rheodem bench` on the tiny bed (`extra`: more options), the test at `tip_speed` (m/s; the
+// window's approach runs at 10x the test's axial speed, too fast into 300 spheres above 0.1);
+// returns the exit code, *log the output.
+int bench(const std::string& extra, const std::string& name, std::string* log, const char* tip_speed = "0.5") {
     const std::string cmd = std::string(RHEODEM_EXE) + " bench --case " + RHEO_SOURCE_DIR +
                             "/bench/ft4-bench.toml --cache " + (dir() / "cache").string() +
-                            " --case-set particles.fill.count=300 --case-set program.test_tip_speed=0.5 -q " + extra;
+                            " --case-set particles.fill.count=300 --case-set program.test_tip_speed=" + tip_speed + " -q " + extra;
     return shell(cmd, dir() / (name + ".log"), log);
 }
 
@@ -98,7 +100,7 @@ TEST(Bench, WholeTestThirdsAddUpAndThreadsAgree) {
 
 TEST(Bench, WindowAndRefusals) {
     std::string log;
-    ASSERT_EQ(bench("--window --depth 0.002 --steps 200 --json " + (dir() / "w.json").string(), "w", &log), 0) << log;
+    ASSERT_EQ(bench("--window --depth 0.002 --steps 200 --json " + (dir() / "w.json").string(), "w", &log, "0.1"), 0) << log;
     const auto j = nlohmann::json::parse(slurp(dir() / "w.json"));
     EXPECT_EQ(j["mode"], "window");
     EXPECT_EQ(j["steps"], 200);
