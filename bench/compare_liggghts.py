@@ -37,12 +37,13 @@ STAGES = ["neighbor", "pair_forces", "wall_forces", "mesh_forces", "gather", "in
 
 
 def run(cmd, log, env=None, cwd=None):
-    """Runs cmd with stdout+stderr to `log`; returns (exit code, peak RSS of the child in bytes)."""
+    """Runs cmd with stdout+stderr to `log`; returns (exit code, peak RSS of the child in bytes,
+    its CPU time in s: user + system, the whole process, setup included)."""
     with open(log, "w") as f:
         p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=env, cwd=cwd)
         _, status, ru = os.wait4(p.pid, 0)
         p.returncode = os.waitstatus_to_exitcode(status)
-    return p.returncode, 1024 * ru.ru_maxrss
+    return p.returncode, 1024 * ru.ru_maxrss, ru.ru_utime + ru.ru_stime
 
 
 def loadavg():
@@ -142,12 +143,13 @@ def main():
                     if k == 1 and code == order[0]:
                         cmd += ["--liggghts", ldir]
                     print(f"[{blade} repeat {k}] rheodem {threads} thread(s)", flush=True)
-                    rc, rss = run(cmd, os.path.join(bdir, f"{code}_rep{k}.log"))
+                    rc, rss, cpu = run(cmd, os.path.join(bdir, f"{code}_rep{k}.log"))
                     if rc != 0:
                         sys.exit(f"error: rheodem bench exited {rc} (see {bdir}/{code}_rep{k}.log)")
                     with open(js) as f:
                         j = json.load(f)
                     rep[code] = {"wall_s": j["wall_s"], "particle_steps_per_s": j["particle_steps_per_s"],
+                                 "cpu_s": j["cpu_s"], "children_cpu_s": cpu,
                                  "particles": j["particles"], "steps": j["steps"], "triangles": j["triangles"],
                                  "checksum": j["checksum"], "peak_rss_bytes": rss,
                                  "thirds_wall_s": [t["wall_s"] for t in j.get("thirds", [])],
@@ -157,7 +159,7 @@ def main():
                     log = os.path.join(ldir, f"log_rep{k}.lammps")
                     print(f"[{blade} repeat {k}] LIGGGHTS 1 rank", flush=True)
                     env = dict(os.environ, OMP_NUM_THREADS="1")
-                    rc, rss = run(["liggghts", "-var", "dir", ldir, "-in", deck, "-log", log, "-echo", "none"],
+                    rc, rss, cpu = run(["liggghts", "-var", "dir", ldir, "-in", deck, "-log", log, "-echo", "none"],
                                   os.path.join(ldir, f"screen_rep{k}.txt"), env=env, cwd=ldir)
                     loops = liggghts_loops(log) if os.path.exists(log) else []
                     if rc != 0 or not loops:
@@ -166,6 +168,7 @@ def main():
                     steps = sum(n for _, _, n, _ in loops)
                     rep[code] = {"wall_s": wall, "particle_steps_per_s": sum(n * a for _, _, n, a in loops) / wall,
                                  "particles": loops[-1][3], "steps": steps, "peak_rss_bytes": rss,
+                                 "children_cpu_s": cpu,
                                  "thirds_wall_s": [t for t, _, _, _ in loops] if len(loops) == 3 else []}
                 rep[code]["load_before"], rep[code]["load_after"] = la0, loadavg()
             if "r1" in rep and "liggghts" in rep:
@@ -187,7 +190,9 @@ def summary(res):
     what = f"window of {res['window_steps']} steps" if res["window_steps"] else "whole downward test"
     lines = [f"# rheodem and LIGGGHTS 3.8: {what}, {res['case']} {' '.join(res['set'])}", "",
              "Speed ratios from wall times of the same repeat: rheodem-1t / LIGGGHTS = T_LIGGGHTS / T_1t, "
-             "2t / 1t = T_1t / T_2t. Load: 1-minute load average before each run.", ""]
+             "2t / 1t = T_1t / T_2t. Load: 1-minute load average before each run. Process CPU: user + "
+             "system time of the whole process (setup and, for the first rheodem run, the preparation "
+             "included).", ""]
     name = {"r1": "rheodem 1 thread", "r2": "rheodem 2 threads", "liggghts": "LIGGGHTS 1 rank"}
     for blade, reps in res["blades"].items():
         tri = next((r[c]["triangles"] for r in reps for c in ("r1", "r2") if c in r), "?")
@@ -203,7 +208,7 @@ def summary(res):
                     r = rep[c]
                     th = " / ".join(f"{t:.1f}" for t in r["thirds_wall_s"])
                     lines.append(f"| {k} | {name[c]} | {r['wall_s']:.1f} | {r['particle_steps_per_s'] / 1e6:.2f} M | "
-                                 f"{r['peak_rss_bytes'] / 1e6:.1f} | {r['load_before']:.1f} | {th} |")
+                                 f"{r['children_cpu_s']:.1f} | {r['peak_rss_bytes'] / 1e6:.1f} | {r['load_before']:.1f} | {th} |")
         lines.append("")
         for key, label in (("r1_over_liggghts", "rheodem-1t / LIGGGHTS"), ("r2_over_r1", "rheodem-2t / rheodem-1t")):
             xs = [rep[key] for rep in reps if key in rep]

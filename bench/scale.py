@@ -136,21 +136,23 @@ def main():
                 sys.exit(f"error: rheodem bench exited {rc} (see {js}.log)")
             j = json.load(open(js))
             rows.append(dict(n=j["particles"], bore_mm=1e3 * bore, triangles=j["triangles"], steps=steps, threads=th,
-                             wall_s=j["wall_s"], pss=j["particle_steps_per_s"],
+                             wall_s=j["wall_s"], pss=j["particle_steps_per_s"], cpu_s=j.get("cpu_s", float("nan")),
                              bytes_pp=j["memory"]["state_bytes_per_particle_end"],
                              rss_pp=j["memory"]["peak_rss_bytes_per_particle"], prepared=j["prepared_here"],
                              elapsed_s=time.time() - t0, load=(la0, os.getloadavg()[0]), checksum=j["checksum"]))
     with open(os.path.join(out, "scale.json"), "w") as f:
         json.dump(rows, f, indent=2)
     lines = ["| spheres | bore (mm) | blade triangles | steps | threads | wall (s) | particle-steps/s | 2t/1t | "
-             "state bytes/particle | peak RSS bytes/particle | load before-after | command wall (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "CPU (s) | particle-steps per CPU s | state bytes/particle | peak RSS bytes/particle | load before-after | "
+             "command wall (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     by = {(r["n"], r["threads"]): r for r in rows}
     for r in rows:
         one = by.get((r["n"], 1))
         sc = f"{r['pss'] / one['pss']:.2f}" if one and r["threads"] != 1 else ""
         lines.append(f"| {r['n']:,} | {r['bore_mm']:.0f} | {r['triangles']:,} | {r['steps']} | {r['threads']} | "
-                     f"{r['wall_s']:.1f} | {r['pss'] / 1e6:.2f} M | {sc} | {r['bytes_pp']:.0f} | {r['rss_pp']:.0f} | "
+                     f"{r['wall_s']:.1f} | {r['pss'] / 1e6:.2f} M | {sc} | {r['cpu_s']:.1f} | "
+                     f"{r['n'] * r['steps'] / r['cpu_s'] / 1e6:.2f} M | {r['bytes_pp']:.0f} | {r['rss_pp']:.0f} | "
                      f"{r['load'][0]:.1f}-{r['load'][1]:.1f} | {r['elapsed_s']:.0f}{' (with preparation)' if r['prepared'] else ''} |")
     same = all(by[(n, 1)]["checksum"] == r["checksum"] for (n, t), r in by.items() if (n, 1) in by)
     text = "\n".join(lines) + f"\n\n1 and 2 threads, same state checksum: {'yes' if same else 'NO'}\n"

@@ -67,10 +67,12 @@ TEST(Bench, WholeTestThirdsAddUpAndThreadsAgree) {
     const auto& whole = j["timed"];
     EXPECT_EQ(whole["steps"], j["steps"]);
     EXPECT_GT(whole["particle_steps_per_s"].get<double>(), 0);
+    EXPECT_GT(whole["cpu_s"].get<double>(), 0);
+    EXPECT_GT(whole["particle_steps_per_cpu_s"].get<double>(), 0);
     ASSERT_EQ(j["thirds"].size(), 3u);
     const char* names[] = {"top", "middle", "bottom"};
     long long steps = 0, builds = 0;
-    double wall = 0, from = whole["from_height_mm"].get<double>();
+    double wall = 0, cpu = 0, from = whole["from_height_mm"].get<double>();
     nlohmann::json stages = whole["stages_s"];
     for (auto& [k, v] : stages.items()) v = 0.0;
     for (int t = 0; t < 3; ++t) {
@@ -79,6 +81,7 @@ TEST(Bench, WholeTestThirdsAddUpAndThreadsAgree) {
         steps += p["steps"].get<long long>();
         builds += p["neighbour_builds"].get<long long>();
         wall += p["wall_s"].get<double>();
+        cpu += p["cpu_s"].get<double>();
         EXPECT_NEAR(p["from_height_mm"].get<double>(), from, 1e-9) << names[t];
         from = p["to_height_mm"].get<double>();
         EXPECT_NEAR(p["steps"].get<double>(), whole["steps"].get<double>() / 3, 1) << names[t];
@@ -88,6 +91,7 @@ TEST(Bench, WholeTestThirdsAddUpAndThreadsAgree) {
     EXPECT_EQ(steps, whole["steps"].get<long long>());
     EXPECT_EQ(builds, whole["neighbour_builds"].get<long long>());
     expect_near_rel(wall, whole["wall_s"].get<double>(), 1e-9, "wall_s");
+    expect_near_rel(cpu, whole["cpu_s"].get<double>(), 1e-9, "cpu_s");
     for (auto& [k, v] : stages.items()) expect_near_rel(v.get<double>(), whole["stages_s"][k].get<double>(), 1e-9, k);
     EXPECT_GT(whole["stages_s"]["mesh_forces"].get<double>(), 0);
 

@@ -179,6 +179,15 @@ double peak_rss_bytes() {
     return 1024.0 * static_cast<double>(ru.ru_maxrss);
 }
 
+// CPU time of this process so far [s], all threads, user + system (getrusage): on a shared
+// machine the time the timed part actually ran, whatever the load.
+double process_cpu_s() {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const auto sec = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    return sec(ru.ru_utime) + sec(ru.ru_stime);
+}
+
 // One timed stretch (the window, or a third of the whole test), from counters read after it.
 struct Part {
     std::string name;
@@ -186,6 +195,7 @@ struct Part {
     std::int64_t steps = 0, builds = 0;
     double wall = 0;
     Profile profile;
+    double cpu = 0;  // [s] process CPU time (all threads)
 };
 
 nlohmann::ordered_json part_json(const Part& p, int n) {
@@ -196,13 +206,15 @@ nlohmann::ordered_json part_json(const Part& p, int n) {
     j["steps"] = p.steps;
     j["wall_s"] = p.wall;
     j["particle_steps_per_s"] = p.wall > 0 ? static_cast<double>(p.steps) * n / p.wall : 0.0;
+    j["cpu_s"] = p.cpu;
+    j["particle_steps_per_cpu_s"] = p.cpu > 0 ? static_cast<double>(p.steps) * n / p.cpu : 0.0;
     j["neighbour_builds"] = p.builds;
     j["stages_s"] = profile_json(p.profile);
     return j;
 }
 
 // The lines after the stage table, common to both modes; fills `j` with the same figures.
-void tail_lines(const Model& m, const State& s, std::int64_t steps, double wall, std::size_t mem0,
+void tail_lines(const Model& m, const State& s, std::int64_t steps, double wall, double cpu, std::size_t mem0,
                 std::size_t mem1, nlohmann::ordered_json& j, std::ostream& out) {
     out << fmt::format("pair list at the end: {} entries, {} touching; {} wall contacts\n",
                        s.nbr.start[s.n], pair_contacts(s), wall_contacts(s));
@@ -247,9 +259,11 @@ void tail_lines(const Model& m, const State& s, std::int64_t steps, double wall,
     const std::string sum = state_checksum(s);
     j["checksum"] = sum;
     j["wall_s"] = wall;
+    j["cpu_s"] = cpu;
     const double ps = wall > 0 ? static_cast<double>(steps) * s.n / wall : 0.0;
     j["particle_steps_per_s"] = ps;
     out << fmt::format("state checksum: {}\n", sum);
+    out << fmt::format("cpu_s: {:.3f} (process CPU time of the timed part, all threads)\n", cpu);
     out << fmt::format("wall_s: {:.3f}\n", wall);
     out << fmt::format("particle_steps_per_s: {:.0f}\n", ps);
 }
@@ -313,9 +327,11 @@ int run_window(const BenchOptions& o, const Config& cfg, const std::vector<std::
     const std::int64_t builds0 = s.nbr.builds;
     const std::size_t mem0 = state_bytes(s);
     BenchLoop loop(m, dir);
+    const double c0 = process_cpu_s();
     const auto t0 = std::chrono::steady_clock::now();
     const RunLoop::End end = loop.run(s, steps);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = process_cpu_s() - c0;
     if (say_failure(s, out)) return kExitNumerical;
     if (end == RunLoop::End::interrupted) return kExitInterrupted;
     const std::size_t mem1 = state_bytes(s);
@@ -337,7 +353,7 @@ int run_window(const BenchOptions& o, const Config& cfg, const std::vector<std::
     const std::int64_t builds = s.nbr.builds - builds0;
     out << fmt::format("neighbour builds: {} ({:.1f} steps per build)\n", builds,
                        builds > 0 ? ns / static_cast<double>(builds) : ns);
-    Part w{"window", z0 - floor_z, s.bodies[b].origin.z - floor_z, steps, builds, wall, p};
+    Part w{"window", z0 - floor_z, s.bodies[b].origin.z - floor_z, steps, builds, wall, p, cpu};
     j["mode"] = "window";
     j["particles"] = s.n;
     j["triangles"] = m.meshes[static_cast<std::size_t>(b)].mesh.triangles.size();
@@ -346,7 +362,7 @@ int run_window(const BenchOptions& o, const Config& cfg, const std::vector<std::
     j["depth_m"] = depth;
     j["timed"] = part_json(w, s.n);
     j["blade_contacts_end"] = s.bodies[b].contacts;
-    tail_lines(m, s, steps, wall, mem0, mem1, j, out);
+    tail_lines(m, s, steps, wall, cpu, mem0, mem1, j, out);
     return mem1 == mem0 ? kExitOk : kExitNumerical;
 }
 
@@ -378,22 +394,26 @@ int run_whole(const BenchOptions& o, const std::vector<std::string>& blade_sets,
     std::array<Part, 3> parts;
     const auto t0 = std::chrono::steady_clock::now();
     auto tp = t0;
+    double cp = process_cpu_s();
     for (int k = 0; k < 3; ++k) {
         const Profile p0 = s.profile;
         const std::int64_t b0 = s.nbr.builds;
         const RunLoop::End end = loop.run(s, at[k + 1] - at[k]);
         const auto t1 = std::chrono::steady_clock::now();
+        const double c1 = process_cpu_s();
         if (say_failure(s, out)) return kExitNumerical;
         if (end == RunLoop::End::interrupted) return kExitInterrupted;
         parts[k] = {names[k], height(at[k]), height(at[k + 1]), at[k + 1] - at[k], s.nbr.builds - b0,
-                    std::chrono::duration<double>(t1 - tp).count(), minus(s.profile, p0)};
+                    std::chrono::duration<double>(t1 - tp).count(), minus(s.profile, p0), c1 - cp};
         tp = t1;
+        cp = c1;
     }
     const double wall = std::chrono::duration<double>(tp - t0).count();
     const std::size_t mem1 = state_bytes(s);
     std::int64_t builds = 0;
-    for (const Part& p : parts) builds += p.builds;
-    const Part whole{"whole", tt.start_height, tt.stop_height, n, builds, wall, s.profile};
+    double cpu = 0;
+    for (const Part& p : parts) builds += p.builds, cpu += p.cpu;
+    const Part whole{"whole", tt.start_height, tt.stop_height, n, builds, wall, s.profile, cpu};
 
     const Profile& p = s.profile;
     const double ns = static_cast<double>(n);
@@ -438,7 +458,7 @@ int run_whole(const BenchOptions& o, const std::vector<std::string>& blade_sets,
     j["thirds"] = nlohmann::ordered_json::array();
     for (const Part& q : parts) j["thirds"].push_back(part_json(q, s.n));
     j["blade_contacts_end"] = s.bodies[b].contacts;
-    tail_lines(m, s, n, wall, mem0, mem1, j, out);
+    tail_lines(m, s, n, wall, cpu, mem0, mem1, j, out);
     return mem1 == mem0 ? kExitOk : kExitNumerical;
 }
 
