@@ -265,7 +265,7 @@ if(RHEO_BUILD_TESTS)
   target_link_libraries(rheo_test_support_code PUBLIC rheo_test_support)
   rheo_link_included_layers(rheo_test_support_code ${RHEO_TEST_SUPPORT_CODE})
   file(GLOB RHEO_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
-  set(RHEO_LONG_TESTS test_ft4_module_physics test_calibrate_cli test_ft4_program test_ft4_modules test_resume test_ft4_clumps test_mesh_engine test_paper_studies
+  set(RHEO_LONG_TESTS test_ft4_module_physics test_calibrate_cli test_calibrate_cluster test_ft4_program test_ft4_modules test_resume test_ft4_clumps test_mesh_engine test_paper_studies
                       test_study_runner test_study_categorical test_study_adopt test_band_energy test_tables
                       test_report test_vtk_output)
   foreach(test_src ${RHEO_TESTS})

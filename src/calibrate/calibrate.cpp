@@ -90,7 +90,7 @@ Round simulate_round(const CalibrationSpec& spec, CalibrationModel& model, const
     if (r.runs.size() != r.params.size())
         throw std::logic_error("calibration model returned a wrong number of points");
     if (opt.out_dir.empty()) return r;
-    write_round(opt.out_dir, r);
+    write_round(opt.out_dir, r, opt.shard_count > 1);
     return *read_round(opt.out_dir, index);
 }
 
@@ -201,8 +201,9 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, CalibrationModel&
                                   const CalibrationOptions& opt) {
     check_spec(spec, spec.file.empty() ? "calibration" : spec.file);
     const int d = spec.dimension();
-    DirectoryLock lock;
-    if (!opt.out_dir.empty()) lock = prepare_calibration_dir(spec, opt.out_dir, opt.resume);
+    CalibrationLocks locks;
+    if (!opt.out_dir.empty())
+        locks = prepare_calibration_dir(spec, opt.out_dir, opt.resume, opt.shard_index, opt.shard_count);
     CalibrationResult res;
     const stats::Matrix start =
         spec.design == "sobol" ? stats::sobol_sequence(spec.initial, d, spec.file)
@@ -309,7 +310,7 @@ CalibrationResult run_calibration(const CalibrationSpec& spec, CalibrationModel&
     }
     res.points = points;
     res.simulations = points * spec.replicates;
-    if (!opt.out_dir.empty()) write_outputs(spec, res, opt.out_dir);
+    if (!opt.out_dir.empty()) write_outputs(spec, res, opt.out_dir, opt.shard_count > 1);
     return res;
 }
 

@@ -35,6 +35,10 @@ struct CalibrationOptions {
     std::string out_dir;      // "" = keep nothing on disk
     bool resume = false;
     bool quiet = true;
+    // --shard I/N: one of N processes running the same calibration on one directory (each
+    // simulates its share of every round: the model's business); files written once, then
+    // compared (calibration_dir.h).
+    int shard_index = 0, shard_count = 1;
     McmcOptions mcmc;         // the seed is derived per round from spec.seed
     int lhs_candidates = 512;
     int posterior_candidates = 256;

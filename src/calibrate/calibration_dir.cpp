@@ -1,9 +1,11 @@
 // calibration_dir.cpp: see calibration_dir.h.
 #include "calibrate/calibration_dir.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -48,29 +50,66 @@ ojson plan_json(const CalibrationSpec& spec) {
     return j;
 }
 
-DirectoryLock prepare_calibration_dir(const CalibrationSpec& spec, const std::string& dir, bool resume) {
+std::string shard_lock_file(int index, int count) { return fmt::format(".rheodem-shard-{}-of-{}.lock", index, count); }
+
+CalibrationLocks prepare_calibration_dir(const CalibrationSpec& spec, const std::string& dir, bool resume,
+                                         int shard_index, int shard_count) {
     std::error_code ec;
     const fs::path plan = fs::path(dir) / "plan.json";
-    const bool had_entries = !directory_entries(dir).empty();
-    if (!resume && had_entries)
+    const bool sharded = shard_count > 1;
+    // Shards start in any order: the empty rounds/ folder of a shard that has not written the
+    // plan yet is not an entry (lock files never are).
+    bool had_entries = false;
+    for (const auto& e : directory_entries(dir))
+        if (!sharded || e != "rounds") had_entries = true;
+    if (!resume && !sharded && had_entries)
         throw InputError(fmt::format("{}: the calibration directory is not empty{}; give --resume to continue the "
                                      "calibration in it, or another -o DIR",
                                      dir, fs::exists(plan) ? " (it holds a calibration)" : ""));
-    if (resume && had_entries && !fs::exists(plan))
-        throw InputError(fmt::format("{}: --resume: no plan.json: not a calibration directory", dir));
+    if ((resume || sharded) && had_entries && !fs::exists(plan))
+        throw InputError(fmt::format("{}: {}: no plan.json: not a calibration directory", dir,
+                                     sharded ? "--shard" : "--resume"));
     fs::create_directories(fs::path(dir) / "rounds", ec);
     if (ec) throw InputError(fmt::format("cannot create the calibration directory {}: {}", dir, ec.message()));
-    DirectoryLock lock(dir, DirectoryLock::Mode::exclusive, "calibration directory");
+    CalibrationLocks locks;
+    locks.dir = DirectoryLock(dir, sharded ? DirectoryLock::Mode::shared : DirectoryLock::Mode::exclusive,
+                              "calibration directory");
+    // The other shards probe this lock for a moment once per poll (is a process running the
+    // shard?): a few tries before giving up.
+    for (int attempt = 0; sharded && !locks.shard.held(); ++attempt) {
+        try {
+            locks.shard = DirectoryLock(dir, DirectoryLock::Mode::exclusive,
+                                        fmt::format("shard {}/{} of the calibration directory (a shard that took "
+                                                    "over a lost one keeps it)",
+                                                    shard_index, shard_count),
+                                        shard_lock_file(shard_index, shard_count));
+        } catch (const InputError&) {
+            if (attempt == 9) throw;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+    }
     const std::string text = plan_json(spec).dump(2) + "\n";
     if (fs::exists(plan)) {
         const std::string old = read_whole_file(plan.string()).value_or("");
         if (old != text)
-            throw InputError(fmt::format("{}: --resume: the directory holds a calibration with another plan (the "
-                                         "calibration file or its base case changed since; plan.json)", dir));
+            throw InputError(fmt::format("{}: {}: the directory holds a calibration with another plan (the "
+                                         "calibration file or its base case changed since; plan.json)",
+                                         dir, sharded ? "--shard" : "--resume"));
+    } else if (sharded) {
+        write_or_verify(plan.string(), text);
     } else {
         write_file_atomic(plan.string(), text);
     }
-    return lock;
+    return locks;
+}
+
+void write_or_verify(const std::string& path, const std::string& text) {
+    if (!fs::exists(path)) write_file_atomic(path, text);
+    // Read back: two shards may have written at once (each rename is whole); the bytes must agree.
+    if (read_whole_file(path).value_or("") != text)
+        throw InputError(fmt::format("{}: written by another shard with other bytes than this shard computed (the "
+                                     "shards must run the same executable on the same files)",
+                                     path));
 }
 
 std::string round_file(const std::string& dir, int index) {
@@ -87,7 +126,7 @@ ojson number_or_null(double v) { return std::isfinite(v) ? ojson(v) : ojson(null
 
 }  // namespace
 
-void write_round(const std::string& dir, const Round& r) {
+void write_round(const std::string& dir, const Round& r, bool shared) {
     ojson j;
     j["round"] = r.index;
     j["kind"] = r.kind;
@@ -106,7 +145,8 @@ void write_round(const std::string& dir, const Round& r) {
         p["responses"] = resp;
         j["points"].push_back(p);
     }
-    write_file_atomic(round_file(dir, r.index), j.dump(1) + "\n");
+    if (shared) write_or_verify(round_file(dir, r.index), j.dump(1) + "\n");
+    else write_file_atomic(round_file(dir, r.index), j.dump(1) + "\n");
 }
 
 std::optional<Round> read_round(const std::string& dir, int index) {

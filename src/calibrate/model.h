@@ -22,9 +22,11 @@ public:
     virtual std::vector<PointRuns> evaluate(int round, const std::vector<std::vector<double>>& points) = 0;
 };
 
-// Thrown by a model stopped on SIGINT/SIGTERM (exit 130; --resume continues).
+// Thrown by a model stopped on SIGINT/SIGTERM (exit 130; --resume continues), a case's I/O
+// error (exit 4) or a shard that waited too long for the others (exit 130, with a message).
 struct Interrupted {
     int exit_code = 130;
+    std::string message;  // "" = the usual line
 };
 
 }  // namespace rheo::calibrate

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "calibrate/calibration_dir.h"
 #include "config/toml_reader.h"
 #include "core/error.h"
 #include "core/input_file.h"
@@ -160,13 +161,17 @@ std::string best_case_toml(const CalibrationSpec& spec, const CalibrationResult&
     return head + os.str();
 }
 
-void write_outputs(const CalibrationSpec& spec, const CalibrationResult& res, const std::string& dir) {
+void write_outputs(const CalibrationSpec& spec, const CalibrationResult& res, const std::string& dir, bool shared) {
     const fs::path d(dir);
-    write_file_atomic((d / "posterior.csv").string(), posterior_csv(spec, res));
-    write_file_atomic((d / "convergence.csv").string(), convergence_csv(spec, res));
+    const auto put = [&](const char* name, const std::string& text) {
+        if (shared) write_or_verify((d / name).string(), text);
+        else write_file_atomic((d / name).string(), text);
+    };
+    put("posterior.csv", posterior_csv(spec, res));
+    put("convergence.csv", convergence_csv(spec, res));
     const std::string best = best_case_toml(spec, res);
-    if (!best.empty()) write_file_atomic((d / "best.toml").string(), best);
-    write_file_atomic((d / "calibration.json").string(), result_json(spec, res).dump(2) + "\n");
+    if (!best.empty()) put("best.toml", best);
+    put("calibration.json", result_json(spec, res).dump(2) + "\n");
 }
 
 }  // namespace rheo::calibrate

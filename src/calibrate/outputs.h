@@ -23,6 +23,8 @@ std::string convergence_csv(const CalibrationSpec& spec, const CalibrationResult
 // "" when the spec has no base case (an analytic model).
 std::string best_case_toml(const CalibrationSpec& spec, const CalibrationResult& res);
 
-void write_outputs(const CalibrationSpec& spec, const CalibrationResult& res, const std::string& dir);
+// `shared` (shards): each file written once, then compared (write_or_verify).
+void write_outputs(const CalibrationSpec& spec, const CalibrationResult& res, const std::string& dir,
+                   bool shared = false);
 
 }  // namespace rheo::calibrate

@@ -2,9 +2,13 @@
 #include "calibrate/study_model.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <limits>
+#include <map>
 #include <set>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -13,8 +17,10 @@
 #include "calibrate/curve_target.h"
 #include "config/load_config.h"
 #include "core/error.h"
+#include "core/stop_flag.h"
 #include "core/input_file.h"
 #include "study/factor_level.h"
+#include "study/mpi_dispatch.h"
 #include "study/results.h"
 #include "study/run_study.h"
 #include "study/seeds.h"
@@ -115,9 +121,7 @@ std::vector<std::pair<std::string, std::string>> StudyModel::earlier_beds(int ro
     return beds;
 }
 
-std::vector<PointRuns> StudyModel::evaluate(int round, const std::vector<std::vector<double>>& points) {
-    study::Study st = round_study(round, points);
-    st.earlier_beds = earlier_beds(round);
+study::StudyRunOptions StudyModel::run_options(int round) const {
     study::StudyRunOptions ro;
     ro.out_dir = round_dir(opt_.dir, round);
     ro.jobs = opt_.jobs;
@@ -126,8 +130,109 @@ std::vector<PointRuns> StudyModel::evaluate(int round, const std::vector<std::ve
     ro.quiet = opt_.quiet;
     ro.max_memory = opt_.max_memory;
     ro.exe = opt_.exe;
-    const int rc = study::run_study(st, ro);
-    if (rc == kExitInterrupted || rc == kExitIo) throw Interrupted{rc};
+    return ro;
+}
+
+namespace {
+
+// The announcement of a round to the other MPI ranks: enough to build the same Study there.
+std::string round_message(int round, const std::vector<std::vector<double>>& points,
+                          const std::vector<std::pair<std::string, std::string>>& beds) {
+    nlohmann::json j;
+    j["round"] = round;
+    j["points"] = points;
+    j["earlier_beds"] = beds;
+    return j.dump();
+}
+
+int check_run(int rc) {
+    if (rc == kExitInterrupted || rc == kExitIo) throw Interrupted{rc, ""};
+    return rc;
+}
+
+}  // namespace
+
+void StudyModel::serve_mpi_rounds() {
+    while (const auto text = study::wait_for_study()) {
+        const auto j = nlohmann::json::parse(*text);
+        const int round = j.at("round").get<int>();
+        study::Study st = round_study(round, j.at("points").get<std::vector<std::vector<double>>>());
+        st.earlier_beds = j.at("earlier_beds").get<std::vector<std::pair<std::string, std::string>>>();
+        study::run_study_on_ranks(st, run_options(round));
+    }
+}
+
+void StudyModel::run_sharded(const study::Study& st, study::StudyRunOptions ro, int round) {
+    using clock = std::chrono::steady_clock;
+    const int n = opt_.shard_count;
+    ro.shard_count = n;
+    if (shards_.empty()) shards_.insert(opt_.shard_index);
+    const auto run_shard = [&](int shard) {
+        ro.shard_index = shard;
+        ro.resume = true;  // the round's study directory: the first shard creates it
+        check_run(study::run_study(st, ro));
+    };
+    for (int shard : shards_) run_shard(shard);
+    const auto start = clock::now();
+    std::map<int, clock::time_point> idle_since;  // other shards found without a process
+    for (;;) {
+        std::set<int> waiting;
+        for (const auto& c : st.cases)
+            if (!study::read_case_status(ro.out_dir, c).finished()) waiting.insert(c.index % n);
+        if (waiting.empty()) break;
+        if (g_stop_requested.load()) throw Interrupted{kExitInterrupted, ""};
+        for (int shard : waiting) {
+            if (shards_.count(shard)) {  // ours and not final: run it again (a case left pending)
+                run_shard(shard);
+                continue;
+            }
+            DirectoryLock lock;
+            try {
+                lock = DirectoryLock(opt_.dir, DirectoryLock::Mode::exclusive, "calibration shard",
+                                     shard_lock_file(shard, n));
+            } catch (const InputError&) {
+                idle_since.erase(shard);  // a live process runs it
+                continue;
+            }
+            const auto now = clock::now();
+            const auto since = idle_since.emplace(shard, now).first->second;
+            if (std::chrono::duration<double>(now - since).count() < opt_.shard_takeover_s) continue;
+            if (!opt_.quiet)
+                std::cerr << fmt::format("calibration '{}': shard {}/{} takes over shard {}/{} (no process held it "
+                                         "for {:g} s; its cases of round {} and later run here)\n",
+                                         spec_.name, opt_.shard_index, n, shard, n, opt_.shard_takeover_s, round);
+            taken_.push_back(std::move(lock));
+            shards_.insert(shard);
+            run_shard(shard);
+        }
+        const double waited = std::chrono::duration<double>(clock::now() - start).count();
+        if (waited > opt_.shard_wait_s) {
+            std::string list;
+            for (int shard : waiting)
+                if (!shards_.count(shard)) list += (list.empty() ? "" : ", ") + std::to_string(shard);
+            throw Interrupted{kExitInterrupted,
+                              fmt::format("shard {}/{}: waited {:.0f} s (--shard-wait {:g}) for the cases of "
+                                          "round {} of shard(s) {} (a live process holds their lock); rerun with "
+                                          "--resume to wait again, or stop that process",
+                                          opt_.shard_index, n, waited, opt_.shard_wait_s, round, list)};
+        }
+        std::this_thread::sleep_for(std::chrono::duration<double>(opt_.shard_poll_s));
+    }
+    study::collect_results(st, ro.out_dir);  // the whole round's results.csv (each shard wrote its own part)
+}
+
+std::vector<PointRuns> StudyModel::evaluate(int round, const std::vector<std::vector<double>>& points) {
+    study::Study st = round_study(round, points);
+    st.earlier_beds = earlier_beds(round);
+    const study::StudyRunOptions ro = run_options(round);
+    if (opt_.mpi) {
+        study::announce_study(round_message(round, points, st.earlier_beds));
+        check_run(study::run_study_on_ranks(st, ro));
+    } else if (opt_.shard_count > 1) {
+        run_sharded(st, ro, round);
+    } else {
+        check_run(study::run_study(st, ro));
+    }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<PointRuns> out(points.size());
     for (auto& p : out)

@@ -1,6 +1,7 @@
 // mpi_dispatch.cpp: see mpi_dispatch.h.
 #include "study/mpi_dispatch.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <mutex>
@@ -44,14 +45,20 @@ bool mpi_world_launched() {
 
 #ifndef RHEO_HAVE_MPI
 
+MpiSession::MpiSession() = default;
+MpiSession::~MpiSession() = default;
+int run_study_on_ranks(const Study& st, const StudyRunOptions& opt) { return run_study(st, opt); }
+void announce_study(const std::string&, bool) {}
+std::optional<std::string> wait_for_study() { return std::nullopt; }
 int run_study_mpi(const Study& st, const StudyRunOptions& opt) { return run_study(st, opt); }
 
 #else
 
 namespace {
 
-constexpr int kRequest = 1, kReply = 2;
+constexpr int kRequest = 1, kReply = 2, kStudyText = 3, kStudyEnd = 4;
 constexpr int kReplyWait = -1, kReplyDone = -2;
+bool g_serialized = false;  // MPI_THREAD_SERIALIZED provided (else one job slot per rank)
 
 // A job slot on a worker rank: asks rank 0 over MPI (one message exchange at a time).
 class RemoteSource : public CaseSource {
@@ -93,13 +100,20 @@ private:
     int last_ = -1, last_bed_ = 0;
 };
 
-// Rank 0: answers requests until every remote slot has been told "done" (or has left).
+// Rank 0: answers requests until every remote slot has been told "done" (or has left). Polls
+// (MPI_Iprobe, 2 ms sleeps) rather than blocking in MPI_Recv, which spins a core in OpenMPI.
 void serve(CaseQueue& queue, int remote_slots) {
     int open = remote_slots;
     while (open > 0) {
-        int msg[2];
+        int flag = 0;
         MPI_Status st;
-        MPI_Recv(msg, 2, MPI_INT, MPI_ANY_SOURCE, kRequest, MPI_COMM_WORLD, &st);
+        MPI_Iprobe(MPI_ANY_SOURCE, kRequest, MPI_COMM_WORLD, &flag, &st);
+        if (!flag) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            continue;
+        }
+        int msg[2];
+        MPI_Recv(msg, 2, MPI_INT, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, &st);
         if (msg[0] >= 0) queue.done(msg[0], msg[1] == 1);
         if (msg[1] == -2) {  // the slot left (interrupted)
             --open;
@@ -117,14 +131,52 @@ void serve(CaseQueue& queue, int remote_slots) {
 
 }  // namespace
 
-int run_study_mpi(const Study& st, const StudyRunOptions& opt) {
+MpiSession::MpiSession() {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+    g_serialized = provided >= MPI_THREAD_SERIALIZED;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void announce_study(const std::string& text, bool end) {
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    for (int r = 1; r < size; ++r) {
+        if (end) MPI_Send(nullptr, 0, MPI_CHAR, r, kStudyEnd, MPI_COMM_WORLD);
+        else MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, r, kStudyText, MPI_COMM_WORLD);
+    }
+}
+
+std::optional<std::string> wait_for_study() {
+    for (;;) {
+        int flag = 0;
+        MPI_Status st;
+        MPI_Iprobe(0, kStudyEnd, MPI_COMM_WORLD, &flag, &st);
+        if (flag) {
+            MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStudyEnd, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            return std::nullopt;
+        }
+        MPI_Iprobe(0, kStudyText, MPI_COMM_WORLD, &flag, &st);
+        if (flag) {
+            int n = 0;
+            MPI_Get_count(&st, MPI_CHAR, &n);
+            std::string text(static_cast<std::size_t>(n), '\0');
+            MPI_Recv(text.data(), n, MPI_CHAR, 0, kStudyText, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            return text;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+}
+
+int run_study_on_ranks(const Study& st, const StudyRunOptions& opt) {
     int rank = 0, size = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     StudyRunOptions o = opt;
-    if (provided < MPI_THREAD_SERIALIZED) o.jobs = 1;  // one slot per worker rank then
+    if (!g_serialized) o.jobs = 1;  // one slot per worker rank then
     int jobs_all[1] = {o.jobs};
     MPI_Bcast(jobs_all, 1, MPI_INT, 0, MPI_COMM_WORLD);
 
@@ -141,12 +193,10 @@ int run_study_mpi(const Study& st, const StudyRunOptions& opt) {
     }
     MPI_Bcast(&prepared, 1, MPI_INT, 0, MPI_COMM_WORLD);
     if (!prepared) {
-        if (rank == 0) std::cerr << "error: " << error << "\n";
-        MPI_Finalize();
+        if (rank == 0) throw InputError(error);
         return kExitBadInput;
     }
 
-    int code = kExitOk;
     if (rank == 0) {
         if (!o.quiet)
             std::cerr << fmt::format("study '{}': {} cases over {} MPI ranks x {} job slots\n", st.name,
@@ -159,26 +209,29 @@ int run_study_mpi(const Study& st, const StudyRunOptions& opt) {
             serve(queue, (size - 1) * jobs_all[0]);
             for (auto& t : slots) t.join();
         });
-        code = finish_study(st, o);
-    } else {
-        std::mutex mpi_mu;
-        std::vector<RemoteSource> sources;
-        sources.reserve(static_cast<std::size_t>(jobs_all[0]));
-        for (int j = 0; j < jobs_all[0]; ++j) sources.emplace_back(mpi_mu);
-        std::vector<std::thread> slots;
-        const std::string label = fmt::format("[rank {}] ", rank);
-        for (int j = 0; j < jobs_all[0]; ++j)
-            slots.emplace_back([&, j] {
-                work_loop(st, o, sources[j], label);
-                // Interrupted (not told "done"): say so, so that rank 0 stops waiting for us.
-                if (g_stop_requested.load()) sources[j].leave();
-            });
-        watch_interrupts([] {}, [&] {
-            for (auto& t : slots) t.join();
-        });
+        return finish_study(st, o);
     }
-    MPI_Finalize();
-    return code;
+    std::mutex mpi_mu;
+    std::vector<RemoteSource> sources;
+    sources.reserve(static_cast<std::size_t>(jobs_all[0]));
+    for (int j = 0; j < jobs_all[0]; ++j) sources.emplace_back(mpi_mu);
+    std::vector<std::thread> slots;
+    const std::string label = fmt::format("[rank {}] ", rank);
+    for (int j = 0; j < jobs_all[0]; ++j)
+        slots.emplace_back([&, j] {
+            work_loop(st, o, sources[j], label);
+            // Interrupted (not told "done"): say so, so that rank 0 stops waiting for us.
+            if (g_stop_requested.load()) sources[j].leave();
+        });
+    watch_interrupts([] {}, [&] {
+        for (auto& t : slots) t.join();
+    });
+    return g_stop_requested.load() ? kExitInterrupted : kExitOk;
+}
+
+int run_study_mpi(const Study& st, const StudyRunOptions& opt) {
+    const MpiSession session;
+    return run_study_on_ranks(st, opt);
 }
 
 #endif
