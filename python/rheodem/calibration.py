@@ -51,10 +51,13 @@ def read_calibration(out_dir):
     return CalibrationData(out_dir)
 
 
-def calibrate(path, out_dir, jobs=1, threads_per_job=1, resume=False, quiet=True, max_memory=None, exe=None):
+def calibrate(path, out_dir, jobs=1, threads_per_job=1, resume=False, quiet=True, max_memory=None, exe=None,
+              shard=None, shard_takeover=None, shard_wait=None):
     """`rheodem calibrate path -o out_dir --jobs N [--resume]` with the rheodem executable (as
     Study.run finds it); returns the directory read (CalibrationData). Bad input: InputError
-    (exit 2); Ctrl-C or a killed case: KeyboardInterrupt (resume=True continues)."""
+    (exit 2); Ctrl-C or a killed case: KeyboardInterrupt (resume=True continues). `shard`
+    ("I/N" or (I, N)), `shard_takeover` and `shard_wait` (seconds) are --shard, --shard-takeover
+    and --shard-wait (docs/calibration.md "Clusters"): one of N processes on one directory."""
     from .runner import _exe  # the executable lookup of the studies
 
     for name, v in (("jobs", jobs), ("threads_per_job", threads_per_job)):
@@ -68,6 +71,18 @@ def calibrate(path, out_dir, jobs=1, threads_per_job=1, resume=False, quiet=True
         args.append("-q")
     if max_memory is not None:
         args += ["--max-memory", str(max_memory)]
+    if shard is not None:
+        if isinstance(shard, (tuple, list)):
+            if len(shard) != 2 or not all(isinstance(x, int) and not isinstance(x, bool) for x in shard):
+                raise InputError(f"shard = {shard!r}: give \"I/N\" or a pair of integers (I, N), 0 <= I < N")
+            shard = f"{shard[0]}/{shard[1]}"
+        args += ["--shard", str(shard)]
+    for flag, v in (("--shard-takeover", shard_takeover), ("--shard-wait", shard_wait)):
+        if v is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= 1e9:
+            raise InputError(f"{flag[2:].replace('-', '_')} = {v!r}: give seconds in [0, 1e9]")
+        args += [flag, repr(float(v))]
     p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if p.returncode != 0:
         lines = p.stderr.rstrip("\n").split("\n")

@@ -43,7 +43,7 @@ struct StudyModelOptions {
     int shard_index = 0, shard_count = 1;
     double shard_takeover_s = 600;   // --shard-takeover
     double shard_wait_s = 86400;     // --shard-wait
-    double shard_poll_s = 1;
+    double shard_poll_s = 0.25;
 };
 
 class StudyModel : public CalibrationModel {

@@ -395,6 +395,17 @@ class CalibrateTest(unittest.TestCase):
         self.assertIn("--resume", str(e.exception))
         same = rheodem.calibrate(os.path.join(DATA, "calibration.toml"), out, resume=True)
         self.assertTrue(same.posterior.equals(c.posterior))
+        # --shard passed through: shard 0 of 2 alone takes shard 1 over at once, the same samples.
+        sharded = rheodem.calibrate(os.path.join(DATA, "calibration.toml"), os.path.join(fresh("calibrate-shard"), "s"),
+                                    jobs=2, shard=(0, 2), shard_takeover=0)
+        self.assertTrue(sharded.posterior.equals(c.posterior))
+        for bad in ((2, 2), "x", (0, 2, 1)):
+            with self.assertRaises(rheodem.InputError):
+                rheodem.calibrate(os.path.join(DATA, "calibration.toml"), os.path.join(fresh("calibrate-bad"), "b"),
+                                  shard=bad)
+        with self.assertRaises(rheodem.InputError):
+            rheodem.calibrate(os.path.join(DATA, "calibration.toml"), os.path.join(fresh("calibrate-bad"), "b"),
+                              shard_wait=-1)
         with self.assertRaises(rheodem.InputError):
             rheodem.read_calibration(fresh("calibrate-none"))
         script = os.path.join(HERE, "..", "..", "scripts", "calibration_figures.py")
