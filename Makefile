@@ -19,7 +19,7 @@ QUICK_JOBS ?= 2
 # covered by the faster tests, and they run in the release suite), and the 2-rank MPI study
 # (LeakSanitizer reports the Open MPI runtime's own allocations, in its dlopen'ed components,
 # which no suppression by module can name; the dispatcher runs in the release suite).
-ASAN_EXCLUDE ?= Ft4Program|Ft4ModulePhysics|Ft4Clumps|Resume\.KillDuringFt4|StudyRun\.TwoRankMpi
+ASAN_EXCLUDE ?= Ft4Program|Ft4ModulePhysics|Ft4Clumps|Resume\.KillDuringFt4|StudyRun\.TwoRankMpi|CalibrateCluster
 
 .PHONY: all deps build test demo bench asan asan-fast fuzz validate-quick clean
 

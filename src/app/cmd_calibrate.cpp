@@ -89,7 +89,12 @@ Command add_calibrate_command(CLI::App& app) {
                 std::optional<study::MpiSession> session;
                 if (mpi) session.emplace();
                 if (session && session->rank() > 0) {  // a worker: runs the rounds rank 0 announces
-                    model.serve_mpi_rounds();
+                    try {
+                        model.serve_mpi_rounds();
+                    } catch (const std::exception& e) {  // rank 0 would wait for this rank for good
+                        std::cerr << fmt::format("error: rank {}: {}\n", session->rank(), e.what());
+                        study::mpi_abort(kExitBadInput);
+                    }
                     return static_cast<int>(g_stop_requested.load() ? kExitInterrupted : kExitOk);
                 }
                 EndMessage end;

@@ -50,6 +50,7 @@ MpiSession::~MpiSession() = default;
 int run_study_on_ranks(const Study& st, const StudyRunOptions& opt) { return run_study(st, opt); }
 void announce_study(const std::string&, bool) {}
 std::optional<std::string> wait_for_study() { return std::nullopt; }
+void mpi_abort(int code) { std::exit(code); }
 int run_study_mpi(const Study& st, const StudyRunOptions& opt) { return run_study(st, opt); }
 
 #else
@@ -140,6 +141,11 @@ MpiSession::MpiSession() {
 }
 
 MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void mpi_abort(int code) {
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::exit(code);  // (MPI_Abort does not return)
+}
 
 void announce_study(const std::string& text, bool end) {
     int size = 1;

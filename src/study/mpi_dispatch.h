@@ -57,6 +57,10 @@ void announce_study(const std::string& text, bool end = false);
 // for the end message.
 std::optional<std::string> wait_for_study();
 
+// Ends every rank at once (MPI_Abort) with `code`: for a rank that cannot go on while the others
+// wait for it in a collective call. Without RHEO_HAVE_MPI: std::exit(code).
+[[noreturn]] void mpi_abort(int code);
+
 // The MPI run of `rheodem study` (call only when mpi_world_launched()): an MpiSession around
 // run_study_on_ranks; returns the exit code of this rank (2 for a directory rank 0 refused).
 int run_study_mpi(const Study& st, const StudyRunOptions& opt);
