@@ -4,8 +4,8 @@
 // verification). Against a `--jobs 1` run of the same file, the same round files and outputs
 // (bytes) from
 // - `mpirun -np 2` (rank 0 runs the method, both ranks run each round's cases);
-// - two `--shard I/2` processes on one directory;
-// - shard 0/2 alone, which takes over shard 1/2 after --shard-takeover 0 s;
+// - two `--shard I/2` processes on one directory, and shard 0/2 alone, which takes over shard
+//   1/2 after --shard-takeover 0 s;
 // and a shard that waits for a live shard's cases gives up after --shard-wait (exit 130).
 #include <gtest/gtest.h>
 
@@ -85,7 +85,7 @@ TEST(CalibrateCluster, TwoRankMpiCalibrationMatchesOneJob) {
     expect_same_as_reference(dir);
 }
 
-TEST(CalibrateCluster, TwoShardsOnOneDirectoryMatchOneJob) {
+TEST(CalibrateCluster, TwoShardsOnOneDirectoryOrOneAloneMatchOneJob) {
     reference();
     const fs::path dir = root() / "shards";
     const std::string cmd = exe() + " calibrate " + cal_file().string() + " -o " + dir.string() + " -q --shard ";
@@ -101,20 +101,20 @@ TEST(CalibrateCluster, TwoShardsOnOneDirectoryMatchOneJob) {
     EXPECT_TRUE(fs::exists(dir / "rounds/r000/cases/p0000_r00/summary.json"));
     EXPECT_TRUE(fs::exists(dir / "rounds/r000/cases/p0001_r00/summary.json"));
     EXPECT_EQ(sh(cmd + "2/2", &log), 2) << log;
-}
 
-TEST(CalibrateCluster, ALostShardIsTakenOverAndAWaitForALiveShardEnds) {
-    reference();
     // Shard 1/2 never starts: shard 0/2 takes it over at once and finishes the calibration.
-    const fs::path dir = root() / "takeover";
-    std::string log;
-    ASSERT_EQ(sh(exe() + " calibrate " + cal_file().string() + " -o " + dir.string() +
+    const fs::path alone = root() / "takeover";
+    ASSERT_EQ(sh(exe() + " calibrate " + cal_file().string() + " -o " + alone.string() +
                      " --shard 0/2 --shard-takeover 0",
                  &log),
               0)
         << log;
     EXPECT_NE(log.find("takes over shard 1/2"), std::string::npos) << log;
-    expect_same_as_reference(dir);
+    expect_same_as_reference(alone);
+}
+
+TEST(CalibrateCluster, AWaitForALiveShardEnds) {
+    std::string log;
 
     // Shard 1/2 held by a live process (this one) that runs nothing: shard 0/2 waits 1 s, then
     // stops with exit 130 and a message naming the shard and the option.
