@@ -283,7 +283,7 @@ struct HeadsConfig {
     double shear_head_diameter = 0;   // [m] 0 = the bore - 1 mm (24 mm head of the 25 mm vessel)
     double shear_disc_thickness = 2e-3;  // [m]
     int vanes = 18;                   // radial vanes under the disc
-    double vane_height = 2e-3;        // [m] below the disc face
+    double vane_height = 5e-3;        // [m] below the disc face (default 10/48 of the head diameter)
     double vane_thickness = 0.5e-3;   // [m]
     double vane_inner_radius = 0;     // [m] 0 = 1/8 of the head radius (3 of 24 mm on the 48 mm head)
     double wall_head_diameter = 0;    // [m] 0 = the bore - 1 mm
@@ -328,6 +328,11 @@ struct ShearCellConfig {
     double failure_drop = 0.05;       // [-] failure: tau (smoothed) falls this fraction below its running maximum
     double failure_window_deg = 1;    // [deg] smoothing of tau for the failure test
     double max_failure_angle_deg = 15;// [deg] the shear ends here (failed = false)
+    // The bury before the first load (docs/ft4.md 12.3): the head driven down at bury_speed until
+    // its vane tips are bury_depth below the bed top or the normal stress reaches pre_shear_stress.
+    bool bury = true;
+    double bury_depth = 5e-3;         // [m] default: the vane height (the disc face at the bed top)
+    double bury_speed = 0.01;         // [m/s]
 };
 
 struct WallFrictionConfig {

@@ -530,7 +530,7 @@ void read_module_keys(const Section& s, Config& c) {
         hd.shear_head_diameter = diameter("shear_head_diameter", bore - 1e-3);
         hd.shear_disc_thickness = h.number("shear_disc_thickness", 2e-3, Range::closed(1e-4, 0.1), "m");
         hd.vanes = static_cast<int>(h.integer("vanes", 18, Range::closed(1, 360), "radial vanes"));
-        hd.vane_height = h.number("vane_height", 2e-3, Range::closed(1e-5, 0.05), "m");
+        hd.vane_height = h.number("vane_height", hd.shear_head_diameter * 10.0 / 48.0, Range::closed(1e-5, 0.05), "m");
         hd.vane_thickness = h.number("vane_thickness", 0.5e-3, Range::closed(1e-5, 0.01), "m");
         const double r = 0.5 * hd.shear_head_diameter;
         hd.vane_inner_radius = h.number("vane_inner_radius", 0.0, Range::closed(0.0, 1.0), "m; 0 = R/8");
@@ -591,6 +591,9 @@ void read_module_keys(const Section& s, Config& c) {
         k.failure_drop = m.number("failure_drop", 0.05, Range::open(0.0, 1.0), "-");
         k.failure_window_deg = m.number("failure_window_deg", 1.0, Range::open_closed(0.0, 360.0), "deg");
         k.max_failure_angle_deg = m.number("max_failure_angle_deg", 15.0, Range::open_closed(0.0, 3600.0), "deg");
+        k.bury = m.boolean("bury", true);
+        k.bury_depth = m.number("bury_depth", p.heads.vane_height, Range::closed(0.0, 0.05), "m");
+        k.bury_speed = m.number("bury_speed", 0.01, Range::open_closed(0.0, 1.0), "m/s");
         if (k.min_angle_deg > k.max_angle_deg)
             m.fail("min_angle_deg", fmt::format("= {} deg is above max_angle_deg = {} deg", k.min_angle_deg,
                                                 k.max_angle_deg));

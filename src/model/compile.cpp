@@ -310,6 +310,14 @@ static CompiledCase compile_case(const Config& config) {
                                    rayleigh_time(ps.radius[i], m.material_youngs[k],
                                                  m.material_poisson[k], m.material_density[k]));
     }
+    // The shear head's vanes must reach into the bed: with vanes under 2 particle diameters the
+    // load rests on the vane tips and the head slides over the bed (docs/ft4.md 12.1).
+    if (config.program.preset == "shear-cell" && config.fill.diameter > 0 &&
+        config.program.heads.vane_height < 2 * config.fill.diameter)
+        out.warnings.push_back(fmt::format(
+            "program.heads.vane_height = {:.3g} mm is under 2 particle diameters ({:.3g} mm): the vanes hold "
+            "one layer of particles, and the shear plane may form at the vane tips instead of in the bed "
+            "(docs/ft4.md 12.1)", config.program.heads.vane_height * 1e3, 2 * config.fill.diameter * 1e3));
     if (config.run.dt > 0) {
         m.dt = config.run.dt;
         if (std::isfinite(m.rayleigh_time) && m.dt > 0.3 * m.rayleigh_time)

@@ -76,6 +76,16 @@ struct Motion {
     double end_time() const { return segments.empty() ? 0.0 : segments.back().t1; }
 };
 
+// A body held still with its origin at (0, 0, z) (absolute, m) and angle theta (rad): no segments,
+// no servo. The program runner parks and places bodies with it (run/program_run.cpp,
+// run/module_steps.cpp).
+inline Motion held(double z, double theta) {
+    Motion mo;
+    mo.origin0 = {0, 0, z};
+    mo.theta0 = theta;
+    return mo;
+}
+
 // Rotation of p by angle theta about unit axis a (Rodrigues' formula).
 // The same with c = cos(theta), s = sin(theta) given (one pair per body and step in the contact
 // pass); rotate_about is exactly rotate_cs(a, cos(theta), sin(theta), p).

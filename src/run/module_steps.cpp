@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -29,16 +30,8 @@ using json = nlohmann::ordered_json;
 
 constexpr double kDeg = M_PI / 180.0;
 // The phases of the traces (module_trace.h `phase`), by index.
-constexpr const char* kPhases[] = {"load", "pre-shear", "relax", "shear", "wall-shear"};
-enum Phase { kLoad, kPreShear, kRelax, kShear, kWallShear };
-
-// A body held still at absolute height z with angle theta.
-Motion held(double z, double theta) {
-    Motion mo;
-    mo.origin0 = {0, 0, z};
-    mo.theta0 = theta;
-    return mo;
-}
+constexpr const char* kPhases[] = {"load", "pre-shear", "relax", "shear", "wall-shear", "bury"};
+enum Phase { kLoad, kPreShear, kRelax, kShear, kWallShear, kBury };
 
 }  // namespace
 
@@ -84,7 +77,7 @@ void ModuleSteps::set_stress(State& s, int head, double stress) const {
 
 // The head pressing the bed at `stress`, turning at `omega`: placed above the bed (the other
 // bodies parked) if it is not engaged yet.
-void ModuleSteps::engage(ModuleHost& host, int head, double stress, double omega) {
+void ModuleSteps::engage(ModuleHost& host, int head, double stress, double omega, bool in_place) {
     State& s = host.state();
     ServoDrive& cur = s.drives[head].servo;
     if (cur.active) {
@@ -95,6 +88,7 @@ void ModuleSteps::engage(ModuleHost& host, int head, double stress, double omega
     park_others(s, head);
     const double theta = s.bodies[head].theta;
     const double r = head_radius(head);
+    if (!in_place) bury_ = Bury{host.bed_top(), 0.0, 0.0, 0.0, false, false};
     Motion mo;
     ServoDrive& sv = mo.servo;
     sv.active = true;
@@ -106,9 +100,38 @@ void ModuleSteps::engage(ModuleHost& host, int head, double stress, double omega
     sv.ramp_time = p_.servo.ramp_time;
     sv.omega = omega;
     sv.origin = {0, 0, floor_z_ + host.bed_top() + p_.servo.clearance};
+    if (in_place) {
+        // After the bury: from where the head is, the target's ramp started at the stress it
+        // already feels (so that the servo does not back off to the ramp's start).
+        sv.origin = s.bodies[head].origin;
+        const double now = dot(s.bodies[head].force, sv.axis) / sv.area;
+        sv.time = sv.ramp_time > 0 ? sv.ramp_time * std::clamp(now / stress, 0.0, 1.0) : 0.0;
+    }
     sv.theta = theta;
     mo.origin0 = sv.origin;
     mo.theta0 = theta;
+    s.drives[head] = mo;
+    update_kinematics(m_, s, s.time);
+}
+
+// The bury: the head placed with its face program.servo.clearance above the bed top (the other
+// bodies parked) and driven down along -axis at bury_speed for (clearance + bury_depth) /
+// bury_speed, i.e. until its vane tips are bury_depth below the bed top; the loop's test ends it
+// earlier when the normal stress reaches the pre-shear stress.
+void ModuleSteps::start_bury(ModuleHost& host, int head) {
+    State& s = host.state();
+    const ShearCellConfig& k = p_.shear_cell;
+    park_others(s, head);
+    const double top = host.bed_top();
+    bury_ = Bury{top, 0.0, 0.0, 0.0, false, false};
+    loop_.target_height = top - k.bury_depth;
+    Motion mo = held(floor_z_ + top + p_.servo.clearance, s.bodies[head].theta);
+    MotionSegment g;
+    g.t0 = s.time;
+    g.t1 = s.time + (p_.servo.clearance + k.bury_depth) / k.bury_speed;
+    g.velocity = -k.bury_speed * m_.meshes[head].axis;
+    g.label = "bury";
+    mo.segments.assign(1, g);
     s.drives[head] = mo;
     update_kinematics(m_, s, s.time);
 }
@@ -206,7 +229,13 @@ double ModuleSteps::window_mean(const Loop& l, double window, double* first_half
 void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int step_no) {
     const int head = head_of(st);
     const std::vector<ModuleLoop> loops = module_loops(p_, st);
-    auto count = [&](std::size_t k) { return static_cast<std::int64_t>(std::llround(loops[k].time / m_.dt)); };
+    // The shear cell's initial pre-shear starts with the bury (module_loops); the other loops
+    // are counted after it.
+    const bool bury = !loops.empty() && std::string_view(loops[0].label) == "bury";
+    const std::size_t first = bury ? 1 : 0;
+    auto count = [&](std::size_t k) {
+        return static_cast<std::int64_t>(std::llround(loops[k + first].time / m_.dt));
+    };
     State& s = host.state();
     const double pre = p_.shear_cell.pre_shear_stress;
     const double load = st.kind == ProgramStepKind::shear ? pre : st.stress;
@@ -219,9 +248,28 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
         for (int k = 0; k < step_no && k < static_cast<int>(p_.steps.size()); ++k)
             point += p_.steps[k].kind == st.kind && p_.steps[k].stress > 0;
 
-    // Loop 0: the head loaded to its stress, not rotating, until the bed height is steady.
+    if (bury) {
+        const bool ran = run_loop(
+            host, head, kBury, point, std::llround(loops[0].time / m_.dt), true, true, [&] { start_bury(host, head); },
+            [&](Loop& l) { return l.samples.back().height <= l.target_height || l.samples.back().stress >= load; });
+        if (ran) {
+            // Held where it stopped; the hold below starts the servo from here.
+            s.drives[head] = held(s.bodies[head].origin.z, s.bodies[head].theta);
+            update_kinematics(m_, s, s.time);
+            bury_.tip_height = s.bodies[head].origin.z - floor_z_;
+            bury_.stress = loop_.samples.empty() ? 0.0 : loop_.samples.back().stress;
+            bury_.time = s.time - loop_.t_start;
+            bury_.ran = true;
+            bury_.by_stress = loop_.ended && !loop_.samples.empty() && loop_.samples.back().stress >= load &&
+                              !(loop_.samples.back().height <= loop_.target_height);
+            host.announce(fmt::format("bury: vane tips {:.3f} mm ({:.3f} mm below the bed top {:.3f} mm) at {:.3g} kPa",
+                                      bury_.tip_height * 1e3, (bury_.bed_top - bury_.tip_height) * 1e3,
+                                      bury_.bed_top * 1e3, bury_.stress * 1e-3));
+        }
+    }
+    // The head loaded to its stress, not rotating, until the bed height is steady.
     const bool loaded = run_loop(host, head, kLoad, point, count(0), true, traced,
-                                 [&] { engage(host, head, load, 0.0); },
+                                 [&] { engage(host, head, load, 0.0, bury); },
                                  [&](Loop& l) { return hold_steady(l, load); });
     if (loaded) {
         Hold h;
@@ -291,6 +339,8 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
         ps.steady = loop_.ended;
         ps.angle = s.bodies[head].theta - loop_.theta_start;
         ps.tau = loop_.samples.empty() ? 0.0 : window_mean(loop_, window, nullptr, nullptr);
+        ps.height = s.bodies[head].origin.z - floor_z_;
+        ps.bed_top = host.bed_top();
         pre_shears_.push_back(ps);
         if (!ps.steady)
             host.warn(fmt::format("program step {} (pre-shear at {:g} kPa): tau did not reach a plateau within "
@@ -328,6 +378,8 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
     f.tau = loop_.run_max;
     if (f.tau == 0 && !loop_.samples.empty()) f.tau = window_mean(loop_, fwin, nullptr, nullptr);
     f.tau_pre = pre_shears_.empty() ? 0.0 : pre_shears_.back().tau;
+    f.height = s.bodies[head].origin.z - floor_z_;
+    f.bed_top = host.bed_top();
     failures_.push_back(f);
     if (!f.failed)
         host.warn(fmt::format("program step {} (shear at {:g} kPa): no incipient failure (tau {:g} below its maximum) "
@@ -361,12 +413,16 @@ void ModuleSteps::save(ByteWriter& w) const {
     }
     w("module.holds", holds);
     std::vector<double> v;
-    for (const PreShear& p : pre_shears_) v.insert(v.end(), {double(p.step), p.stress, p.tau, p.steady ? 1.0 : 0.0, p.angle});
+    for (const PreShear& p : pre_shears_)
+        v.insert(v.end(), {double(p.step), p.stress, p.tau, p.steady ? 1.0 : 0.0, p.angle, p.height, p.bed_top});
     w("module.pre_shears", v);
     v.clear();
     for (const Failure& f : failures_)
-        v.insert(v.end(), {double(f.step), f.stress, f.tau, f.tau_pre, f.failed ? 1.0 : 0.0, f.angle});
+        v.insert(v.end(),
+                 {double(f.step), f.stress, f.tau, f.tau_pre, f.failed ? 1.0 : 0.0, f.angle, f.height, f.bed_top});
     w("module.failures", v);
+    w("module.bury", std::vector<double>{bury_.bed_top, bury_.tip_height, bury_.stress, bury_.time,
+                                         bury_.ran ? 1.0 : 0.0, bury_.by_stress ? 1.0 : 0.0});
     v.clear();
     for (const WallPoint& p : walls_) v.insert(v.end(), {double(p.step), p.stress, p.tau, double(p.samples)});
     w("module.walls", v);
@@ -377,7 +433,8 @@ void ModuleSteps::save(ByteWriter& w) const {
     w("module.in_loop", in_loop_);
     if (!in_loop_) return;
     w("module.loop", std::vector<double>{loop_.t_start, loop_.theta_start, double(loop_.acc_n), loop_.acc_stress,
-                                         loop_.acc_torque, loop_.run_max, loop_.ended ? 1.0 : 0.0});
+                                         loop_.acc_torque, loop_.run_max, loop_.ended ? 1.0 : 0.0,
+                                         loop_.target_height});
     w("module.samples", samples(loop_.samples));
 }
 
@@ -404,14 +461,19 @@ void ModuleSteps::load(ByteReader& r) {
         for (std::size_t i = 0; i < n; ++i, at += 4)
             list->push_back({holds[at], holds[at + 1], holds[at + 2], holds[at + 3] != 0});
     }
-    std::vector<double> v = sized("module.pre_shears", 5);
+    std::vector<double> v = sized("module.pre_shears", 7);
     pre_shears_.clear();
-    for (std::size_t i = 0; i < v.size(); i += 5)
-        pre_shears_.push_back({whole(v[i], "module.pre_shears"), v[i + 1], v[i + 2], v[i + 3] != 0, v[i + 4]});
-    v = sized("module.failures", 6);
+    for (std::size_t i = 0; i < v.size(); i += 7)
+        pre_shears_.push_back({whole(v[i], "module.pre_shears"), v[i + 1], v[i + 2], v[i + 3] != 0, v[i + 4],
+                               v[i + 5], v[i + 6]});
+    v = sized("module.failures", 8);
     failures_.clear();
-    for (std::size_t i = 0; i < v.size(); i += 6)
-        failures_.push_back({whole(v[i], "module.failures"), v[i + 1], v[i + 2], v[i + 3], v[i + 4] != 0, v[i + 5]});
+    for (std::size_t i = 0; i < v.size(); i += 8)
+        failures_.push_back({whole(v[i], "module.failures"), v[i + 1], v[i + 2], v[i + 3], v[i + 4] != 0, v[i + 5],
+                             v[i + 6], v[i + 7]});
+    v = sized("module.bury", 6);
+    if (v.size() != 6) r.fail("module.bury of the wrong size");
+    bury_ = Bury{v[0], v[1], v[2], v[3], v[4] != 0, v[5] != 0};
     v = sized("module.walls", 4);
     walls_.clear();
     for (std::size_t i = 0; i < v.size(); i += 4)
@@ -420,7 +482,7 @@ void ModuleSteps::load(ByteReader& r) {
     trace_.clear();
     for (std::size_t i = 0; i < v.size(); i += 8) {
         const int phase = whole(v[i + 1], "module.trace");
-        if (phase > kWallShear) r.fail("module.trace has an unknown phase");
+        if (phase > kBury) r.fail("module.trace has an unknown phase");
         trace_.push_back({v[i], phase, whole(v[i + 2], "module.trace"), {v[i + 3], v[i + 4], v[i + 5], v[i + 6], v[i + 7]}});
     }
     bool in_loop = false;
@@ -429,10 +491,11 @@ void ModuleSteps::load(ByteReader& r) {
     if (!in_loop) return;
     std::vector<double> l;
     r("module.loop", l);
-    if (l.size() != 7) r.fail("module.loop of the wrong size");
+    if (l.size() != 8) r.fail("module.loop of the wrong size");
     loop_ = Loop{};
     loop_.t_start = l[0], loop_.theta_start = l[1], loop_.acc_n = whole(l[2], "module.loop");
     loop_.acc_stress = l[3], loop_.acc_torque = l[4], loop_.run_max = l[5], loop_.ended = l[6] != 0;
+    loop_.target_height = l[7];
     v = sized("module.samples", 5);
     for (std::size_t i = 0; i < v.size(); i += 5) loop_.samples.push_back({v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4]});
 }
@@ -486,16 +549,44 @@ void ModuleSteps::write_outputs(const std::string& dir, double split_mass, doubl
             }
             const YieldLocus y = yield_locus(pre, pts);
             json j = shear_cell_json(y, tau_pre);
+            // Burial: each run's vane tips below the highest particle at its end; the head is
+            // `buried` when every run has them at least half the vane height deep.
+            const double half_vane = 0.5 * p_.heads.vane_height;
+            bool buried = true;
+            double shallowest = INFINITY;
+            auto depth = [&](double bed_top, double height) {
+                const double d = bed_top - height;
+                buried = buried && d >= half_vane;
+                shallowest = std::min(shallowest, d);
+                return d * 1e3;
+            };
             json runs = json::array();
             for (const PreShear& p : pre_shears_)
                 runs.push_back({{"step", p.step}, {"normal_stress_kPa", p.stress * 1e-3},
-                                {"shear_stress_kPa", p.tau * 1e-3}, {"steady", p.steady}, {"angle_deg", p.angle / kDeg}});
+                                {"shear_stress_kPa", p.tau * 1e-3}, {"steady", p.steady}, {"angle_deg", p.angle / kDeg},
+                                {"tip_height_mm", p.height * 1e3}, {"bed_top_mm", p.bed_top * 1e3},
+                                {"tip_depth_mm", depth(p.bed_top, p.height)}});
             j["pre_shear_runs"] = runs;
             json fr = json::array();
             for (const Failure& f : failures_)
                 fr.push_back({{"step", f.step}, {"normal_stress_kPa", f.stress * 1e-3}, {"shear_stress_kPa", f.tau * 1e-3},
-                              {"failed", f.failed}, {"angle_deg", f.angle / kDeg}});
+                              {"failed", f.failed}, {"angle_deg", f.angle / kDeg}, {"tip_height_mm", f.height * 1e3},
+                              {"bed_top_mm", f.bed_top * 1e3}, {"tip_depth_mm", depth(f.bed_top, f.height)}});
             j["failure_runs"] = fr;
+            j["placed_bed_top_mm"] = bury_.bed_top * 1e3;
+            if (bury_.ran)
+                j["bury"] = {{"tip_height_mm", bury_.tip_height * 1e3},
+                             {"tip_depth_mm", (bury_.bed_top - bury_.tip_height) * 1e3},
+                             {"normal_stress_kPa", bury_.stress * 1e-3}, {"time_s", bury_.time},
+                             {"ended_by", bury_.by_stress ? "stress" : "depth"}};
+            else
+                j["bury"] = nullptr;
+            j["buried"] = buried;
+            if (!buried)
+                note(fmt::format("shear cell: the vane tips were not buried in every run (shallowest {:.3g} mm below "
+                                 "the highest particle, less than half the vane height {:.3g} mm): the shear plane "
+                                 "may not be in the bed (docs/ft4.md 12.3)",
+                                 shallowest * 1e3, p_.heads.vane_height * 1e3));
             out["shear_cell"] = j;
             write_shear_cell_csv((d / "shear_cell.csv").string(), y, tau_pre);
             trace("shear_trace.csv");

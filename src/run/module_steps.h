@@ -6,6 +6,9 @@
 // the step's loops on the runner's run loop through the ModuleHost interface (enter_loop,
 // advance: the same program position, checkpoints and resumes as the blade's traverses). A step
 // is a sequence of loops (run/program_plan.h module_loops):
+//   bury       shear, the initial pre-shear only (program.shear_cell.bury): the shear head driven
+//              down at bury_speed until its vane tips are bury_depth below the bed top or the
+//              normal stress reaches the pre-shear stress; the hold's servo starts from there;
 //   hold       the step's head pressed at its normal stress by the servo (model/motion.h
 //              ServoDrive) until the bed height is steady (program.hold) or max_hold;
 //   pre-shear  shear: the shear head at the pre-shear stress, rotating until tau is steady;
@@ -87,13 +90,16 @@ private:
         double acc_stress = 0, acc_torque = 0;
         std::vector<Sample> samples;
         double run_max = 0;
+        double target_height = 0;  // [m] bury: the tip height (above the floor) it ends at
         bool ended = false;   // its end test was met (steady, plateau, failure)
     };
 
     int head_of(const ProgramStepConfig& st) const;
     double head_radius(int head) const;
     void park_others(State& s, int head) const;
-    void engage(ModuleHost& host, int head, double stress, double omega);
+    // `in_place`: the servo starts from the head's pose (after the bury) instead of placing it.
+    void engage(ModuleHost& host, int head, double stress, double omega, bool in_place = false);
+    void start_bury(ModuleHost& host, int head);
     void set_stress(State& s, int head, double stress) const;
     // Runs the program step's next loop, of `steps` iterations at most (`bound`: it may end
     // earlier); `start` sets the drives when it begins (not when it continues from a
@@ -119,10 +125,29 @@ private:
     // Results, in program order.
     struct Hold { double stress = 0, height = 0, time = 0; bool steady = false; };
     std::vector<Hold> compressions_, consolidations_;
-    struct PreShear { int step = 0; double stress = 0, tau = 0; bool steady = false; double angle = 0; };
+    // `height`: the vane tips above the floor at the run's end; `bed_top`: the highest particle
+    // then (host.bed_top()): the tips are in the bed by bed_top - height.
+    struct PreShear {
+        int step = 0;
+        double stress = 0, tau = 0;
+        bool steady = false;
+        double angle = 0, height = 0, bed_top = 0;
+    };
     std::vector<PreShear> pre_shears_;
-    struct Failure { int step = 0; double stress = 0, tau = 0, tau_pre = 0; bool failed = false; double angle = 0; };
+    struct Failure {
+        int step = 0;
+        double stress = 0, tau = 0, tau_pre = 0;
+        bool failed = false;
+        double angle = 0, height = 0, bed_top = 0;
+    };
     std::vector<Failure> failures_;
+    // The shear head's placing: the bed top when it was placed [m], and (bury) where the bury
+    // left the tips, the stress then, its time, and whether the stress ended it.
+    struct Bury {
+        double bed_top = 0, tip_height = 0, stress = 0, time = 0;
+        bool ran = false, by_stress = false;
+    };
+    Bury bury_;
     struct WallPoint { int step = 0; double stress = 0, tau = 0; int samples = 0; };
     std::vector<WallPoint> walls_;
     struct TraceRow { double time = 0; int phase = 0, step = 0; Sample s; };

@@ -27,6 +27,10 @@ bool is_module_step(ProgramStepKind k) {
 std::vector<ModuleLoop> module_loops(const ProgramConfig& p, const ProgramStepConfig& st) {
     std::vector<ModuleLoop> out;
     const double deg = M_PI / 180.0;
+    // The shear cell's initial pre-shear (stress 0) first buries the head: at bury_speed from the
+    // placing clearance to bury_depth below the bed top at most (run/module_steps.cpp).
+    if (st.kind == ProgramStepKind::shear && !(st.stress > 0) && p.shear_cell.bury)
+        out.push_back({"bury", (p.servo.clearance + p.shear_cell.bury_depth) / p.shear_cell.bury_speed, true});
     out.push_back({"hold", p.hold.max_hold, true});  // every module step first loads its head
     if (st.kind == ProgramStepKind::shear) {
         const ShearCellConfig& k = p.shear_cell;

@@ -241,13 +241,6 @@ private:
         return blade_ >= 0 ? s_.bodies[blade_].origin.z - floor_z_ : 0.0;
     }
 
-    // The blade's drive held at tip height z (absolute) with angle theta.
-    static Motion held(double z, double theta) {
-        Motion mo;
-        mo.origin0 = {0, 0, z};
-        mo.theta0 = theta;
-        return mo;
-    }
     // Blade held at tip height z with angle theta, from now on.
     void set_blade_still(double z, double theta) {
         if (blade_ >= 0) s_.drives[blade_] = held(z, theta);
