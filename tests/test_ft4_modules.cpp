@@ -39,9 +39,11 @@ std::string tiny_case(const std::string& preset, const std::string& extra) {
            "[program.hold]\nmin_hold = 0.01\nmax_hold = 0.08\nsteady_window = 0.01\n" + extra;
 }
 
+// The shear head with 2 mm vanes (the default, 10/48 of the head diameter = 5 mm, is deeper than
+// this 3.5 mm bed), buried 1.5 mm at 20 mm/s.
 const char* kShear = "[program.shear_cell]\nstresses = [6000, 3000]\nrotation_speed = 2.0\nmax_angle_deg = 10\n"
                      "min_angle_deg = 2\nsteady_window_deg = 2\nmax_failure_angle_deg = 6\nfailure_window_deg = 0.5\n"
-                     "relax_time = 0.005\n";
+                     "relax_time = 0.005\nbury_depth = 0.0015\nbury_speed = 0.02\n[program.heads]\nvane_height = 0.002\n";
 const char* kWall = "[program.wall_friction]\nstresses = [9000, 3000]\nrotation_speed = 2.0\nslide_angle_deg = 6\n"
                     "average_from_deg = 3\n";
 const char* kCompress = "[program.compressibility]\nstresses = [1000, 4000, 15000]\n";
@@ -138,7 +140,22 @@ TEST(Ft4Modules, ShearCellCompletesWithItsLocus) {
     EXPECT_EQ(rows(root() / "shear" / "shear_cell.csv"), 2);
     const std::string trace = slurp(root() / "shear" / "shear_trace.csv");
     EXPECT_EQ(trace.rfind("time_s,phase,step,normal_stress_Pa,shear_stress_Pa,head_height_mm,head_angle_deg", 0), 0u);
-    for (const char* phase : {",load,0,", ",pre-shear,0,", ",load,1,", ",pre-shear,1,", ",relax,1,", ",shear,1,",
+    // The bury: the head driven into the bed before the first load, its depth recorded, and the
+    // burial of every run (the vanes of 1 d warn: docs/ft4.md 12.1).
+    ASSERT_TRUE(sc["bury"].is_object());
+    EXPECT_GT(sc["bury"]["tip_depth_mm"].get<double>(), 0.0);
+    EXPECT_LE(sc["bury"]["tip_depth_mm"].get<double>(), 1.5 + 1e-6);
+    EXPECT_TRUE(sc["bury"]["ended_by"] == "depth" || sc["bury"]["ended_by"] == "stress");
+    EXPECT_GT(sc["placed_bed_top_mm"].get<double>(), 2.0);
+    EXPECT_TRUE(sc["buried"].is_boolean());
+    for (const json& r : sc["pre_shear_runs"])
+        EXPECT_NEAR(r["tip_depth_mm"].get<double>(), sc["placed_bed_top_mm"].get<double>() - r["tip_height_mm"].get<double>(),
+                    1e-9);
+    EXPECT_EQ(sc["failure_runs"].size(), 2u);
+    bool vane_warning = false;
+    for (const json& w : s["warnings"]) vane_warning |= w.get<std::string>().find("vane_height") != std::string::npos;
+    EXPECT_TRUE(vane_warning) << s["warnings"];
+    for (const char* phase : {",bury,0,", ",load,0,", ",pre-shear,0,", ",load,1,", ",pre-shear,1,", ",relax,1,", ",shear,1,",
                               ",shear,2,"})
         EXPECT_NE(trace.find(phase), std::string::npos) << phase;  // phase and shear point
     EXPECT_EQ(trace.find(",shear,3,"), std::string::npos);
@@ -224,6 +241,9 @@ TEST(Ft4Modules, BadKeysExit2) {
          "program.hold.min_hold"},
         {"other_module_table", tiny_case("compressibility", kWall), "program.wall_friction"},
         {"vanes", tiny_case("shear-cell", "[program.heads]\nvanes = 200\nvane_thickness = 0.001\n"), "program.heads.vanes"},
+        {"bury_speed", tiny_case("shear-cell", "[program.shear_cell]\nbury_speed = 0\n"), "program.shear_cell.bury_speed"},
+        {"bury_depth", tiny_case("shear-cell", "[program.shear_cell]\nbury_depth = -0.001\n"),
+         "program.shear_cell.bury_depth"},
     };
     for (const auto& c : cases) {
         std::string log;

@@ -329,10 +329,11 @@ struct ShearCellConfig {
     double failure_window_deg = 1;    // [deg] smoothing of tau for the failure test
     double max_failure_angle_deg = 15;// [deg] the shear ends here (failed = false)
     // The bury before the first load (docs/ft4.md 12.3): the head driven down at bury_speed until
-    // its vane tips are bury_depth below the bed top or the normal stress reaches pre_shear_stress.
+    // its vane tips are bury_depth below the bed top or the normal stress reaches bury_max_stress.
     bool bury = true;
     double bury_depth = 5e-3;         // [m] default: the vane height (the disc face at the bed top)
     double bury_speed = 0.01;         // [m/s]
+    double bury_max_stress = 27000;   // [Pa] the bury also ends at this normal stress (default 3 x pre_shear_stress)
 };
 
 struct WallFrictionConfig {

@@ -24,7 +24,7 @@ struct ShearHeadParams {
     double diameter = 0.024;        // [m] of the disc and of the vanes' outer ends
     double disc_thickness = 2e-3;   // [m]
     int vanes = 18;                 // radial vanes, equally spaced (the first along +x)
-    double vane_height = 2e-3;      // [m] below the disc face
+    double vane_height = 5e-3;      // [m] below the disc face (10/48 of the diameter: the 48 mm mesh)
     double vane_thickness = 0.5e-3; // [m]
     double vane_inner_radius = 1.5e-3;  // [m] where the vanes start
     int segments = 64;              // sides of the disc polygon

@@ -114,17 +114,29 @@ void ModuleSteps::engage(ModuleHost& host, int head, double stress, double omega
     update_kinematics(m_, s, s.time);
 }
 
+// The largest particle radius [m].
+static double max_radius(const State& s) {
+    double r = 0;
+    for (int i = 0; i < s.n; ++i) r = std::max(r, s.radius[i]);
+    return r;
+}
+
 // The bury: the head placed with its face program.servo.clearance above the bed top (the other
 // bodies parked) and driven down along -axis at bury_speed for (clearance + bury_depth) /
 // bury_speed, i.e. until its vane tips are bury_depth below the bed top; the loop's test ends it
-// earlier when the normal stress reaches the pre-shear stress.
+// earlier when the normal stress reaches bury_max_stress.
 void ModuleSteps::start_bury(ModuleHost& host, int head) {
     State& s = host.state();
     const ShearCellConfig& k = p_.shear_cell;
     park_others(s, head);
     const double top = host.bed_top();
     bury_ = Bury{top, 0.0, 0.0, 0.0, false, false};
-    loop_.target_height = top - k.bury_depth;
+    loop_.target_height = std::max(0.0, top - k.bury_depth);
+    if (top - k.bury_depth < 2 * max_radius(s))
+        host.warn(fmt::format("bury: the vane tips would end {:.3g} mm above the floor (bed top {:.3g} mm, "
+                              "program.shear_cell.bury_depth = {:.3g} mm), within one particle diameter: the bed "
+                              "is too shallow for this head and the shear plane meets the floor",
+                              (top - k.bury_depth) * 1e3, top * 1e3, k.bury_depth * 1e3));
     Motion mo = held(floor_z_ + top + p_.servo.clearance, s.bodies[head].theta);
     MotionSegment g;
     g.t0 = s.time;
@@ -251,7 +263,10 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
     if (bury) {
         const bool ran = run_loop(
             host, head, kBury, point, std::llround(loops[0].time / m_.dt), true, true, [&] { start_bury(host, head); },
-            [&](Loop& l) { return l.samples.back().height <= l.target_height || l.samples.back().stress >= load; });
+            [&](Loop& l) {
+                return l.samples.back().height <= l.target_height ||
+                       l.samples.back().stress >= p_.shear_cell.bury_max_stress;
+            });
         if (ran) {
             // Held where it stopped; the hold below starts the servo from here.
             s.drives[head] = held(s.bodies[head].origin.z, s.bodies[head].theta);
@@ -260,7 +275,7 @@ void ModuleSteps::run_step(ModuleHost& host, const ProgramStepConfig& st, int st
             bury_.stress = loop_.samples.empty() ? 0.0 : loop_.samples.back().stress;
             bury_.time = s.time - loop_.t_start;
             bury_.ran = true;
-            bury_.by_stress = loop_.ended && !loop_.samples.empty() && loop_.samples.back().stress >= load &&
+            bury_.by_stress = loop_.ended && !loop_.samples.empty() &&
                               !(loop_.samples.back().height <= loop_.target_height);
             host.announce(fmt::format("bury: vane tips {:.3f} mm ({:.3f} mm below the bed top {:.3f} mm) at {:.3g} kPa",
                                       bury_.tip_height * 1e3, (bury_.bed_top - bury_.tip_height) * 1e3,
@@ -549,13 +564,15 @@ void ModuleSteps::write_outputs(const std::string& dir, double split_mass, doubl
             }
             const YieldLocus y = yield_locus(pre, pts);
             json j = shear_cell_json(y, tau_pre);
-            // Burial: each run's vane tips below the highest particle at its end; the head is
-            // `buried` when every run has them at least half the vane height deep.
+            // Burial: each run's vane tips below the bed top where the head was placed (the highest
+            // particle then); the head is `buried` when every run has them at least half the vane
+            // height deep. (The highest particle at a run's end, `bed_top_mm`, is pressed against
+            // the disc between the vanes once they are in: it is the disc face, not the bed's top.)
             const double half_vane = 0.5 * p_.heads.vane_height;
             bool buried = true;
             double shallowest = INFINITY;
-            auto depth = [&](double bed_top, double height) {
-                const double d = bed_top - height;
+            auto depth = [&](double, double height) {
+                const double d = bury_.bed_top - height;
                 buried = buried && d >= half_vane;
                 shallowest = std::min(shallowest, d);
                 return d * 1e3;
@@ -584,7 +601,7 @@ void ModuleSteps::write_outputs(const std::string& dir, double split_mass, doubl
             j["buried"] = buried;
             if (!buried)
                 note(fmt::format("shear cell: the vane tips were not buried in every run (shallowest {:.3g} mm below "
-                                 "the highest particle, less than half the vane height {:.3g} mm): the shear plane "
+                                 "the bed top where the head was placed, less than half the vane height {:.3g} mm): the shear plane "
                                  "may not be in the bed (docs/ft4.md 12.3)",
                                  shallowest * 1e3, p_.heads.vane_height * 1e3));
             out["shear_cell"] = j;

@@ -8,7 +8,7 @@
 // is a sequence of loops (run/program_plan.h module_loops):
 //   bury       shear, the initial pre-shear only (program.shear_cell.bury): the shear head driven
 //              down at bury_speed until its vane tips are bury_depth below the bed top or the
-//              normal stress reaches the pre-shear stress; the hold's servo starts from there;
+//              normal stress reaches bury_max_stress; the hold's servo starts from there;
 //   hold       the step's head pressed at its normal stress by the servo (model/motion.h
 //              ServoDrive) until the bed height is steady (program.hold) or max_hold;
 //   pre-shear  shear: the shear head at the pre-shear stress, rotating until tau is steady;
