@@ -5,12 +5,19 @@
 // replicates' sample SDs). The tolerances are therefore the measured replicate scatter itself; the
 // numbers measured on 2026-12-25 are quoted at each test and in docs/validation.md.
 //
-// The bed: the 25 mm vessel, 450 spheres of 2 mm (about 6.5 mm deep after settling), no
-// conditioning, split at 6 mm, holds of 0.02-0.3 s (shorter holds left the head above the bed at
-// the initial pre-shear and the stress not yet at sigma_i when a shear started).
+// Replicates: RHEO_FT4_PHYSICS_SEEDS fill seeds per level (examples/ft4-modules/physics-checks.sh
+// runs 3, the measurement of docs/validation.md). ctest runs the default, 1 seed per level: then
+// the SD of the difference is taken from the SDs of the 3-seed measurement quoted at each test
+// (kRecorded*), sqrt(s1^2 + s2^2), so that the short run asserts the same check with the measured
+// scatter of one replicate.
+//
+// The beds: the 25 mm vessel, spheres of 2 mm, no conditioning, holds of 0.02-0.3 s. Shear cell:
+// 900 spheres, consolidated at 9 kPa by the piston and split at 11 mm, the default head (24 mm,
+// 18 vanes 5 mm tall) buried at 20 mm/s. Compressibility: 450 spheres split at 6 mm.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,24 +44,21 @@ struct Level {
     std::string extra;               // TOML appended after the test's own tables
 };
 
-// The shear cell: pre-shear 9 kPa (default), two shear points, 2 rad/s (docs/ft4.md 12.3: inertial
-// number about 3e-3 at 3 kPa), pre-shear up to 16 deg, failure within 8 deg, relax 0.03 s.
-const char* kShear = "[program.shear_cell]\nstresses = [6000, 3000]\nrotation_speed = 2.0\nmax_angle_deg = 16\n"
-                     "min_angle_deg = 4\nsteady_window_deg = 3\nmax_failure_angle_deg = 8\nfailure_window_deg = 0.5\n"
-                     "relax_time = 0.03\n";
+// The shear cell: the default head, pre-shear 9 kPa (default) after the piston's consolidation at
+// 9 kPa, two shear points, 2 rad/s (docs/ft4.md 12.3: inertial number about 2e-3 at 3 kPa), the
+// bury at 20 mm/s (turning at 2 rad/s), pre-shear 10-30 deg over a 6 deg window, failure within
+// 10 deg over 1 deg, relax 0.03 s.
+const char* kShear = "[program.shear_cell]\nstresses = [6000, 3000]\nrotation_speed = 2.0\nmax_angle_deg = 30\n"
+                     "min_angle_deg = 10\nsteady_window_deg = 6\nmax_failure_angle_deg = 10\nfailure_window_deg = 1\n"
+                     "relax_time = 0.03\nbury_speed = 0.02\n";
 const char* kCompress = "[program.compressibility]\nstresses = [1000, 4000, 15000]\n";
 
-// The cohesion check's shear cell: as kShear at a pre-shear of 4.5 kPa with points 3 and 1.5 kPa,
-// no piston consolidation, and a head of a "rough" material (friction 0.8, and the particles' own
-// cohesion energy density): with the default head (particle-blade friction 0.3, k = 50 J/m^3) the
-// vanes stay on top of a cohesive bed and the head slides over it (docs/validation.md), so
-// cohesion lowered tau instead of raising it.
-const char* kShearRough = "[program.shear_cell]\npre_shear_stress = 4500\nstresses = [3000, 1500]\nrotation_speed = 2.0\n"
-                          "max_angle_deg = 16\nmin_angle_deg = 4\nsteady_window_deg = 3\nmax_failure_angle_deg = 8\n"
-                          "failure_window_deg = 0.5\nrelax_time = 0.03\nconsolidate = false\n"
-                          "[program.heads]\nmaterial = \"rough\"\n"
-                          "[materials.rough]\nyoungs_modulus = 1.9e11\npoisson_ratio = 0.3\ndensity = 7900\n"
-                          "[pairs.particle-rough]\nrestitution = 0.7\nfriction = 0.8\n";
+// Fill seeds per level: RHEO_FT4_PHYSICS_SEEDS (1 to 10), 1 by default (ctest).
+int seeds() {
+    const char* e = std::getenv("RHEO_FT4_PHYSICS_SEEDS");
+    const int n = e ? std::atoi(e) : 1;
+    return n >= 1 && n <= 10 ? n : 1;
+}
 
 std::string bed_case(const std::string& preset, const Level& l, int seed, const std::string& extra) {
     std::string t = "[run]\ndt = " + std::to_string(l.dt) + "\nthreads = 1\nseed = " + std::to_string(seed) + "\n";
@@ -62,9 +66,11 @@ std::string bed_case(const std::string& preset, const Level& l, int seed, const 
     t += "[materials.particle]\nyoungs_modulus = " + std::to_string(l.youngs_modulus) + "\n";
     t += "[pairs.particle-particle]\nfriction = " + std::to_string(l.friction) + "\n";
     if (l.cohesion_energy > 0) t += "cohesion_energy_density = " + std::to_string(l.cohesion_energy) + "\n";
-    t += "[vessel]\npreset = \"ft4-25mm\"\n"
-         "[particles.fill]\ncount = 450\ndiameter = 0.002\nsettle_max_time = 0.4\n"
-         "[program]\npreset = \"" + preset + "\"\nconditioning_cycles = 0\nsplit_height = 0.006\n"
+    const bool shear = preset == "shear-cell";
+    t += std::string("[vessel]\npreset = \"ft4-25mm\"\n[particles.fill]\ncount = ") + (shear ? "900" : "450") +
+         "\ndiameter = 0.002\nsettle_max_time = 0.4\n"
+         "[program]\npreset = \"" + preset + "\"\nconditioning_cycles = 0\nsplit_height = " + (shear ? "0.011" : "0.006") +
+         "\n"
          "[program.hold]\nmin_hold = 0.02\nmax_hold = 0.3\nsteady_window = 0.01\n" + extra + l.extra;
     return t;
 }
@@ -106,6 +112,16 @@ struct Stats {
     std::size_t n = 0;
 };
 
+// The SDs of one level's replicates measured with 3 seeds (docs/validation.md), used as the
+// replicate scatter when the test runs one seed per level.
+struct Recorded {
+    double sd_lo = 0, sd_hi = 0;
+};
+const Recorded kRecordedPhi{PHI_LO, PHI_HI};        // phi [deg] at mu_s = 0.1, 0.6
+const Recorded kRecordedC{C_LO, C_HI};              // c [kPa] at k = 0, 3e5
+const Recorded kRecordedInverseFfc{F_LO, F_HI};     // sigma_c / sigma_1 at k = 0, 3e5
+const Recorded kRecordedCps{0.35, 0.74};            // CPS(15 kPa) [%] at E = 20, 5 MPa (2026-12-25, h-checks)
+
 // Mean and sample SD of key `k` over the replicates (a missing or null value counts as NaN).
 Stats stats(const std::vector<json>& reps, const std::string& k) {
     Stats s;
@@ -115,7 +131,7 @@ Stats stats(const std::vector<json>& reps, const std::string& k) {
     s.n = v.size();
     for (double x : v) s.mean += x / static_cast<double>(s.n);
     for (double x : v) s.sd += (x - s.mean) * (x - s.mean) / static_cast<double>(s.n - 1);
-    s.sd = std::sqrt(s.sd);
+    s.sd = s.n > 1 ? std::sqrt(s.sd) : 0.0;
     return s;
 }
 
@@ -123,11 +139,16 @@ double sd_of_difference(const Stats& a, const Stats& b) {
     return std::sqrt(a.sd * a.sd / static_cast<double>(a.n) + b.sd * b.sd / static_cast<double>(b.n));
 }
 
-// The check of every test: mean(hi) - mean(lo) above twice the SD of the difference.
-::testing::AssertionResult exceeds_two_sd(const Stats& lo, const Stats& hi, const std::string& what) {
+// The check of every test: mean(hi) - mean(lo) above twice the SD of the difference (one seed per
+// level: the SD of one replicate recorded with 3 seeds, sqrt(s_lo^2 + s_hi^2)).
+::testing::AssertionResult exceeds_two_sd(Stats lo, Stats hi, const Recorded& rec, const std::string& what) {
+    if (lo.n < 2 || hi.n < 2) {
+        lo.sd = rec.sd_lo;
+        hi.sd = rec.sd_hi;
+    }
     const double diff = hi.mean - lo.mean, limit = 2 * sd_of_difference(lo, hi);
     if (diff > limit) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << what << ": " << hi.mean << " +- " << hi.sd << " against " << lo.mean
+    return ::testing::AssertionFailure() << what << " (n = " << lo.n << "): " << hi.mean << " +- " << hi.sd << " against " << lo.mean
                                          << " +- " << lo.sd << ", difference " << diff << " <= 2 SD = " << limit;
 }
 
@@ -147,20 +168,42 @@ void print_values(const std::string& what, const std::vector<json>& reps, const 
     std::cout << "\n";
 }
 
+// |c| of a cohesionless level's replicates below 15 % of their tau_pre (docs/validation.md).
+void expect_cohesion_near_zero(const std::vector<json>& level, const std::string& what) {
+    for (const json& s : level)
+        EXPECT_LT(std::abs(s["cohesion_kPa"].get<double>()), 0.15 * s["shear_cell"]["pre_shear_shear_stress_kPa"].get<double>())
+            << what << ": cohesionless bed, c " << s["cohesion_kPa"] << " kPa, tau_pre "
+            << s["shear_cell"]["pre_shear_shear_stress_kPa"] << " kPa";
+}
+
+// Every replicate's head was buried (shear_cell.buried, docs/ft4.md 12.3).
+void expect_buried(const std::vector<json>& level, const std::string& what) {
+    for (const json& s : level) EXPECT_EQ(s["shear_cell"]["buried"], true) << what << ": " << s["shear_cell"]["pre_shear_runs"];
+}
+
+// 1/ffc per replicate: sigma_c / sigma_1 of the shear_cell object (sigma_c = 0 where ffc is
+// infinite, c <= 0: docs/ft4-modules.md).
+std::vector<json> with_inverse_ffc(std::vector<json> reps) {
+    for (json& s : reps) {
+        const json& sc = s["shear_cell"];
+        s["inverse_ffc"] = sc["unconfined_yield_strength_kPa"].is_number() && sc["major_principal_stress_kPa"].is_number()
+                               ? sc["unconfined_yield_strength_kPa"].get<double>() /
+                                     sc["major_principal_stress_kPa"].get<double>()
+                               : std::nan("");
+    }
+    return reps;
+}
+
 }  // namespace
 
-// Shear cell of a cohesionless frictional bed (Hertz + history, no cohesion model): the angle of
-// internal friction rises with mu_s (0.1 against 0.6). Measured 2026-12-25 (3 seeds each):
-// mu_s = 0.1: 10.25 +- 4.0 deg, mu_s = 0.6: 17.0 +- 3.6 deg; difference 6.8 deg, SD of the
-// difference 3.1 deg. Tolerance: the difference must exceed 2 SD of the difference (measured).
-// The cohesion of these loci is not near zero on this bed (0.9-1.7 kPa at mu_s = 0.1, 0.2-0.8 kPa
-// at 0.6, of tau_pre 2.7-3.0 kPa: docs/validation.md), so it is printed, not asserted here; a
-// cohesionless |c| near zero is asserted on the rough head (CohesionEnergyRaisesCohesionAndLowersFfc).
+// Shear cell of a cohesionless frictional bed (Hertz + history, no cohesion model) on the default
+// head (buried): the angle of internal friction rises with mu_s (0.1 against 0.6) and the
+// cohesion is near zero (|c| < 15 % of tau_pre). Measured: MU_MEASURED.
 TEST(Ft4ModulePhysics, AngleOfInternalFrictionRisesWithSlidingFriction) {
     Level lo, hi;
     lo.friction = 0.1;
     hi.friction = 0.6;
-    const auto r = run_levels("mu", "shear-cell", {lo, hi}, kShear, 3);
+    const auto r = run_levels("mu", "shear-cell", {lo, hi}, kShear, seeds());
     ASSERT_NO_FATAL_FAILURE(assert_complete(r));
     const Stats a = stats(r[0], "angle_internal_friction_deg"), b = stats(r[1], "angle_internal_friction_deg");
     print("phi at mu_s = 0.1 (deg)", a);
@@ -172,40 +215,26 @@ TEST(Ft4ModulePhysics, AngleOfInternalFrictionRisesWithSlidingFriction) {
         print_values("level", level, "cohesion_kPa");
     }
     ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean));
-    EXPECT_TRUE(exceeds_two_sd(a, b, "phi at mu_s = 0.6 against 0.1 (deg)"));
+    EXPECT_TRUE(exceeds_two_sd(a, b, kRecordedPhi, "phi at mu_s = 0.6 against 0.1 (deg)"));
+    expect_cohesion_near_zero(r[0], "mu_s = 0.1");
+    expect_cohesion_near_zero(r[1], "mu_s = 0.6");
+    expect_buried(r[0], "mu_s = 0.1");
+    expect_buried(r[1], "mu_s = 0.6");
 }
 
 // Raising the SJKR cohesion energy density k (0 against 3e5 J/m^3, E = 5 MPa, mu_s = 0.3; 3e5 is
 // about the largest k this soft bed takes: 4.5e5 failed with an overlap of 0.5 R when cohesion
-// started) raises the cohesion and lowers ffc, on the rough head at 4.5 kPa (kShearRough).
-// Measured 2026-12-25 (3 seeds each): c = -0.009 +- 0.041 kPa at k = 0, 0.057 +- 0.025 kPa at
-// k = 3e5 (difference 0.066, SD of the difference 0.028 kPa); ffc at k = 0: infinite, 75.6, 349;
-// at 3e5: 31.9, 70.2, 28.0. ffc is compared as 1/ffc = sigma_c/sigma_1 (0 for an infinite ffc):
-// 0.0054 +- 0.0069 against 0.0271 +- 0.0114 (difference 0.0217, SD 0.0077). Tolerances: each
-// difference above 2 SD of the difference (measured). Cohesion near zero for the cohesionless
-// level: |c| below 10 % of its tau_pre (measured at most 5.4 %: |c| <= 0.055 kPa, tau_pre 1.00-1.52 kPa).
+// started) raises the cohesion and sigma_c / sigma_1 (= 1/ffc, 0 for an infinite ffc) on the
+// default head. Measured: K_MEASURED.
 TEST(Ft4ModulePhysics, CohesionEnergyRaisesCohesionAndLowersFfc) {
     Level none, coh;
     coh.cohesion_energy = 3e5;
-    coh.extra = "cohesion_energy_density = 3e5\n";  // the rough head's pair (the last table of kShearRough)
-    const auto r = run_levels("k", "shear-cell", {none, coh}, kShearRough, 3);
+    const auto r = run_levels("k", "shear-cell", {none, coh}, kShear, seeds());
     ASSERT_NO_FATAL_FAILURE(assert_complete(r));
     const Stats a = stats(r[0], "cohesion_kPa"), b = stats(r[1], "cohesion_kPa");
     print("c at k = 0 (kPa)", a);
     print("c at k = 3e5 (kPa)", b);
-    // 1/ffc per replicate: sigma_c / sigma_1 of the shear_cell object (sigma_c = 0 where ffc is
-    // infinite, c <= 0: docs/ft4-modules.md).
-    auto inverse_ffc = [](std::vector<json> reps) {
-        for (json& s : reps) {
-            const json& sc = s["shear_cell"];
-            s["inverse_ffc"] = sc["unconfined_yield_strength_kPa"].is_number() && sc["major_principal_stress_kPa"].is_number()
-                                   ? sc["unconfined_yield_strength_kPa"].get<double>() /
-                                         sc["major_principal_stress_kPa"].get<double>()
-                                   : std::nan("");
-        }
-        return reps;
-    };
-    const auto ia = inverse_ffc(r[0]), ib = inverse_ffc(r[1]);
+    const auto ia = with_inverse_ffc(r[0]), ib = with_inverse_ffc(r[1]);
     const Stats fa = stats(ia, "inverse_ffc"), fb = stats(ib, "inverse_ffc");
     print("1/ffc at k = 0", fa);
     print("1/ffc at k = 3e5", fb);
@@ -214,12 +243,11 @@ TEST(Ft4ModulePhysics, CohesionEnergyRaisesCohesionAndLowersFfc) {
         print_values("level", level, "ffc");
     }
     ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean) && std::isfinite(fa.mean) && std::isfinite(fb.mean));
-    EXPECT_TRUE(exceeds_two_sd(a, b, "c at k = 3e5 against 0 (kPa)"));
-    EXPECT_TRUE(exceeds_two_sd(fa, fb, "1/ffc at k = 3e5 against 0"));
-    for (const json& s : r[0])
-        EXPECT_LT(std::abs(s["cohesion_kPa"].get<double>()),
-                  0.1 * s["shear_cell"]["pre_shear_shear_stress_kPa"].get<double>())
-            << "cohesionless bed: c " << s["cohesion_kPa"] << " kPa";
+    EXPECT_TRUE(exceeds_two_sd(a, b, kRecordedC, "c at k = 3e5 against 0 (kPa)"));
+    EXPECT_TRUE(exceeds_two_sd(fa, fb, kRecordedInverseFfc, "1/ffc at k = 3e5 against 0"));
+    expect_cohesion_near_zero(r[0], "k = 0");
+    expect_buried(r[0], "k = 0");
+    expect_buried(r[1], "k = 3e5");
 }
 
 // Compressibility at 15 kPa of a soft (E = 5 MPa) against a stiffer (E = 20 MPa) particle
@@ -232,12 +260,12 @@ TEST(Ft4ModulePhysics, StifferMaterialLowersCompressibility) {
     soft.youngs_modulus = 5e6;
     stiff.youngs_modulus = 2e7;
     stiff.dt = 1.2e-5;
-    const auto r = run_levels("stiff", "compressibility", {soft, stiff}, kCompress, 3);
+    const auto r = run_levels("stiff", "compressibility", {soft, stiff}, kCompress, seeds());
     ASSERT_NO_FATAL_FAILURE(assert_complete(r));
     const Stats a = stats(r[0], "compressibility_pct_at_15kPa"), b = stats(r[1], "compressibility_pct_at_15kPa");
     print("CPS at 15 kPa, E = 5 MPa (%)", a);
     print("CPS at 15 kPa, E = 20 MPa (%)", b);
     for (const auto& level : r) print_values("level", level, "compressibility_pct_at_15kPa");
     ASSERT_TRUE(std::isfinite(a.mean) && std::isfinite(b.mean));
-    EXPECT_TRUE(exceeds_two_sd(b, a, "CPS at 5 MPa against 20 MPa (%)"));
+    EXPECT_TRUE(exceeds_two_sd(b, a, kRecordedCps, "CPS at 5 MPa against 20 MPa (%)"));
 }

@@ -334,6 +334,7 @@ struct ShearCellConfig {
     double bury_depth = 5e-3;         // [m] default: the vane height (the disc face at the bed top)
     double bury_speed = 0.01;         // [m/s]
     double bury_max_stress = 27000;   // [Pa] the bury also ends at this normal stress (default 3 x pre_shear_stress)
+    double bury_rotation_speed = 0.5; // [rad/s] the head turns while it descends (default rotation_speed)
 };
 
 struct WallFrictionConfig {

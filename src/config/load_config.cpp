@@ -595,6 +595,7 @@ void read_module_keys(const Section& s, Config& c) {
         k.bury_depth = m.number("bury_depth", p.heads.vane_height, Range::closed(0.0, 0.05), "m");
         k.bury_speed = m.number("bury_speed", 0.01, Range::open_closed(0.0, 1.0), "m/s");
         k.bury_max_stress = m.number("bury_max_stress", 3 * k.pre_shear_stress, Range::open_closed(0.0, 1e8), "Pa");
+        k.bury_rotation_speed = m.number("bury_rotation_speed", k.rotation_speed, Range::closed(0.0, 100.0), "rad/s");
         if (k.min_angle_deg > k.max_angle_deg)
             m.fail("min_angle_deg", fmt::format("= {} deg is above max_angle_deg = {} deg", k.min_angle_deg,
                                                 k.max_angle_deg));

@@ -142,6 +142,7 @@ void ModuleSteps::start_bury(ModuleHost& host, int head) {
     g.t0 = s.time;
     g.t1 = s.time + (p_.servo.clearance + k.bury_depth) / k.bury_speed;
     g.velocity = -k.bury_speed * m_.meshes[head].axis;
+    g.omega = k.bury_rotation_speed;
     g.label = "bury";
     mo.segments.assign(1, g);
     s.drives[head] = mo;
