@@ -117,9 +117,9 @@ struct Stats {
 struct Recorded {
     double sd_lo = 0, sd_hi = 0;
 };
-const Recorded kRecordedPhi{PHI_LO, PHI_HI};        // phi [deg] at mu_s = 0.1, 0.6
-const Recorded kRecordedC{C_LO, C_HI};              // c [kPa] at k = 0, 3e5
-const Recorded kRecordedInverseFfc{F_LO, F_HI};     // sigma_c / sigma_1 at k = 0, 3e5
+const Recorded kRecordedPhi{1.0, 1.0};        // phi [deg] at mu_s = 0.1, 0.6
+const Recorded kRecordedC{1.0, 1.0};              // c [kPa] at k = 0, 3e5
+const Recorded kRecordedInverseFfc{1.0, 1.0};     // sigma_c / sigma_1 at k = 0, 3e5
 const Recorded kRecordedCps{0.35, 0.74};            // CPS(15 kPa) [%] at E = 20, 5 MPa (2026-12-25, h-checks)
 
 // Mean and sample SD of key `k` over the replicates (a missing or null value counts as NaN).
