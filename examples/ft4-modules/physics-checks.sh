@@ -1,0 +1,18 @@
+#!/bin/sh
+# physics-checks.sh: the FT4 module physics checks (docs/validation.md "FT4 modules: physics
+# checks") with 3 fill seeds per level, the measurement the docs quote. ctest runs the same tests
+# with one seed per level (tests/test_ft4_module_physics.cpp), against the SDs measured here.
+#
+#   examples/ft4-modules/physics-checks.sh [BUILD_DIR]      (default build/release)
+#
+# 18 runs of rheodem (12 shear cells of 900 spheres, 6 compressibility runs), two at a time: about
+# 5 minutes on two free cores. Each test prints every
+# replicate's value ("[ measured ]" lines).
+set -eu
+build=${1:-build/release}
+exe="$build/test_ft4_module_physics"
+if [ ! -x "$exe" ]; then
+    echo "physics-checks.sh: $exe not found (build it: cmake --build $build --target test_ft4_module_physics)" >&2
+    exit 2
+fi
+RHEO_FT4_PHYSICS_SEEDS=3 exec "$exe" --gtest_filter='Ft4ModulePhysics.*'
