@@ -15,4 +15,4 @@ if [ ! -x "$exe" ]; then
     echo "physics-checks.sh: $exe not found (build it: cmake --build $build --target test_ft4_module_physics)" >&2
     exit 2
 fi
-RHEO_FT4_PHYSICS_SEEDS=3 exec "$exe" --gtest_filter='Ft4ModulePhysics.*'
+RHEO_FT4_PHYSICS_SEEDS=3 exec "$exe" --gtest_also_run_disabled_tests --gtest_filter='Ft4ModulePhysics.*'
