@@ -1,7 +1,9 @@
 #!/bin/sh
 # physics-checks.sh: the FT4 module physics checks (docs/validation.md "FT4 modules: physics
-# checks") with 3 fill seeds per level, the measurement the docs quote. ctest runs the same tests
-# with one seed per level (tests/test_ft4_module_physics.cpp), against the SDs measured here.
+# checks") with 3 fill seeds per level, the measurement the docs quote, the disabled shear cell
+# checks included (they fail on the default head: docs/validation.md says why). ctest runs the
+# compressibility check with one seed per level against the SDs measured here
+# (tests/test_ft4_module_physics.cpp).
 #
 #   examples/ft4-modules/physics-checks.sh [BUILD_DIR]      (default build/release)
 #
