@@ -36,8 +36,18 @@ CASE
 "$exe" run "$work/case.toml" -o "$work/run" -q
 # xvfb-run -a alone starts its search for a free display at 99: two test runs at once (other
 # worktrees, other builds) can both take it and one pvbatch aborts; start from a number of our own.
-"$xvfb" -a -n $((200 + $$ % 5000)) "$pvbatch" "$src/scripts/paraview_snapshot.py" "$work/run" -o "$work/shot" --frames 2 \
-    > "$work/log.txt" 2>&1 || { cat "$work/log.txt"; exit 1; }
+# On a loaded machine the X server may still not accept the connection ("bad X server
+# connection"): that, and only that, is retried on another display, at most three times.
+for attempt in 0 1 2; do
+  if "$xvfb" -a -n $((200 + ($$ + 1700 * attempt) % 5000)) "$pvbatch" "$src/scripts/paraview_snapshot.py" \
+      "$work/run" -o "$work/shot" --frames 2 > "$work/log.txt" 2>&1; then
+    break
+  fi
+  if [ "$attempt" = 2 ] || ! grep -q "bad X server connection" "$work/log.txt"; then
+    cat "$work/log.txt"; exit 1
+  fi
+  echo "paraview_snapshot_test: X server not ready (attempt $((attempt + 1))), retrying on another display"
+done
 cat "$work/log.txt"
 grep -q "^particles: 150 points, 150 cells; point arrays .*'radius'.*'speed'" "$work/log.txt"
 grep -q "^blade: [0-9]* points, 7000 cells; point arrays \[\], cell arrays \['contacts', 'force', 'force_magnitude'\]" "$work/log.txt"
