@@ -31,7 +31,8 @@ import shutil
 import subprocess
 import sys
 
-BLADES = {"coarse": (24, 3, 24)}  # radial, chord, circumferential segments: 1,528 triangles
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "liggghts"))
+from blade_meshes import BLADES, blade_stl  # noqa: E402  (the blade resolutions of the force harness)
 STAGES = ["neighbor", "pair_forces", "wall_forces", "mesh_forces", "gather", "integrate", "kinematics", "checks",
           "step_total"]
 
@@ -103,16 +104,9 @@ def main():
         elif b == "builtin":
             blades[b] = ""
         elif b in BLADES:
-            stl = os.path.join(out, "meshes", f"{b}.stl")
-            if not os.path.exists(stl):
-                os.makedirs(os.path.dirname(stl), exist_ok=True)
-                r, c, s = BLADES[b]
-                subprocess.check_call([exe, "blade", "--diameter", "23.5", "--radial-segments", str(r),
-                                       "--chord-segments", str(c), "--circumferential-segments", str(s), "-o", stl],
-                                      stdout=subprocess.DEVNULL)
-            blades[b] = stl
+            blades[b] = blade_stl(exe, out, b, quiet=True)
         else:
-            sys.exit(f"error: --blades: unknown blade '{b}' (coarse, builtin or NAME=FILE.stl)")
+            sys.exit(f"error: --blades: unknown blade '{b}' (coarse, medium, fine, builtin or NAME=FILE.stl)")
 
     results = {"case": args.case, "set": args.set, "window_steps": args.window, "blades": {}}
     for blade, stl in blades.items():

@@ -49,11 +49,8 @@ MODES = {
     "default": [],
     "liggghts": ["contact.mesh_semantics=liggghts", "neighbor.mesh_contacts_per_particle=16"],
 }
-BLADES = {
-    "coarse": (24, 3, 24),     # radial, chord, circumferential segments: 1,528 triangles
-    "medium": (50, 6, 40),     # 4,064 triangles
-    "fine": (90, 9, 48),
-}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blade_meshes import BLADES, blade_stl  # noqa: E402  (the three resolutions, one place)
 
 
 def sh(cmd, log=None, env=None, cwd=None):
@@ -219,13 +216,7 @@ def main():
         elif b == "builtin":
             blades[b] = []
         elif b in BLADES:
-            stl = os.path.join(out, "meshes", f"{b}.stl")
-            if not os.path.exists(stl):
-                os.makedirs(os.path.dirname(stl), exist_ok=True)
-                r, c, s = BLADES[b]
-                subprocess.check_call([exe, "blade", "--diameter", "23.5", "--radial-segments", str(r),
-                                       "--chord-segments", str(c), "--circumferential-segments", str(s),
-                                       "-o", stl])
+            stl = blade_stl(exe, out, b)
             blades[b] = ["blade.preset=stl", f"blade.stl={stl}", "blade.scale=0.001"]
         else:
             sys.exit(f"error: --blades: unknown blade '{b}' (coarse, medium, fine, builtin or NAME=FILE.stl)")
