@@ -572,7 +572,7 @@ void ModuleSteps::write_outputs(const std::string& dir, double split_mass, doubl
             const double half_vane = 0.5 * p_.heads.vane_height;
             bool buried = true;
             double shallowest = INFINITY;
-            auto depth = [&](double, double height) {
+            auto depth = [&](double height) {
                 const double d = bury_.bed_top - height;
                 buried = buried && d >= half_vane;
                 shallowest = std::min(shallowest, d);
@@ -583,13 +583,13 @@ void ModuleSteps::write_outputs(const std::string& dir, double split_mass, doubl
                 runs.push_back({{"step", p.step}, {"normal_stress_kPa", p.stress * 1e-3},
                                 {"shear_stress_kPa", p.tau * 1e-3}, {"steady", p.steady}, {"angle_deg", p.angle / kDeg},
                                 {"tip_height_mm", p.height * 1e3}, {"bed_top_mm", p.bed_top * 1e3},
-                                {"tip_depth_mm", depth(p.bed_top, p.height)}});
+                                {"tip_depth_mm", depth(p.height)}});
             j["pre_shear_runs"] = runs;
             json fr = json::array();
             for (const Failure& f : failures_)
                 fr.push_back({{"step", f.step}, {"normal_stress_kPa", f.stress * 1e-3}, {"shear_stress_kPa", f.tau * 1e-3},
                               {"failed", f.failed}, {"angle_deg", f.angle / kDeg}, {"tip_height_mm", f.height * 1e3},
-                              {"bed_top_mm", f.bed_top * 1e3}, {"tip_depth_mm", depth(f.bed_top, f.height)}});
+                              {"bed_top_mm", f.bed_top * 1e3}, {"tip_depth_mm", depth(f.height)}});
             j["failure_runs"] = fr;
             j["placed_bed_top_mm"] = bury_.bed_top * 1e3;
             if (bury_.ran)
